@@ -1,0 +1,21 @@
+# bodynav tuning. Every key is checked at load: unknown keys and out-of-range values are errors.
+loop:
+  rate_hz: 10             # frames per second the navigator processes [1, 30]
+features:
+  type: orb               # orb | sift
+  per_camera: 300         # features kept per camera per frame [50, 2000]
+  ratio: 0.8              # ratio test for matches [0.5, 0.95]
+  min_matches: 12         # fewer matches: the views are unrelated [4, 200]
+graph:
+  new_node_similarity: 48 # δ on Ψ (mean Hamming distance for ORB) [1, 256]
+  max_nodes: 4000         # place-graph capacity [10, 100000]
+  features_per_node: 150  # kept per camera per node [20, 2000]
+filter:
+  neighbourhood_hops: 4   # the filter's local window [1, 50]
+  transition_sigma_hops: 1.0
+  epsilon: 1.0
+  lost_confidence: 0.25   # below: "lost" [0, 1]
+guide:
+  smoothing_s: 0.8        # cue direction time constant [0, 10]
+  hysteresis_deg: 12      # belt moves to another motor only past this [0, 90]
+  arrive_confidence: 0.5  # filter confidence needed to say "arrived" [0, 1]

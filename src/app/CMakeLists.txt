@@ -1,0 +1,8 @@
+add_library(bodynav_app STATIC args.cpp tuning_file.cpp cmd_sim.cpp)
+target_include_directories(bodynav_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(bodynav_app PRIVATE BODYNAV_SOURCE_DIR="${BODYNAV_SOURCE_DIR}")
+target_link_libraries(bodynav_app PUBLIC bodynav_core bodynav_hal bodynav_sim bodynav_common
+  PRIVATE opencv_core opencv_imgcodecs)
+
+add_executable(bodynav main.cpp)
+target_link_libraries(bodynav PRIVATE bodynav_app)

@@ -1,0 +1,10 @@
+// The bodynav subcommands. Each returns the process exit code and prints its own errors as one line.
+#pragma once
+
+namespace bodynav::app {
+
+int cmdSimWalk(int argc, char** argv, int first);
+int cmdSimRender(int argc, char** argv, int first);
+int cmdCheck(int argc, char** argv, int first);
+
+}  // namespace bodynav::app

@@ -1,0 +1,38 @@
+// bodynav: the wearable navigator's single executable (device service, tools and simulation).
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "commands.h"
+
+namespace {
+
+const char* kHelp =
+    "usage: bodynav COMMAND [options]   (bodynav COMMAND --help for each)\n"
+    "\n"
+    "Simulation:\n"
+    "  sim walk     walk a simulated person through a world and record the cameras' frames\n"
+    "  sim render   render one frame set at a given pose\n"
+    "Tools:\n"
+    "  check        validate a board file or tuning file\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace bodynav::app;
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
+    std::fputs(kHelp, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 1 : 0;
+  }
+  const std::string cmd = argv[1];
+  if (cmd == "sim") {
+    const std::string sub = argc > 2 ? argv[2] : "";
+    if (sub == "walk") return cmdSimWalk(argc, argv, 3);
+    if (sub == "render") return cmdSimRender(argc, argv, 3);
+    std::fprintf(stderr, "bodynav: sim needs walk or render (see bodynav --help)\n");
+    return 1;
+  }
+  if (cmd == "check") return cmdCheck(argc, argv, 2);
+  std::fprintf(stderr, "bodynav: unknown command '%s' (see bodynav --help)\n", cmd.c_str());
+  return 1;
+}

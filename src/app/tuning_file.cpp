@@ -1,0 +1,82 @@
+#include "tuning_file.h"
+
+#include <filesystem>
+
+#include "bodynav/common/config_reader.h"
+
+namespace fs = std::filesystem;
+
+namespace bodynav::app {
+
+namespace {
+
+core::Tuning read(config::Reader& r) {
+  core::Tuning t;
+  if (auto s = r.optionalChild("loop")) t.loop.rate_hz = s->number("rate_hz", 1, 30, t.loop.rate_hz);
+  if (auto s = r.optionalChild("features")) {
+    t.features.type = s->choice("type", {"orb", "sift"}, t.features.type);
+    t.features.per_camera = static_cast<size_t>(s->integer("per_camera", 50, 2000, static_cast<long>(t.features.per_camera)));
+    t.features.ratio = s->number("ratio", 0.5, 0.95, t.features.ratio);
+    t.features.min_matches = static_cast<int>(s->integer("min_matches", 4, 200, t.features.min_matches));
+  }
+  if (auto s = r.optionalChild("graph")) {
+    t.graph.new_node_similarity = s->number("new_node_similarity", 1, 256, t.graph.new_node_similarity);
+    t.graph.max_nodes = static_cast<size_t>(s->integer("max_nodes", 10, 100000, static_cast<long>(t.graph.max_nodes)));
+    t.graph.features_per_node = static_cast<size_t>(s->integer("features_per_node", 20, 2000, static_cast<long>(t.graph.features_per_node)));
+  }
+  if (auto s = r.optionalChild("filter")) {
+    t.filter.neighbourhood_hops = static_cast<int>(s->integer("neighbourhood_hops", 1, 50, t.filter.neighbourhood_hops));
+    t.filter.transition_sigma_hops = s->number("transition_sigma_hops", 0.1, 20, t.filter.transition_sigma_hops);
+    t.filter.epsilon = s->number("epsilon", 1e-6, 1000, t.filter.epsilon);
+    t.filter.lost_confidence = s->number("lost_confidence", 0, 1, t.filter.lost_confidence);
+  }
+  if (auto s = r.optionalChild("guide")) {
+    t.guide.smoothing_s = s->number("smoothing_s", 0, 10, t.guide.smoothing_s);
+    t.guide.hysteresis_deg = s->number("hysteresis_deg", 0, 90, t.guide.hysteresis_deg);
+    t.guide.arrive_confidence = s->number("arrive_confidence", 0, 1, t.guide.arrive_confidence);
+  }
+  r.finish();
+  return t;
+}
+
+}  // namespace
+
+Result<core::Tuning> loadTuning(const std::string& path) {
+  try {
+    auto r = config::Reader::fromFile(path);
+    return read(r);
+  } catch (const config::ConfigError& e) {
+    return makeError(e.what());
+  }
+}
+
+Result<core::Tuning> loadTuningFromString(const std::string& yaml, const std::string& name) {
+  try {
+    auto r = config::Reader::fromString(yaml, name);
+    return read(r);
+  } catch (const config::ConfigError& e) {
+    return makeError(e.what());
+  }
+}
+
+Result<std::string> findShipped(const std::string& kind, const std::string& name) {
+  if (name.find('/') != std::string::npos || (name.size() > 5 && name.substr(name.size() - 5) == ".yaml")) {
+    if (!fs::exists(name)) return makeError(name + ": file not found");
+    return name;
+  }
+  std::vector<fs::path> dirs;
+  dirs.emplace_back("/etc/bodynav/" + kind);
+  std::error_code ec;
+  const auto exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) dirs.push_back(exe.parent_path().parent_path() / "share/bodynav" / kind);
+#ifdef BODYNAV_SOURCE_DIR
+  dirs.emplace_back(std::string(BODYNAV_SOURCE_DIR) + "/" + kind);
+#endif
+  for (const auto& d : dirs) {
+    const auto p = d / (name + ".yaml");
+    if (fs::exists(p)) return p.string();
+  }
+  return makeError("no " + kind + " file named '" + name + "'");
+}
+
+}  // namespace bodynav::app
