@@ -1,1 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One test binary per area, mirroring the tree.
+function(bodynav_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE bodynav_app GTest::gtest GTest::gtest_main opencv_core opencv_imgproc opencv_imgcodecs)
+  target_compile_definitions(${name} PRIVATE
+    BODYNAV_SOURCE_DIR="${BODYNAV_SOURCE_DIR}" BODYNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    BODYNAV_BINARY="$<TARGET_FILE:bodynav>")
+  add_dependencies(${name} bodynav)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+endfunction()
+
+bodynav_test(common_tests common/config_reader_test.cpp)
+bodynav_test(hal_tests hal/registry_test.cpp hal/replay_test.cpp)
+bodynav_test(sim_tests sim/world_test.cpp sim/renderer_test.cpp sim/walker_test.cpp)
+bodynav_test(app_tests app/sim_walk_test.cpp app/tuning_test.cpp)
+
+# Command-line errors: one clear line and a non-zero exit.
+function(bodynav_cli_error name regex)
+  add_test(NAME cli.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/expect_error.sh "${regex}" $<TARGET_FILE:bodynav> ${ARGN})
+endfunction()
+bodynav_cli_error(unknown_world "unknown world 'atlantis'" sim walk --world atlantis --seed 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
+bodynav_cli_error(bad_seed "--seed: 'x1' is not an integer" sim walk --world home --seed x1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
+bodynav_cli_error(negative_seed "--seed: -4 is out of range" sim walk --world home --seed -4 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
+bodynav_cli_error(unwritable_out "cannot create output folder" sim walk --world home --seed 1 --out /proc/bodynav-no/out)
+bodynav_cli_error(unknown_route "has no route 'nowhere'" sim walk --world home --route nowhere --seed 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
+bodynav_cli_error(unknown_option "unknown option --speed" sim walk --world home --speed 3)
+bodynav_cli_error(bad_at "--at: '1,2' is not X,Y,YAW_DEG" sim render --world home --at 1,2 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
+bodynav_cli_error(bad_board "sim.yaml:[0-9]+: cameras.devices\\[0\\].hfov_deg: 500 is out of range" check --board ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/sim.yaml)
+
+if(BODYNAV_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_render bench/bench_render.cpp)
+  target_link_libraries(bench_render PRIVATE bodynav_sim benchmark::benchmark opencv_core opencv_imgproc)
+  target_compile_definitions(bench_render PRIVATE BODYNAV_SOURCE_DIR="${BODYNAV_SOURCE_DIR}")
+endif()

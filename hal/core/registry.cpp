@@ -41,10 +41,18 @@ Registry& Registry::instance() {
   return r;
 }
 
-void Registry::addCameraRig(const std::string& b, Factory<CameraRig> f) { cameras_[b] = std::move(f); }
-void Registry::addBelt(const std::string& b, Factory<HapticBelt> f) { belts_[b] = std::move(f); }
-void Registry::addAudio(const std::string& b, Factory<AudioSink> f) { audio_[b] = std::move(f); }
-void Registry::addButtons(const std::string& b, Factory<Buttons> f) { buttons_[b] = std::move(f); }
+void Registry::addCameraRig(const std::string& b, Factory<CameraRig> f) {
+  cameras_[b] = std::move(f);
+}
+void Registry::addBelt(const std::string& b, Factory<HapticBelt> f) {
+  belts_[b] = std::move(f);
+}
+void Registry::addAudio(const std::string& b, Factory<AudioSink> f) {
+  audio_[b] = std::move(f);
+}
+void Registry::addButtons(const std::string& b, Factory<Buttons> f) {
+  buttons_[b] = std::move(f);
+}
 
 template <typename M>
 static std::vector<std::string> keysOf(const M& m) {
@@ -53,10 +61,18 @@ static std::vector<std::string> keysOf(const M& m) {
   return out;
 }
 
-std::vector<std::string> Registry::cameraBackends() const { return keysOf(cameras_); }
-std::vector<std::string> Registry::beltBackends() const { return keysOf(belts_); }
-std::vector<std::string> Registry::audioBackends() const { return keysOf(audio_); }
-std::vector<std::string> Registry::buttonBackends() const { return keysOf(buttons_); }
+std::vector<std::string> Registry::cameraBackends() const {
+  return keysOf(cameras_);
+}
+std::vector<std::string> Registry::beltBackends() const {
+  return keysOf(belts_);
+}
+std::vector<std::string> Registry::audioBackends() const {
+  return keysOf(audio_);
+}
+std::vector<std::string> Registry::buttonBackends() const {
+  return keysOf(buttons_);
+}
 
 namespace {
 

@@ -37,7 +37,8 @@ std::vector<double> readMotorAzimuths(config::Reader& section) {
     section.integer("motors", static_cast<long>(az.size()), static_cast<long>(az.size()), 0);
   } else {
     const long n = section.integer("motors", 2, 64);
-    for (long i = 0; i < n; ++i) az.push_back(360.0 * static_cast<double>(i) / static_cast<double>(n));
+    for (long i = 0; i < n; ++i)
+      az.push_back(360.0 * static_cast<double>(i) / static_cast<double>(n));
   }
   for (auto& a : az) {
     a = std::fmod(a, 360.0);

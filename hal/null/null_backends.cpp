@@ -89,10 +89,11 @@ class NullButtons final : public Buttons {
 }  // namespace
 
 void registerNullBackends(Registry& r) {
-  r.addCameraRig("null", [](config::Reader& s, BuildContext& ctx) -> Result<std::unique_ptr<CameraRig>> {
-    return std::unique_ptr<CameraRig>(
-        std::make_unique<NullCameraRig>(internal::readCameraMounts(s), ctx.board.clock.get()));
-  });
+  r.addCameraRig(
+      "null", [](config::Reader& s, BuildContext& ctx) -> Result<std::unique_ptr<CameraRig>> {
+        return std::unique_ptr<CameraRig>(
+            std::make_unique<NullCameraRig>(internal::readCameraMounts(s), ctx.board.clock.get()));
+      });
   r.addBelt("null", [](config::Reader& s, BuildContext&) -> Result<std::unique_ptr<HapticBelt>> {
     return std::unique_ptr<HapticBelt>(std::make_unique<NullBelt>(internal::readMotorAzimuths(s)));
   });

@@ -79,10 +79,12 @@ Result<DatasetInfo> readDataset(const std::string& dir) {
       n = std::sscanf(line.c_str(), "%llu,%lld,%lf,%lf,%lf%c", &frame, &t, &rec.x_m, &rec.y_m,
                       &rec.yaw_deg, &tail);
       rec.has_pose = true;
-      if (n != 5) return makeError(csv + ":" + std::to_string(ln) + ": malformed row '" + line + "'");
+      if (n != 5)
+        return makeError(csv + ":" + std::to_string(ln) + ": malformed row '" + line + "'");
     } else {
       n = std::sscanf(line.c_str(), "%llu,%lld%c", &frame, &t, &tail);
-      if (n != 2) return makeError(csv + ":" + std::to_string(ln) + ": malformed row '" + line + "'");
+      if (n != 2)
+        return makeError(csv + ":" + std::to_string(ln) + ": malformed row '" + line + "'");
     }
     rec.frame = frame;
     rec.t_ns = t;
@@ -120,7 +122,9 @@ Result<DatasetWriter> DatasetWriter::create(const std::string& dir, std::vector<
   if (ec) return makeError(dir + ": cannot create folder: " + ec.message());
   for (const auto& c : impl->cameras) {
     fs::create_directories(fs::path(dir) / c.name, ec);
-    if (ec) return makeError((fs::path(dir) / c.name).string() + ": cannot create folder: " + ec.message());
+    if (ec)
+      return makeError((fs::path(dir) / c.name).string() +
+                       ": cannot create folder: " + ec.message());
   }
   {
     const std::string meta = (fs::path(dir) / "dataset.yaml").string();
@@ -133,8 +137,8 @@ Result<DatasetWriter> DatasetWriter::create(const std::string& dir, std::vector<
     m << "cameras:\n";
     for (const auto& c : impl->cameras)
       m << "  - {name: " << c.name << ", width: " << c.width << ", height: " << c.height
-        << ", nominal_yaw_deg: " << c.nominal_yaw_deg << ", nominal_hfov_deg: " << c.nominal_hfov_deg
-        << "}\n";
+        << ", nominal_yaw_deg: " << c.nominal_yaw_deg
+        << ", nominal_hfov_deg: " << c.nominal_hfov_deg << "}\n";
     if (!m.flush()) return makeError(meta + ": write failed");
   }
   const std::string csv = (fs::path(dir) / "poses.csv").string();
@@ -184,7 +188,9 @@ Status DatasetWriter::finish() {
   return {};
 }
 
-uint64_t DatasetWriter::framesWritten() const { return impl_->written; }
+uint64_t DatasetWriter::framesWritten() const {
+  return impl_->written;
+}
 
 // ---------------------------------------------------------------------------------------------
 struct ReplayCameraRig::Impl {
@@ -218,14 +224,24 @@ Status ReplayCameraRig::open() {
   return {};
 }
 
-void ReplayCameraRig::close() { impl_->opened = false; }
-size_t ReplayCameraRig::cameraCount() const { return impl_->info.cameras.size(); }
-const CameraInfo& ReplayCameraRig::info(size_t c) const { return impl_->info.cameras[c]; }
+void ReplayCameraRig::close() {
+  impl_->opened = false;
+}
+size_t ReplayCameraRig::cameraCount() const {
+  return impl_->info.cameras.size();
+}
+const CameraInfo& ReplayCameraRig::info(size_t c) const {
+  return impl_->info.cameras[c];
+}
 bool ReplayCameraRig::endOfStream() const {
   return !impl_->loop && impl_->next >= impl_->info.records.size();
 }
-const PoseRecord* ReplayCameraRig::lastRecord() const { return impl_->last; }
-const DatasetInfo& ReplayCameraRig::dataset() const { return impl_->info; }
+const PoseRecord* ReplayCameraRig::lastRecord() const {
+  return impl_->last;
+}
+const DatasetInfo& ReplayCameraRig::dataset() const {
+  return impl_->info;
+}
 
 Status ReplayCameraRig::capture(FrameSet& out) {
   auto& d = *impl_;
@@ -274,18 +290,21 @@ Status ReplayCameraRig::capture(FrameSet& out) {
 }
 
 void registerReplayBackends(Registry& r) {
-  r.addCameraRig("replay", [](config::Reader& s, BuildContext& ctx) -> Result<std::unique_ptr<CameraRig>> {
-    std::string path = s.string("path");
-    // Relative paths are relative to the board file's folder.
-    if (!fs::path(path).is_absolute())
-      path = (fs::path(ctx.board.file).parent_path() / path).lexically_normal().string();
-    const bool loop = s.boolean("loop", false);
-    return std::unique_ptr<CameraRig>(std::make_unique<ReplayCameraRig>(path, loop));
-  });
+  r.addCameraRig(
+      "replay", [](config::Reader& s, BuildContext& ctx) -> Result<std::unique_ptr<CameraRig>> {
+        std::string path = s.string("path");
+        // Relative paths are relative to the board file's folder.
+        if (!fs::path(path).is_absolute())
+          path = (fs::path(ctx.board.file).parent_path() / path).lexically_normal().string();
+        const bool loop = s.boolean("loop", false);
+        return std::unique_ptr<CameraRig>(std::make_unique<ReplayCameraRig>(path, loop));
+      });
 }
 
 }  // namespace bodynav::hal::replay
 
 namespace bodynav::hal {
-void registerReplayBackends(Registry& r) { replay::registerReplayBackends(r); }
+void registerReplayBackends(Registry& r) {
+  replay::registerReplayBackends(r);
+}
 }  // namespace bodynav::hal

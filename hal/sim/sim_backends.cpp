@@ -42,8 +42,9 @@ SimState& stateFor(BuildContext& ctx) {
         ScriptedPress p;
         p.t_s = e.number("t_s", 0, 1e6);
         p.button = e.string("button");
-        p.kind = e.choice("kind", {"press", "long"}, "press") == "long" ? ButtonEvent::Kind::LongPress
-                                                                         : ButtonEvent::Kind::Press;
+        p.kind = e.choice("kind", {"press", "long"}, "press") == "long"
+                     ? ButtonEvent::Kind::LongPress
+                     : ButtonEvent::Kind::Press;
         st->script.push_back(p);
       }
   }
@@ -186,8 +187,7 @@ class SimButtons final : public Buttons {
       return true;
     }
     const int64_t now = st_.clock->nowNs();
-    if (next_ < st_.script.size() &&
-        static_cast<int64_t>(st_.script[next_].t_s * 1e9) <= now) {
+    if (next_ < st_.script.size() && static_cast<int64_t>(st_.script[next_].t_s * 1e9) <= now) {
       const auto& p = st_.script[next_++];
       out.button = static_cast<size_t>(
           std::find(st_.button_names.begin(), st_.button_names.end(), p.button) -
@@ -212,13 +212,16 @@ namespace bodynav::hal {
 
 void registerSimBackends(Registry& r) {
   using namespace bodynav::hal::sim;
-  r.addCameraRig("sim", [](config::Reader& s, BuildContext& ctx) -> Result<std::unique_ptr<CameraRig>> {
-    auto& st = stateFor(ctx);
-    return std::unique_ptr<CameraRig>(std::make_unique<SimCameraRig>(st, internal::readCameraMounts(s)));
-  });
+  r.addCameraRig("sim",
+                 [](config::Reader& s, BuildContext& ctx) -> Result<std::unique_ptr<CameraRig>> {
+                   auto& st = stateFor(ctx);
+                   return std::unique_ptr<CameraRig>(
+                       std::make_unique<SimCameraRig>(st, internal::readCameraMounts(s)));
+                 });
   r.addBelt("sim", [](config::Reader& s, BuildContext& ctx) -> Result<std::unique_ptr<HapticBelt>> {
     auto& st = stateFor(ctx);
-    return std::unique_ptr<HapticBelt>(std::make_unique<SimBelt>(st, internal::readMotorAzimuths(s)));
+    return std::unique_ptr<HapticBelt>(
+        std::make_unique<SimBelt>(st, internal::readMotorAzimuths(s)));
   });
   r.addAudio("sim", [](config::Reader&, BuildContext& ctx) -> Result<std::unique_ptr<AudioSink>> {
     return std::unique_ptr<AudioSink>(std::make_unique<SimAudio>(stateFor(ctx)));

@@ -77,8 +77,9 @@ const char* kWalkHelp =
 }  // namespace
 
 int cmdSimWalk(int argc, char** argv, int first) {
-  auto args = Args::parse(argc, argv, first, {"world", "route", "seed", "out", "board", "max-seconds"},
-                          {"help", "quiet"});
+  auto args =
+      Args::parse(argc, argv, first, {"world", "route", "seed", "out", "board", "max-seconds"},
+                  {"help", "quiet"});
   if (!args) return fail(args.message());
   const Args& a = args.value();
   if (a.has("help")) {
@@ -103,16 +104,18 @@ int cmdSimWalk(int argc, char** argv, int first) {
   SimBoard& sb = sbr.value();
   auto& ss = *sb.st->session;
   for (const auto& m : ss.missingPhotos())
-    std::fprintf(stderr, "bodynav: note: photo %s not installed, using a procedural texture\n", m.c_str());
+    std::fprintf(stderr, "bodynav: note: photo %s not installed, using a procedural texture\n",
+                 m.c_str());
 
   std::vector<hal::CameraInfo> infos;
-  for (size_t c = 0; c < sb.board.cameras->cameraCount(); ++c) infos.push_back(sb.board.cameras->info(c));
+  for (size_t c = 0; c < sb.board.cameras->cameraCount(); ++c)
+    infos.push_back(sb.board.cameras->info(c));
   const double rate = sb.st->rate_hz;
-  auto writer = hal::replay::DatasetWriter::create(
-      out, infos, rate,
-      "bodynav sim walk --world " + ss.world().name + " --route " + ss.route().name + " --seed " +
-          std::to_string(seed.value()),
-      true);
+  auto writer = hal::replay::DatasetWriter::create(out, infos, rate,
+                                                   "bodynav sim walk --world " + ss.world().name +
+                                                       " --route " + ss.route().name + " --seed " +
+                                                       std::to_string(seed.value()),
+                                                   true);
   if (!writer) return fail(writer.message());
   if (auto s = sim::writeRigTruth((fs::path(out) / "rig_truth.yaml").string(), ss.trueRig(),
                                   ss.nominalRig(), static_cast<uint64_t>(seed.value()));
@@ -148,11 +151,11 @@ int cmdSimWalk(int argc, char** argv, int first) {
     const bool end = ws.done || ws.t_s >= max_s;
     if (!a.has("quiet") && (end || (tty ? frame % 5 == 0 : ws.t_s - last_print >= 10.0))) {
       last_print = ws.t_s;
-      std::fprintf(stderr, "%swalk %s/%s: %6.1f s  %6.1f / %.1f m  frame %5llu  render %.1f ms/set%s",
-                   tty ? "\r" : "", ss.world().name.c_str(), ss.route().name.c_str(), ws.t_s,
-                   ss.route().kind == sim::Route::Kind::Spin ? 0.0 : ws.distance_m,
-                   ss.route().length(), static_cast<unsigned long long>(frame), render_ms.back(),
-                   tty ? "   " : "\n");
+      std::fprintf(
+          stderr, "%swalk %s/%s: %6.1f s  %6.1f / %.1f m  frame %5llu  render %.1f ms/set%s",
+          tty ? "\r" : "", ss.world().name.c_str(), ss.route().name.c_str(), ws.t_s,
+          ss.route().kind == sim::Route::Kind::Spin ? 0.0 : ws.distance_m, ss.route().length(),
+          static_cast<unsigned long long>(frame), render_ms.back(), tty ? "   " : "\n");
     }
     if (end) break;
     clock->advanceNs(static_cast<int64_t>(dt * 1e9));
@@ -162,14 +165,17 @@ int cmdSimWalk(int argc, char** argv, int first) {
 
   std::vector<sim::PlanMarker> places;
   for (const auto& p : ss.world().places) places.push_back({p.at, p.name});
-  if (auto s = sim::drawPlan(ss.world(), {walked}, places, (fs::path(out) / "plan.png").string()); !s)
+  if (auto s = sim::drawPlan(ss.world(), {walked}, places, (fs::path(out) / "plan.png").string());
+      !s)
     return fail(s.message());
   std::vector<double> sorted = render_ms;
   std::sort(sorted.begin(), sorted.end());
   const double med = sorted[sorted.size() / 2];
-  std::printf("wrote %llu frame sets (%zu cameras) to %s: %.1f m walked in %.1f s; render median %.1f ms per set\n",
-              static_cast<unsigned long long>(frame), infos.size(), out.c_str(), walker.walkedLength(),
-              walker.state().t_s, med);
+  std::printf(
+      "wrote %llu frame sets (%zu cameras) to %s: %.1f m walked in %.1f s; render median %.1f ms "
+      "per set\n",
+      static_cast<unsigned long long>(frame), infos.size(), out.c_str(), walker.walkedLength(),
+      walker.state().t_s, med);
   std::printf("plan: %s/plan.png  ground truth: %s/poses.csv, %s/rig_truth.yaml\n", out.c_str(),
               out.c_str(), out.c_str());
   sb.board.closeAll();
@@ -182,7 +188,8 @@ int cmdSimRender(int argc, char** argv, int first) {
   const Args& a = args.value();
   if (a.has("help")) {
     std::fputs(
-        "usage: bodynav sim render --world NAME --at X,Y,YAW_DEG --out DIR [--seed N] [--board FILE]\n"
+        "usage: bodynav sim render --world NAME --at X,Y,YAW_DEG --out DIR [--seed N] [--board "
+        "FILE]\n"
         "Renders one frame set of the simulated rig standing at (X, Y) metres facing YAW_DEG\n"
         "(counter-clockwise from the world's +x): DIR/<camera>.png for each camera, and\n"
         "DIR/mosaic.png with all of them side by side.\n",
@@ -215,7 +222,8 @@ int cmdSimRender(int argc, char** argv, int first) {
   int x0 = 0;
   for (size_t c = 0; c < set.frames.size(); ++c) {
     const auto& f = set.frames[c];
-    cv::Mat img(f.height, f.width, CV_8UC1, const_cast<uint8_t*>(f.data), static_cast<size_t>(f.stride_bytes));
+    cv::Mat img(f.height, f.width, CV_8UC1, const_cast<uint8_t*>(f.data),
+                static_cast<size_t>(f.stride_bytes));
     img.copyTo(mosaic(cv::Rect(x0, 0, f.width, f.height)));
     x0 += f.width;
     const std::string p = (fs::path(out) / (sb.board.cameras->info(c).name + ".png")).string();
@@ -233,9 +241,10 @@ int cmdCheck(int argc, char** argv, int first) {
   if (!args) return fail(args.message());
   const Args& a = args.value();
   if (a.has("help") || (!a.has("board") && !a.has("config"))) {
-    std::fputs("usage: bodynav check [--board FILE] [--config FILE]\n"
-               "Validates a board file and/or a tuning file and reports the first error.\n",
-               a.has("help") ? stdout : stderr);
+    std::fputs(
+        "usage: bodynav check [--board FILE] [--config FILE]\n"
+        "Validates a board file and/or a tuning file and reports the first error.\n",
+        a.has("help") ? stdout : stderr);
     return a.has("help") ? 0 : 1;
   }
   if (a.has("board")) {

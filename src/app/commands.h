@@ -1,4 +1,5 @@
-// The bodynav subcommands. Each returns the process exit code and prints its own errors as one line.
+// The bodynav subcommands. Each returns the process exit code and prints its own errors as one
+// line.
 #pragma once
 
 namespace bodynav::app {

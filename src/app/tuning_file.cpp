@@ -12,21 +12,29 @@ namespace {
 
 core::Tuning read(config::Reader& r) {
   core::Tuning t;
-  if (auto s = r.optionalChild("loop")) t.loop.rate_hz = s->number("rate_hz", 1, 30, t.loop.rate_hz);
+  if (auto s = r.optionalChild("loop"))
+    t.loop.rate_hz = s->number("rate_hz", 1, 30, t.loop.rate_hz);
   if (auto s = r.optionalChild("features")) {
     t.features.type = s->choice("type", {"orb", "sift"}, t.features.type);
-    t.features.per_camera = static_cast<size_t>(s->integer("per_camera", 50, 2000, static_cast<long>(t.features.per_camera)));
+    t.features.per_camera = static_cast<size_t>(
+        s->integer("per_camera", 50, 2000, static_cast<long>(t.features.per_camera)));
     t.features.ratio = s->number("ratio", 0.5, 0.95, t.features.ratio);
-    t.features.min_matches = static_cast<int>(s->integer("min_matches", 4, 200, t.features.min_matches));
+    t.features.min_matches =
+        static_cast<int>(s->integer("min_matches", 4, 200, t.features.min_matches));
   }
   if (auto s = r.optionalChild("graph")) {
-    t.graph.new_node_similarity = s->number("new_node_similarity", 1, 256, t.graph.new_node_similarity);
-    t.graph.max_nodes = static_cast<size_t>(s->integer("max_nodes", 10, 100000, static_cast<long>(t.graph.max_nodes)));
-    t.graph.features_per_node = static_cast<size_t>(s->integer("features_per_node", 20, 2000, static_cast<long>(t.graph.features_per_node)));
+    t.graph.new_node_similarity =
+        s->number("new_node_similarity", 1, 256, t.graph.new_node_similarity);
+    t.graph.max_nodes = static_cast<size_t>(
+        s->integer("max_nodes", 10, 100000, static_cast<long>(t.graph.max_nodes)));
+    t.graph.features_per_node = static_cast<size_t>(
+        s->integer("features_per_node", 20, 2000, static_cast<long>(t.graph.features_per_node)));
   }
   if (auto s = r.optionalChild("filter")) {
-    t.filter.neighbourhood_hops = static_cast<int>(s->integer("neighbourhood_hops", 1, 50, t.filter.neighbourhood_hops));
-    t.filter.transition_sigma_hops = s->number("transition_sigma_hops", 0.1, 20, t.filter.transition_sigma_hops);
+    t.filter.neighbourhood_hops =
+        static_cast<int>(s->integer("neighbourhood_hops", 1, 50, t.filter.neighbourhood_hops));
+    t.filter.transition_sigma_hops =
+        s->number("transition_sigma_hops", 0.1, 20, t.filter.transition_sigma_hops);
     t.filter.epsilon = s->number("epsilon", 1e-6, 1000, t.filter.epsilon);
     t.filter.lost_confidence = s->number("lost_confidence", 0, 1, t.filter.lost_confidence);
   }
@@ -60,7 +68,8 @@ Result<core::Tuning> loadTuningFromString(const std::string& yaml, const std::st
 }
 
 Result<std::string> findShipped(const std::string& kind, const std::string& name) {
-  if (name.find('/') != std::string::npos || (name.size() > 5 && name.substr(name.size() - 5) == ".yaml")) {
+  if (name.find('/') != std::string::npos ||
+      (name.size() > 5 && name.substr(name.size() - 5) == ".yaml")) {
     if (!fs::exists(name)) return makeError(name + ": file not found");
     return name;
   }

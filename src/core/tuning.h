@@ -12,20 +12,20 @@ struct Tuning {
     double rate_hz = 10;  // bounded frame rate
   } loop;
   struct Features {
-    std::string type = "orb";     // orb | sift
-    size_t per_camera = 300;      // extractor capacity per camera
-    double ratio = 0.8;           // Lowe ratio test
-    int min_matches = 12;         // fewer: the views are unrelated (similarity = infinity)
+    std::string type = "orb";  // orb | sift
+    size_t per_camera = 300;   // extractor capacity per camera
+    double ratio = 0.8;        // Lowe ratio test
+    int min_matches = 12;      // fewer: the views are unrelated (similarity = infinity)
   } features;
   struct Graph {
     double new_node_similarity = 48;  // δ: a new node when Ψ(current, last node) exceeds it
     size_t max_nodes = 4000;
-    size_t features_per_node = 150;   // per camera
+    size_t features_per_node = 150;  // per camera
   } graph;
   struct Filter {
     int neighbourhood_hops = 4;
     double transition_sigma_hops = 1.0;
-    double epsilon = 1.0;              // likelihood ∝ 1 / (ε + Ψ)
+    double epsilon = 1.0;  // likelihood ∝ 1 / (ε + Ψ)
     double lost_confidence = 0.25;
   } filter;
   struct Guide {

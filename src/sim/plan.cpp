@@ -28,7 +28,8 @@ Status drawPlan(const World& w, const std::vector<PlanPath>& paths,
     std::vector<cv::Point> pts;
     for (const auto& p : path.points) pts.push_back(P(p));
     if (pts.size() >= 2)
-      cv::polylines(img, pts, false, cv::Scalar(path.b, path.g, path.r), path.thickness, cv::LINE_AA);
+      cv::polylines(img, pts, false, cv::Scalar(path.b, path.g, path.r), path.thickness,
+                    cv::LINE_AA);
     if (!pts.empty()) {
       cv::circle(img, pts.front(), 5, cv::Scalar(path.b, path.g, path.r), cv::FILLED, cv::LINE_AA);
       if (!path.label.empty())

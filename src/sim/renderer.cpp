@@ -16,16 +16,16 @@ constexpr double kLightCell_m = 0.25;
 constexpr double kExposure = 0.72;
 
 struct Hit {
-  float d;            // horizontal distance, m
-  float height;       // wall top, m
-  int obstacle;       // polygon id or -1
-  int tex;            // texture index
+  float d;              // horizontal distance, m
+  float height;         // wall top, m
+  int obstacle;         // polygon id or -1
+  int tex;              // texture index
   const uint8_t* data;  // texels of the chosen mip level
-  int lg;             // log2 side of that level
+  int lg;               // log2 side of that level
   int mask;
-  int tx;             // texel column (constant along the wall's vertical line)
-  float tpm_v;        // texels per metre vertically at that level
-  int shade;          // 8.8 fixed point light × orientation
+  int tx;       // texel column (constant along the wall's vertical line)
+  float tpm_v;  // texels per metre vertically at that level
+  int shade;    // 8.8 fixed point light × orientation
 };
 
 struct Column {
@@ -86,7 +86,8 @@ Renderer::Renderer(const World& world, std::vector<Texture> textures)
   m.light.resize(static_cast<size_t>(m.light_w) * m.light_h);
   for (int j = 0; j < m.light_h; ++j)
     for (int i = 0; i < m.light_w; ++i) {
-      const double x = m.light_x0 + (i + 0.5) * kLightCell_m, y = m.light_y0 + (j + 0.5) * kLightCell_m;
+      const double x = m.light_x0 + (i + 0.5) * kLightCell_m,
+                   y = m.light_y0 + (j + 0.5) * kLightCell_m;
       double L = world.ambient;
       for (const auto& l : world.lights) {
         const double d = std::hypot(x - l.at.x, y - l.at.y) / l.radius_m;
@@ -266,7 +267,8 @@ void Renderer::render(int id, const BodyPose& pose, uint8_t* out, int stride, fl
     }
   };
 
-  auto samplePlane = [&](const Texture& tex, int lod, double px, double py, int shade_extra) -> int {
+  auto samplePlane = [&](const Texture& tex, int lod, double px, double py,
+                         int shade_extra) -> int {
     const MipLevel& lvl = tex.mips[static_cast<size_t>(lod)];
     const double scale = 1.0 / static_cast<double>(1 << lod);
     const int mask = (1 << lvl.log2_size) - 1;

@@ -21,10 +21,10 @@ struct CameraModel {
   int width = 640;
   int height = 480;
   double hfov_deg = 90;
-  double yaw_deg = 0;    // mounting azimuth relative to the body's forward direction
-  double pitch_deg = 0;  // positive = looking up
-  double roll_deg = 0;   // positive = clockwise seen from behind the camera
-  double height_m = 1.4; // above the floor
+  double yaw_deg = 0;     // mounting azimuth relative to the body's forward direction
+  double pitch_deg = 0;   // positive = looking up
+  double roll_deg = 0;    // positive = clockwise seen from behind the camera
+  double height_m = 1.4;  // above the floor
 };
 
 // Where the body is: position, heading (counter-clockwise from world +x) and a vertical bob.

@@ -26,17 +26,18 @@ Status writeRigTruth(const std::string& path, const std::vector<CameraModel>& tr
                      const std::vector<CameraModel>& nominal, uint64_t seed) {
   std::ofstream f(path);
   if (!f) return makeError(path + ": cannot write");
-  f << "# GROUND TRUTH of the simulated rig: evaluation only. The navigator never reads this file.\n";
+  f << "# GROUND TRUTH of the simulated rig: evaluation only. The navigator never reads this "
+       "file.\n";
   f << "ground_truth: true\n";
   f << "seed: " << seed << "\n";
   f << "cameras:\n";
   for (size_t i = 0; i < truth.size(); ++i) {
     const auto& c = truth[i];
     f << "  - {index: " << i << ", width: " << c.width << ", height: " << c.height
-      << ", yaw_deg: " << c.yaw_deg << ", pitch_deg: " << c.pitch_deg << ", roll_deg: " << c.roll_deg
-      << ", hfov_deg: " << c.hfov_deg << ", height_m: " << c.height_m
-      << ", nominal_yaw_deg: " << nominal[i].yaw_deg << ", nominal_hfov_deg: " << nominal[i].hfov_deg
-      << "}\n";
+      << ", yaw_deg: " << c.yaw_deg << ", pitch_deg: " << c.pitch_deg
+      << ", roll_deg: " << c.roll_deg << ", hfov_deg: " << c.hfov_deg
+      << ", height_m: " << c.height_m << ", nominal_yaw_deg: " << nominal[i].yaw_deg
+      << ", nominal_hfov_deg: " << nominal[i].hfov_deg << "}\n";
   }
   if (!f.flush()) return makeError(path + ": write failed");
   return {};

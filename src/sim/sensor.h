@@ -9,7 +9,7 @@
 namespace bodynav::sim {
 
 struct SensorParams {
-  double noise_sigma = 2.0;         // grey levels
+  double noise_sigma = 2.0;            // grey levels
   double exposure_drift_per_s = 0.04;  // std of the gain's random walk per second
   double gain_min = 0.75, gain_max = 1.3;
   bool motion_blur = false;

@@ -52,7 +52,8 @@ cv::Mat procedural(const TextureSpec& s, int size) {
                       cv::Scalar(((r + c) % 2 ? 170 : 140) + 20 * U(rng)), cv::FILLED);
   } else if (s.procedural == "stripes") {
     for (int x = 0; x < size; x += size / 16)
-      cv::rectangle(img, cv::Rect(x, 0, size / 32, size), cv::Scalar(80 + 100 * U(rng)), cv::FILLED);
+      cv::rectangle(img, cv::Rect(x, 0, size / 32, size), cv::Scalar(80 + 100 * U(rng)),
+                    cv::FILLED);
   } else if (s.procedural == "blobs") {
     for (int i = 0; i < 60; ++i) {
       const cv::Point c(static_cast<int>(U(rng) * size), static_cast<int>(U(rng) * size));
@@ -120,7 +121,8 @@ Result<std::vector<Texture>> buildTextures(const World& w, std::vector<std::stri
         cv::Mat photo = cv::imread(path, cv::IMREAD_GRAYSCALE);
         if (photo.empty())
           return makeError(w.file + ": texture '" + s.name + "': cannot read photo " + path);
-        const cv::Rect roi(static_cast<int>(s.crop[0] * photo.cols), static_cast<int>(s.crop[1] * photo.rows),
+        const cv::Rect roi(static_cast<int>(s.crop[0] * photo.cols),
+                           static_cast<int>(s.crop[1] * photo.rows),
                            std::max(2, static_cast<int>(s.crop[2] * photo.cols)),
                            std::max(2, static_cast<int>(s.crop[3] * photo.rows)));
         const cv::Rect clipped = roi & cv::Rect(0, 0, photo.cols, photo.rows);

@@ -1,5 +1,6 @@
 // Grey textures for the renderer: power-of-two tiles with a mip chain, made from real photographs
-// (Debian's opencv-doc photos) or, where a photo is not installed, from a seeded procedural pattern.
+// (Debian's opencv-doc photos) or, where a photo is not installed, from a seeded procedural
+// pattern.
 #pragma once
 
 #include <cstdint>

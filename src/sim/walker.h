@@ -13,20 +13,20 @@ namespace bodynav::sim {
 struct WalkerParams {
   double speed_min_mps = 1.0;
   double speed_max_mps = 1.4;
-  double speed_change_per_s = 0.15;   // std of the speed's random walk
-  double step_hz = 1.8;               // steps per second
-  double sway_m = 0.025;              // lateral sway amplitude
-  double yaw_sway_deg = 1.5;          // heading wobble with the steps
-  double bob_m = 0.015;               // vertical bob
-  double turn_rate_max_deg_s = 120;   // when turning at corners
+  double speed_change_per_s = 0.15;  // std of the speed's random walk
+  double step_hz = 1.8;              // steps per second
+  double sway_m = 0.025;             // lateral sway amplitude
+  double yaw_sway_deg = 1.5;         // heading wobble with the steps
+  double bob_m = 0.015;              // vertical bob
+  double turn_rate_max_deg_s = 120;  // when turning at corners
   double lookahead_m = 0.7;
-  double spin_rate_deg_s = 45;        // turning in place (spin routes)
+  double spin_rate_deg_s = 45;  // turning in place (spin routes)
 };
 
 struct WalkerState {
   BodyPose pose;
   double t_s = 0;
-  double distance_m = 0;   // along the route
+  double distance_m = 0;  // along the route
   double speed_mps = 0;
   double yaw_rate_rad_s = 0;
   bool done = false;

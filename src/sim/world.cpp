@@ -1,11 +1,11 @@
 #include "world.h"
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <unistd.h>
 
 #include "bodynav/common/config_reader.h"
 
@@ -43,7 +43,8 @@ Vec2 readPoint(config::Reader& r, const std::string& key) {
 
 Vec2 asPoint(config::Reader& e) {
   if (!e.isSequence() || e.size() != 2) e.fail("", "expected a point [x, y]");
-  return {e.element(0).asNumber(-kMaxCoord, kMaxCoord), e.element(1).asNumber(-kMaxCoord, kMaxCoord)};
+  return {e.element(0).asNumber(-kMaxCoord, kMaxCoord),
+          e.element(1).asNumber(-kMaxCoord, kMaxCoord)};
 }
 
 std::vector<Vec2> readPoints(config::Reader& r, const std::string& key, size_t min_count) {
@@ -60,15 +61,17 @@ std::vector<int> readTextureRefs(config::Reader& r, const std::map<std::string, 
                                  std::string& known) {
   std::vector<std::string> refs;
   if (!r.has("texture")) r.fail("texture", "missing (a texture name or a list of names)");
-  if (auto list = r.optionalChild("texture")) {
-    for (size_t i = 0; i < list->size(); ++i) refs.push_back(list->element(i).asString());
+  if (r.hasList("texture")) {
+    auto list = r.child("texture");
+    for (size_t i = 0; i < list.size(); ++i) refs.push_back(list.element(i).asString());
   } else {
     refs.push_back(r.string("texture"));
   }
   std::vector<int> out;
   for (const auto& n : refs) {
     auto it = names.find(n);
-    if (it == names.end()) r.fail("texture", "unknown texture '" + n + "' (defined: " + known + ")");
+    if (it == names.end())
+      r.fail("texture", "unknown texture '" + n + "' (defined: " + known + ")");
     out.push_back(it->second);
   }
   if (out.empty()) r.fail("texture", "the list is empty");
@@ -161,16 +164,17 @@ Result<World> loadWorld(const std::string& path) {
       }
       if (wr.has("box")) {
         auto b = wr.numbers("box", 4, -kMaxCoord, kMaxCoord);
-        if (b[2] <= b[0] || b[3] <= b[1]) wr.fail("box", "expected [x0, y0, x1, y1] with x1 > x0, y1 > y0");
+        if (b[2] <= b[0] || b[3] <= b[1])
+          wr.fail("box", "expected [x0, y0, x1, y1] with x1 > x0, y1 > y0");
         pts = {{b[0], b[1]}, {b[2], b[1]}, {b[2], b[3]}, {b[0], b[3]}};
         closed = true;
         ++kinds;
       }
-      if (kinds != 1)
-        wr.fail("", "a wall needs exactly one of from/to, polyline, polygon or box");
-      const int obstacle = (closed && h < w.ceiling_height_m - 1e-6) || wr.has("polygon") || wr.has("box")
-                               ? w.obstacle_count++
-                               : -1;
+      if (kinds != 1) wr.fail("", "a wall needs exactly one of from/to, polyline, polygon or box");
+      const int obstacle =
+          (closed && h < w.ceiling_height_m - 1e-6) || wr.has("polygon") || wr.has("box")
+              ? w.obstacle_count++
+              : -1;
       const size_t nseg = closed ? pts.size() : pts.size() - 1;
       double u = wr.number("u_offset_m", -1000, 1000, 0.37 * seg_counter);
       for (size_t i = 0; i < nseg; ++i) {
@@ -236,7 +240,8 @@ std::vector<std::string> worldSearchPath() {
     size_t pos = 0;
     while (pos <= s.size()) {
       const size_t end = s.find(':', pos);
-      const std::string part = s.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+      const std::string part =
+          s.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
       if (!part.empty()) out.push_back(part);
       if (end == std::string::npos) break;
       pos = end + 1;
@@ -267,10 +272,12 @@ Result<std::string> findWorld(const std::string& name) {
   for (const auto& dir : worldSearchPath()) {
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(dir, ec))
-      if (e.path().extension() == ".yaml") names += (names.empty() ? "" : ", ") + e.path().stem().string();
+      if (e.path().extension() == ".yaml")
+        names += (names.empty() ? "" : ", ") + e.path().stem().string();
     if (!names.empty()) break;
   }
-  return makeError("unknown world '" + name + "' (known: " + (names.empty() ? "none found" : names) + ")");
+  return makeError("unknown world '" + name +
+                   "' (known: " + (names.empty() ? "none found" : names) + ")");
 }
 
 bool segmentHitsWall(const World& w, Vec2 a, Vec2 b, double min_height_m) {

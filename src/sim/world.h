@@ -1,7 +1,7 @@
 // A simulated building: a 2-D floor plan with wall heights and textures, lights, routes and places.
 //
-// World files are YAML (src/sim/worlds/<name>.yaml); see worlds/README.md for the format. Coordinates
-// are metres in the world frame (x east, y north); yaw is counter-clockwise from +x.
+// World files are YAML (src/sim/worlds/<name>.yaml); see worlds/README.md for the format.
+// Coordinates are metres in the world frame (x east, y north); yaw is counter-clockwise from +x.
 #pragma once
 
 #include <cstdint>
@@ -18,23 +18,23 @@ struct Vec2 {
 
 struct TextureSpec {
   std::string name;
-  std::string photo;          // file name looked up in the texture search path; empty = none
+  std::string photo;              // file name looked up in the texture search path; empty = none
   double crop[4] = {0, 0, 1, 1};  // x, y, w, h as fractions of the photo
-  double width_m = 2.0;       // one tile covers width_m × height_m of surface
+  double width_m = 2.0;           // one tile covers width_m × height_m of surface
   double height_m = 2.0;
-  double contrast = 1.0;      // around the mean
-  double brightness = 1.0;    // gain on the mean
-  int plain = -1;             // >= 0: a flat grey level instead of a photo
-  double noise = 0.0;         // grey-level std of fine procedural grain added to the surface
-  std::string procedural;     // fallback pattern when the photo is missing: blobs|bricks|tiles|grain
+  double contrast = 1.0;    // around the mean
+  double brightness = 1.0;  // gain on the mean
+  int plain = -1;           // >= 0: a flat grey level instead of a photo
+  double noise = 0.0;       // grey-level std of fine procedural grain added to the surface
+  std::string procedural;   // fallback pattern when the photo is missing: blobs|bricks|tiles|grain
 };
 
 struct Wall {
   Vec2 a, b;
   double height_m = 2.6;
-  int texture = 0;       // index into World::textures
-  double u_offset_m = 0; // texture offset along the wall, so equal textures differ between walls
-  int obstacle = -1;     // closed polygon id (furniture, pillar) or -1 for a plain wall
+  int texture = 0;        // index into World::textures
+  double u_offset_m = 0;  // texture offset along the wall, so equal textures differ between walls
+  int obstacle = -1;      // closed polygon id (furniture, pillar) or -1 for a plain wall
 };
 
 struct Light {

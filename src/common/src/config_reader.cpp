@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -42,8 +43,8 @@ Reader Reader::fromFile(const std::string& path) {
   } catch (const YAML::BadFile&) {
     throw ConfigError(path + ": cannot open file");
   } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " +
-                      e.msg);
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) +
+                      ": YAML syntax error: " + e.msg);
   }
   if (!root.IsMap()) throw ConfigError(path + ":1: expected a map of keys at the top level");
   auto st = std::make_shared<State>();
@@ -56,8 +57,8 @@ Reader Reader::fromString(const std::string& text, const std::string& name) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " +
-                      e.msg);
+    throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) +
+                      ": YAML syntax error: " + e.msg);
   }
   if (!root.IsMap()) throw ConfigError(name + ":1: expected a map of keys at the top level");
   auto st = std::make_shared<State>();
@@ -65,7 +66,9 @@ Reader Reader::fromString(const std::string& text, const std::string& name) {
   return Reader(std::make_shared<const std::string>(name), st);
 }
 
-const std::string& Reader::path() const { return st_->path; }
+const std::string& Reader::path() const {
+  return st_->path;
+}
 
 int Reader::line() const {
   return st_->node.Mark().line >= 0 ? st_->node.Mark().line + 1 : 1;
@@ -74,10 +77,21 @@ int Reader::line() const {
 bool Reader::has(const std::string& key) const {
   return st_->node.IsMap() && st_->node[key].IsDefined() && !st_->node[key].IsNull();
 }
-bool Reader::isMap() const { return st_->node.IsMap(); }
-bool Reader::isSequence() const { return st_->node.IsSequence(); }
-bool Reader::isScalar() const { return st_->node.IsScalar(); }
-size_t Reader::size() const { return st_->node.IsSequence() ? st_->node.size() : 0; }
+bool Reader::hasList(const std::string& key) const {
+  return st_->node.IsMap() && st_->node[key].IsSequence();
+}
+bool Reader::isMap() const {
+  return st_->node.IsMap();
+}
+bool Reader::isSequence() const {
+  return st_->node.IsSequence();
+}
+bool Reader::isScalar() const {
+  return st_->node.IsScalar();
+}
+size_t Reader::size() const {
+  return st_->node.IsSequence() ? st_->node.size() : 0;
+}
 
 std::string Reader::keyPath(const std::string& key) const {
   if (st_->path.empty()) return key;
@@ -101,7 +115,8 @@ YAML::Node Reader::get(const std::string& key) const {
 }
 
 double Reader::number(const std::string& key, double min, double max) {
-  if (!has(key)) fail(key, "missing (a number in [" + fmt(min) + ", " + fmt(max) + "] is required)");
+  if (!has(key))
+    fail(key, "missing (a number in [" + fmt(min) + ", " + fmt(max) + "] is required)");
   return number(key, min, max, 0.0);
 }
 
@@ -169,21 +184,34 @@ static std::string joinChoices(const std::vector<std::string>& allowed) {
   return s;
 }
 
+// YAML reads `backend: null` as a null value; where "null" is one of the choices, it means that.
+static bool nullChoice(const YAML::Node& n, const std::vector<std::string>& allowed) {
+  return n.IsDefined() && n.IsNull() &&
+         std::find(allowed.begin(), allowed.end(), "null") != allowed.end();
+}
+
 std::string Reader::choice(const std::string& key, const std::vector<std::string>& allowed) {
+  if (st_->node.IsMap() && nullChoice(st_->node[key], allowed)) {
+    st_->used.insert(key);
+    return "null";
+  }
   if (!has(key)) fail(key, "missing (one of: " + joinChoices(allowed) + ")");
   return choice(key, allowed, allowed.front());
 }
 
 std::string Reader::choice(const std::string& key, const std::vector<std::string>& allowed,
                            const std::string& fallback) {
+  if (st_->node.IsMap() && nullChoice(st_->node[key], allowed)) {
+    st_->used.insert(key);
+    return "null";
+  }
   std::string v = string(key, fallback);
   for (const auto& a : allowed)
     if (a == v) return v;
   fail(key, "'" + v + "' is not one of: " + joinChoices(allowed));
 }
 
-std::vector<double> Reader::numbers(const std::string& key, size_t count, double min,
-                                    double max) {
+std::vector<double> Reader::numbers(const std::string& key, size_t count, double min, double max) {
   YAML::Node n = get(key);
   if (!n.IsDefined() || n.IsNull())
     fail(key, "missing (a list of " + std::to_string(count) + " numbers is required)");
@@ -195,8 +223,8 @@ std::vector<double> Reader::numbers(const std::string& key, size_t count, double
     if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], v) || !std::isfinite(v))
       fail(key, "element " + std::to_string(i) + " (" + describe(n[i]) + ") is not a number");
     if (v < min || v > max)
-      fail(key, "element " + std::to_string(i) + " = " + fmt(v) + " is out of range [" +
-                    fmt(min) + ", " + fmt(max) + "]");
+      fail(key, "element " + std::to_string(i) + " = " + fmt(v) + " is out of range [" + fmt(min) +
+                    ", " + fmt(max) + "]");
     out.push_back(v);
   }
   return out;
@@ -252,7 +280,8 @@ double Reader::asNumber(double min, double max) const {
   double v = 0;
   if (!st_->node.IsScalar() || !YAML::convert<double>::decode(st_->node, v) || !std::isfinite(v))
     fail("", describe(st_->node) + " is not a number");
-  if (v < min || v > max) fail("", fmt(v) + " is out of range [" + fmt(min) + ", " + fmt(max) + "]");
+  if (v < min || v > max)
+    fail("", fmt(v) + " is out of range [" + fmt(min) + ", " + fmt(max) + "]");
   return v;
 }
 

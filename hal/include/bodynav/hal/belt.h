@@ -8,8 +8,8 @@
 
 namespace bodynav::hal {
 
-// How a motor vibrates: `pulses` bursts of on_ms each, separated by off_ms, repeated every period_ms
-// (0 = play once). pulses = 0 means continuous at `intensity`.
+// How a motor vibrates: `pulses` bursts of on_ms each, separated by off_ms, repeated every
+// period_ms (0 = play once). pulses = 0 means continuous at `intensity`.
 struct MotorPattern {
   float intensity = 0.0f;  // 0..1
   uint16_t pulses = 0;

@@ -64,8 +64,8 @@ class Registry {
   std::vector<std::string> audioBackends() const;
   std::vector<std::string> buttonBackends() const;
 
-  // Loads a board file, validates it and builds every device (not yet opened). Errors name the file,
-  // line and key.
+  // Loads a board file, validates it and builds every device (not yet opened). Errors name the
+  // file, line and key.
   Result<Board> loadBoard(const std::string& path) const;
   Result<Board> loadBoardFromString(const std::string& yaml, const std::string& name) const;
 

@@ -1,7 +1,8 @@
 // A camera rig: N cameras captured together as one FrameSet of 8-bit grey images.
 //
-// The rig allocates every frame buffer once, in open(); capture() fills those same buffers and hands
-// out views into them, so the per-frame path never allocates. Frames of one rig may differ in size.
+// The rig allocates every frame buffer once, in open(); capture() fills those same buffers and
+// hands out views into them, so the per-frame path never allocates. Frames of one rig may differ in
+// size.
 #pragma once
 
 #include <cstddef>
@@ -19,8 +20,8 @@ struct Frame {
   int width = 0;
   int height = 0;
   int stride_bytes = 0;
-  int64_t t_ns = 0;        // capture time on the rig's clock
-  uint64_t sequence = 0;   // per-camera frame counter
+  int64_t t_ns = 0;       // capture time on the rig's clock
+  uint64_t sequence = 0;  // per-camera frame counter
   uint8_t at(int x, int y) const { return data[static_cast<size_t>(y) * stride_bytes + x]; }
 };
 

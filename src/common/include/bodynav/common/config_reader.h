@@ -37,6 +37,7 @@ class Reader {
   int line() const;  // 1-based line of this node
 
   bool has(const std::string& key) const;
+  bool hasList(const std::string& key) const;  // present and a sequence
   bool isMap() const;
   bool isSequence() const;
   bool isScalar() const;
@@ -58,7 +59,7 @@ class Reader {
   // A fixed-length list of numbers, e.g. a point [x, y].
   std::vector<double> numbers(const std::string& key, size_t count, double min, double max);
 
-  Reader child(const std::string& key);             // required map or sequence
+  Reader child(const std::string& key);  // required map or sequence
   std::optional<Reader> optionalChild(const std::string& key);
   std::vector<Reader> sequence(const std::string& key);  // required sequence, elements as readers
   std::vector<std::string> keys() const;                 // map keys (marks nothing)

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Sets up, builds and runs the test suite for a preset (default: host).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+preset="${1:-host}"
+./scripts/setup.sh
+cmake --preset "$preset" >/dev/null
+cmake --build --preset "$preset"
+ctest --preset "$preset"
