@@ -1,9 +1,10 @@
-# office-loop: a 2 m corridor round a closed central block (x 0..30, y 0..40).
-# The corridor's outer walls are x = -2, x = 32, y = -2, y = 42; rooms open off the outer side through
+# office-loop: a 2 m corridor round a closed central block (x 2..32, y 2.5..42.5).
+# The corridor's outer walls are x = 0, x = 34, y = 0.5, y = 44.5; rooms open off the outer side through
 # 1 m doorways (entrance lobby, meeting room and an office to the south; copy room, kitchen and an
 # office to the east; quiet room and an office to the north; an office to the west). Other doors are
 # closed leaves (dark segments). Walls carry posters, notice boards, doors and blank stretches.
-# Route `loop` walks once round the corridor centre line (148 m) and ends where it started.
+# Route `loop` walks once round the corridor centre line (148 m) and ends where it started;
+# (3, 1.5) facing east (scripts/demo.sh's view) looks down the south corridor.
 name: office-loop
 description: "corridors round a 30 x 40 m central block, offices and a kitchen off the outer side"
 ceiling: {height_m: 2.7, texture: [ceiling]}
@@ -11,29 +12,29 @@ floor: {texture: [carpet]}
 lighting:
   ambient: 0.55
   lights:
-    - {at: [5, -1], intensity: 0.45, radius_m: 5}
-    - {at: [15, -1], intensity: 0.45, radius_m: 5}
-    - {at: [25, -1], intensity: 0.45, radius_m: 5}
-    - {at: [31, 5], intensity: 0.45, radius_m: 5}
-    - {at: [31, 15], intensity: 0.45, radius_m: 5}
-    - {at: [31, 25], intensity: 0.45, radius_m: 5}
-    - {at: [31, 35], intensity: 0.45, radius_m: 5}
-    - {at: [25, 41], intensity: 0.45, radius_m: 5}
-    - {at: [15, 41], intensity: 0.45, radius_m: 5}
-    - {at: [5, 41], intensity: 0.45, radius_m: 5}
-    - {at: [-1, 35], intensity: 0.45, radius_m: 5}
-    - {at: [-1, 25], intensity: 0.45, radius_m: 5}
-    - {at: [-1, 15], intensity: 0.45, radius_m: 5}
-    - {at: [-1, 5], intensity: 0.45, radius_m: 5}
-    - {at: [3, -5], intensity: 0.5, radius_m: 4}
-    - {at: [15.5, -5.5], intensity: 0.5, radius_m: 4}
-    - {at: [22.5, -5], intensity: 0.5, radius_m: 4}
-    - {at: [34.5, 4], intensity: 0.5, radius_m: 4}
-    - {at: [35, 17], intensity: 0.5, radius_m: 4}
-    - {at: [35, 28.5], intensity: 0.5, radius_m: 4}
-    - {at: [9, 44.5], intensity: 0.5, radius_m: 4}
-    - {at: [21, 45], intensity: 0.5, radius_m: 4}
-    - {at: [-5, 30], intensity: 0.5, radius_m: 4}
+    - {at: [7, 1.5], intensity: 0.45, radius_m: 5}
+    - {at: [17, 1.5], intensity: 0.45, radius_m: 5}
+    - {at: [27, 1.5], intensity: 0.45, radius_m: 5}
+    - {at: [33, 7.5], intensity: 0.45, radius_m: 5}
+    - {at: [33, 17.5], intensity: 0.45, radius_m: 5}
+    - {at: [33, 27.5], intensity: 0.45, radius_m: 5}
+    - {at: [33, 37.5], intensity: 0.45, radius_m: 5}
+    - {at: [27, 43.5], intensity: 0.45, radius_m: 5}
+    - {at: [17, 43.5], intensity: 0.45, radius_m: 5}
+    - {at: [7, 43.5], intensity: 0.45, radius_m: 5}
+    - {at: [1, 37.5], intensity: 0.45, radius_m: 5}
+    - {at: [1, 27.5], intensity: 0.45, radius_m: 5}
+    - {at: [1, 17.5], intensity: 0.45, radius_m: 5}
+    - {at: [1, 7.5], intensity: 0.45, radius_m: 5}
+    - {at: [5, -2.5], intensity: 0.5, radius_m: 4}
+    - {at: [17.5, -3], intensity: 0.5, radius_m: 4}
+    - {at: [24.5, -2.5], intensity: 0.5, radius_m: 4}
+    - {at: [36.5, 6.5], intensity: 0.5, radius_m: 4}
+    - {at: [37, 19.5], intensity: 0.5, radius_m: 4}
+    - {at: [37, 31], intensity: 0.5, radius_m: 4}
+    - {at: [11, 47], intensity: 0.5, radius_m: 4}
+    - {at: [23, 47.5], intensity: 0.5, radius_m: 4}
+    - {at: [-3, 32.5], intensity: 0.5, radius_m: 4}
 textures:
   ceiling:          {plain: 202, noise: 2, procedural: grain}
   # floor: a low-contrast aerial crop reads as flecked carpet
@@ -81,198 +82,198 @@ textures:
 walls:
   # ---- corridor, outer side (rooms behind it) ----
   # south: office S1 door x 4..5, lobby opening x 13.5..17.5, meeting-room door x 20..21
-  - {from: [-2, -2], to: [1, -2], texture: [blank]}
-  - {from: [1, -2], to: [2.2, -2], texture: [poster_starry], u_offset_m: 0}
-  - {from: [2.2, -2], to: [4, -2], texture: [concrete]}
-  - {from: [5, -2], to: [8, -2], texture: [blank_warm]}
-  - {from: [8, -2], to: [9, -2], texture: [door], u_offset_m: 0}
-  - {from: [9, -2], to: [13.5, -2], texture: [blank]}
-  - {from: [17.5, -2], to: [20, -2], texture: [concrete]}
-  - {from: [21, -2], to: [22.5, -2], texture: [blank_warm]}
-  - {from: [22.5, -2], to: [24.3, -2], texture: [notice], u_offset_m: 0}
-  - {from: [24.3, -2], to: [27, -2], texture: [blank]}
-  - {from: [27, -2], to: [28.2, -2], texture: [poster_fish], u_offset_m: 0}
-  - {from: [28.2, -2], to: [29.5, -2], texture: [concrete]}
-  - {from: [29.5, -2], to: [30.5, -2], texture: [door_grey], u_offset_m: 0}
-  - {from: [30.5, -2], to: [32, -2], texture: [blank_warm]}
+  - {from: [0, 0.5], to: [3, 0.5], texture: [blank]}
+  - {from: [3, 0.5], to: [4.2, 0.5], texture: [poster_starry], u_offset_m: 0}
+  - {from: [4.2, 0.5], to: [6, 0.5], texture: [concrete]}
+  - {from: [7, 0.5], to: [10, 0.5], texture: [blank_warm]}
+  - {from: [10, 0.5], to: [11, 0.5], texture: [door], u_offset_m: 0}
+  - {from: [11, 0.5], to: [15.5, 0.5], texture: [blank]}
+  - {from: [19.5, 0.5], to: [22, 0.5], texture: [concrete]}
+  - {from: [23, 0.5], to: [24.5, 0.5], texture: [blank_warm]}
+  - {from: [24.5, 0.5], to: [26.3, 0.5], texture: [notice], u_offset_m: 0}
+  - {from: [26.3, 0.5], to: [29, 0.5], texture: [blank]}
+  - {from: [29, 0.5], to: [30.2, 0.5], texture: [poster_fish], u_offset_m: 0}
+  - {from: [30.2, 0.5], to: [31.5, 0.5], texture: [concrete]}
+  - {from: [31.5, 0.5], to: [32.5, 0.5], texture: [door_grey], u_offset_m: 0}
+  - {from: [32.5, 0.5], to: [34, 0.5], texture: [blank_warm]}
   # east: copy-room door y 3..4, kitchen door y 15..16.2, office E1 door y 27..28
-  - {from: [32, -2], to: [32, 3], texture: [blank_warm]}
-  - {from: [32, 4], to: [32, 8], texture: [blank]}
-  - {from: [32, 8], to: [32, 9.2], texture: [poster_aero], u_offset_m: 0}
-  - {from: [32, 9.2], to: [32, 10], texture: [concrete]}
-  - {from: [32, 10], to: [32, 11], texture: [door], u_offset_m: 0}
-  - {from: [32, 11], to: [32, 15], texture: [blank_warm]}
-  - {from: [32, 16.2], to: [32, 18], texture: [blank]}
-  - {from: [32, 18], to: [32, 19.8], texture: [notice_news], u_offset_m: 0}
-  - {from: [32, 19.8], to: [32, 22], texture: [concrete]}
-  - {from: [32, 22], to: [32, 23], texture: [door], u_offset_m: 0}
-  - {from: [32, 23], to: [32, 27], texture: [blank_warm]}
-  - {from: [32, 28], to: [32, 30], texture: [blank]}
-  - {from: [32, 30], to: [32, 31.2], texture: [poster_squirrel], u_offset_m: 0}
-  - {from: [32, 31.2], to: [32, 34], texture: [concrete]}
-  - {from: [32, 34], to: [32, 35], texture: [door_grey], u_offset_m: 0}
-  - {from: [32, 35], to: [32, 38], texture: [blank_warm]}
-  - {from: [32, 38], to: [32, 39.2], texture: [poster_orange], u_offset_m: 0}
-  - {from: [32, 39.2], to: [32, 42], texture: [blank]}
+  - {from: [34, 0.5], to: [34, 5.5], texture: [blank_warm]}
+  - {from: [34, 6.5], to: [34, 10.5], texture: [blank]}
+  - {from: [34, 10.5], to: [34, 11.7], texture: [poster_aero], u_offset_m: 0}
+  - {from: [34, 11.7], to: [34, 12.5], texture: [concrete]}
+  - {from: [34, 12.5], to: [34, 13.5], texture: [door], u_offset_m: 0}
+  - {from: [34, 13.5], to: [34, 17.5], texture: [blank_warm]}
+  - {from: [34, 18.7], to: [34, 20.5], texture: [blank]}
+  - {from: [34, 20.5], to: [34, 22.3], texture: [notice_news], u_offset_m: 0}
+  - {from: [34, 22.3], to: [34, 24.5], texture: [concrete]}
+  - {from: [34, 24.5], to: [34, 25.5], texture: [door], u_offset_m: 0}
+  - {from: [34, 25.5], to: [34, 29.5], texture: [blank_warm]}
+  - {from: [34, 30.5], to: [34, 32.5], texture: [blank]}
+  - {from: [34, 32.5], to: [34, 33.7], texture: [poster_squirrel], u_offset_m: 0}
+  - {from: [34, 33.7], to: [34, 36.5], texture: [concrete]}
+  - {from: [34, 36.5], to: [34, 37.5], texture: [door_grey], u_offset_m: 0}
+  - {from: [34, 37.5], to: [34, 40.5], texture: [blank_warm]}
+  - {from: [34, 40.5], to: [34, 41.7], texture: [poster_orange], u_offset_m: 0}
+  - {from: [34, 41.7], to: [34, 44.5], texture: [blank]}
   # north: quiet-room door x 10..11, office N1 door x 19..20
-  - {from: [-2, 42], to: [2, 42], texture: [blank]}
-  - {from: [2, 42], to: [3, 42], texture: [door], u_offset_m: 0}
-  - {from: [3, 42], to: [5, 42], texture: [blank_warm]}
-  - {from: [5, 42], to: [6.2, 42], texture: [poster_messi], u_offset_m: 0}
-  - {from: [6.2, 42], to: [10, 42], texture: [concrete]}
-  - {from: [11, 42], to: [15, 42], texture: [blank]}
-  - {from: [15, 42], to: [16, 42], texture: [door_grey], u_offset_m: 0}
-  - {from: [16, 42], to: [19, 42], texture: [blank_warm]}
-  - {from: [20, 42], to: [22, 42], texture: [concrete]}
-  - {from: [22, 42], to: [23.2, 42], texture: [poster_blox], u_offset_m: 0}
-  - {from: [23.2, 42], to: [25, 42], texture: [blank]}
-  - {from: [25, 42], to: [26, 42], texture: [door], u_offset_m: 0}
-  - {from: [26, 42], to: [27.5, 42], texture: [blank_warm]}
-  - {from: [27.5, 42], to: [29.3, 42], texture: [notice], u_offset_m: 0}
-  - {from: [29.3, 42], to: [32, 42], texture: [concrete]}
+  - {from: [0, 44.5], to: [4, 44.5], texture: [blank]}
+  - {from: [4, 44.5], to: [5, 44.5], texture: [door], u_offset_m: 0}
+  - {from: [5, 44.5], to: [7, 44.5], texture: [blank_warm]}
+  - {from: [7, 44.5], to: [8.2, 44.5], texture: [poster_messi], u_offset_m: 0}
+  - {from: [8.2, 44.5], to: [12, 44.5], texture: [concrete]}
+  - {from: [13, 44.5], to: [17, 44.5], texture: [blank]}
+  - {from: [17, 44.5], to: [18, 44.5], texture: [door_grey], u_offset_m: 0}
+  - {from: [18, 44.5], to: [21, 44.5], texture: [blank_warm]}
+  - {from: [22, 44.5], to: [24, 44.5], texture: [concrete]}
+  - {from: [24, 44.5], to: [25.2, 44.5], texture: [poster_blox], u_offset_m: 0}
+  - {from: [25.2, 44.5], to: [27, 44.5], texture: [blank]}
+  - {from: [27, 44.5], to: [28, 44.5], texture: [door], u_offset_m: 0}
+  - {from: [28, 44.5], to: [29.5, 44.5], texture: [blank_warm]}
+  - {from: [29.5, 44.5], to: [31.3, 44.5], texture: [notice], u_offset_m: 0}
+  - {from: [31.3, 44.5], to: [34, 44.5], texture: [concrete]}
   # west: office W1 door y 31..32
-  - {from: [-2, -2], to: [-2, 4], texture: [concrete]}
-  - {from: [-2, 4], to: [-2, 5], texture: [door_grey], u_offset_m: 0}
-  - {from: [-2, 5], to: [-2, 8], texture: [blank]}
-  - {from: [-2, 8], to: [-2, 9.2], texture: [poster_suzanne], u_offset_m: 0}
-  - {from: [-2, 9.2], to: [-2, 14], texture: [blank_warm]}
-  - {from: [-2, 14], to: [-2, 15], texture: [door], u_offset_m: 0}
-  - {from: [-2, 15], to: [-2, 18], texture: [concrete]}
-  - {from: [-2, 18], to: [-2, 19.8], texture: [notice_news], u_offset_m: 0}
-  - {from: [-2, 19.8], to: [-2, 22], texture: [blank]}
-  - {from: [-2, 22], to: [-2, 23.2], texture: [poster_shapes], u_offset_m: 0}
-  - {from: [-2, 23.2], to: [-2, 31], texture: [blank_warm]}
-  - {from: [-2, 32], to: [-2, 36], texture: [concrete]}
-  - {from: [-2, 36], to: [-2, 37], texture: [door], u_offset_m: 0}
-  - {from: [-2, 37], to: [-2, 39], texture: [blank]}
-  - {from: [-2, 39], to: [-2, 40.2], texture: [poster_aloe], u_offset_m: 0}
-  - {from: [-2, 40.2], to: [-2, 42], texture: [blank_warm]}
+  - {from: [0, 0.5], to: [0, 6.5], texture: [concrete]}
+  - {from: [0, 6.5], to: [0, 7.5], texture: [door_grey], u_offset_m: 0}
+  - {from: [0, 7.5], to: [0, 10.5], texture: [blank]}
+  - {from: [0, 10.5], to: [0, 11.7], texture: [poster_suzanne], u_offset_m: 0}
+  - {from: [0, 11.7], to: [0, 16.5], texture: [blank_warm]}
+  - {from: [0, 16.5], to: [0, 17.5], texture: [door], u_offset_m: 0}
+  - {from: [0, 17.5], to: [0, 20.5], texture: [concrete]}
+  - {from: [0, 20.5], to: [0, 22.3], texture: [notice_news], u_offset_m: 0}
+  - {from: [0, 22.3], to: [0, 24.5], texture: [blank]}
+  - {from: [0, 24.5], to: [0, 25.7], texture: [poster_shapes], u_offset_m: 0}
+  - {from: [0, 25.7], to: [0, 33.5], texture: [blank_warm]}
+  - {from: [0, 34.5], to: [0, 38.5], texture: [concrete]}
+  - {from: [0, 38.5], to: [0, 39.5], texture: [door], u_offset_m: 0}
+  - {from: [0, 39.5], to: [0, 41.5], texture: [blank]}
+  - {from: [0, 41.5], to: [0, 42.7], texture: [poster_aloe], u_offset_m: 0}
+  - {from: [0, 42.7], to: [0, 44.5], texture: [blank_warm]}
   # ---- central block (closed) ----
-  - {from: [0, 0], to: [3, 0], texture: [blank]}
-  - {from: [3, 0], to: [4.2, 0], texture: [poster_butterfly], u_offset_m: 0}
-  - {from: [4.2, 0], to: [7, 0], texture: [blank_warm]}
-  - {from: [7, 0], to: [8, 0], texture: [door], u_offset_m: 0}
-  - {from: [8, 0], to: [10.5, 0], texture: [blank]}
-  - {from: [10.5, 0], to: [12.3, 0], texture: [notice_news], u_offset_m: 0}
-  - {from: [12.3, 0], to: [13.5, 0], texture: [blank_warm]}
-  - {from: [13.5, 0], to: [17.5, 0], texture: [mural], u_offset_m: 0}
-  - {from: [17.5, 0], to: [20, 0], texture: [blank]}
-  - {from: [20, 0], to: [21, 0], texture: [door], u_offset_m: 0}
-  - {from: [21, 0], to: [24, 0], texture: [blank_warm]}
-  - {from: [24, 0], to: [25.2, 0], texture: [poster_smarties], u_offset_m: 0}
-  - {from: [25.2, 0], to: [27.5, 0], texture: [blank]}
-  - {from: [27.5, 0], to: [28.5, 0], texture: [door_grey], u_offset_m: 0}
-  - {from: [28.5, 0], to: [30, 0], texture: [blank_warm]}
-  - {from: [30, 0], to: [30, 4], texture: [blank]}
-  - {from: [30, 4], to: [30, 5], texture: [door], u_offset_m: 0}
-  - {from: [30, 5], to: [30, 9], texture: [concrete]}
-  - {from: [30, 9], to: [30, 10.2], texture: [poster_baboon], u_offset_m: 0}
-  - {from: [30, 10.2], to: [30, 13], texture: [blank]}
-  - {from: [30, 13], to: [30, 14.8], texture: [notice], u_offset_m: 0}
-  - {from: [30, 14.8], to: [30, 17], texture: [concrete]}
-  - {from: [30, 17], to: [30, 18], texture: [door], u_offset_m: 0}
-  - {from: [30, 18], to: [30, 21.5], texture: [blank]}
-  - {from: [30, 21.5], to: [30, 22.7], texture: [poster_graf], u_offset_m: 0}
-  - {from: [30, 22.7], to: [30, 26], texture: [concrete]}
-  - {from: [30, 26], to: [30, 27], texture: [door], u_offset_m: 0}
-  - {from: [30, 27], to: [30, 31], texture: [blank]}
-  - {from: [30, 31], to: [30, 32.2], texture: [poster_fruits], u_offset_m: 0}
-  - {from: [30, 32.2], to: [30, 35], texture: [concrete]}
-  - {from: [30, 35], to: [30, 36.8], texture: [notice_news], u_offset_m: 0}
-  - {from: [30, 36.8], to: [30, 40], texture: [blank]}
-  - {from: [0, 40], to: [3, 40], texture: [blank_warm]}
-  - {from: [3, 40], to: [4, 40], texture: [door], u_offset_m: 0}
-  - {from: [4, 40], to: [7, 40], texture: [blank]}
-  - {from: [7, 40], to: [8.2, 40], texture: [poster_starry], u_offset_m: 0}
-  - {from: [8.2, 40], to: [12, 40], texture: [blank_warm]}
-  - {from: [12, 40], to: [13.8, 40], texture: [notice], u_offset_m: 0}
-  - {from: [13.8, 40], to: [16, 40], texture: [blank]}
-  - {from: [16, 40], to: [17, 40], texture: [door], u_offset_m: 0}
-  - {from: [17, 40], to: [20, 40], texture: [blank_warm]}
-  - {from: [20, 40], to: [21.2, 40], texture: [poster_fish], u_offset_m: 0}
-  - {from: [21.2, 40], to: [24, 40], texture: [blank]}
-  - {from: [24, 40], to: [25, 40], texture: [door_grey], u_offset_m: 0}
-  - {from: [25, 40], to: [27, 40], texture: [blank_warm]}
-  - {from: [27, 40], to: [28.2, 40], texture: [poster_aero], u_offset_m: 0}
-  - {from: [28.2, 40], to: [30, 40], texture: [blank]}
-  - {from: [0, 0], to: [0, 2.5], texture: [blank]}
-  - {from: [0, 2.5], to: [0, 3.7], texture: [poster_orange], u_offset_m: 0}
-  - {from: [0, 3.7], to: [0, 6], texture: [blank_warm]}
-  - {from: [0, 6], to: [0, 7], texture: [door], u_offset_m: 0}
-  - {from: [0, 7], to: [0, 10], texture: [concrete]}
-  - {from: [0, 10], to: [0, 11.8], texture: [notice], u_offset_m: 0}
-  - {from: [0, 11.8], to: [0, 15], texture: [blank]}
-  - {from: [0, 15], to: [0, 16], texture: [door], u_offset_m: 0}
-  - {from: [0, 16], to: [0, 19], texture: [blank_warm]}
-  - {from: [0, 19], to: [0, 20.2], texture: [poster_messi], u_offset_m: 0}
-  - {from: [0, 20.2], to: [0, 24], texture: [concrete]}
-  - {from: [0, 24], to: [0, 25], texture: [door_grey], u_offset_m: 0}
-  - {from: [0, 25], to: [0, 28], texture: [blank]}
-  - {from: [0, 28], to: [0, 29.2], texture: [poster_squirrel], u_offset_m: 0}
-  - {from: [0, 29.2], to: [0, 33], texture: [blank_warm]}
-  - {from: [0, 33], to: [0, 34], texture: [door], u_offset_m: 0}
-  - {from: [0, 34], to: [0, 36.5], texture: [concrete]}
-  - {from: [0, 36.5], to: [0, 38.3], texture: [notice_news], u_offset_m: 0}
-  - {from: [0, 38.3], to: [0, 40], texture: [blank]}
+  - {from: [2, 2.5], to: [5, 2.5], texture: [blank]}
+  - {from: [5, 2.5], to: [6.2, 2.5], texture: [poster_butterfly], u_offset_m: 0}
+  - {from: [6.2, 2.5], to: [9, 2.5], texture: [blank_warm]}
+  - {from: [9, 2.5], to: [10, 2.5], texture: [door], u_offset_m: 0}
+  - {from: [10, 2.5], to: [12.5, 2.5], texture: [blank]}
+  - {from: [12.5, 2.5], to: [14.3, 2.5], texture: [notice_news], u_offset_m: 0}
+  - {from: [14.3, 2.5], to: [15.5, 2.5], texture: [blank_warm]}
+  - {from: [15.5, 2.5], to: [19.5, 2.5], texture: [mural], u_offset_m: 0}
+  - {from: [19.5, 2.5], to: [22, 2.5], texture: [blank]}
+  - {from: [22, 2.5], to: [23, 2.5], texture: [door], u_offset_m: 0}
+  - {from: [23, 2.5], to: [26, 2.5], texture: [blank_warm]}
+  - {from: [26, 2.5], to: [27.2, 2.5], texture: [poster_smarties], u_offset_m: 0}
+  - {from: [27.2, 2.5], to: [29.5, 2.5], texture: [blank]}
+  - {from: [29.5, 2.5], to: [30.5, 2.5], texture: [door_grey], u_offset_m: 0}
+  - {from: [30.5, 2.5], to: [32, 2.5], texture: [blank_warm]}
+  - {from: [32, 2.5], to: [32, 6.5], texture: [blank]}
+  - {from: [32, 6.5], to: [32, 7.5], texture: [door], u_offset_m: 0}
+  - {from: [32, 7.5], to: [32, 11.5], texture: [concrete]}
+  - {from: [32, 11.5], to: [32, 12.7], texture: [poster_baboon], u_offset_m: 0}
+  - {from: [32, 12.7], to: [32, 15.5], texture: [blank]}
+  - {from: [32, 15.5], to: [32, 17.3], texture: [notice], u_offset_m: 0}
+  - {from: [32, 17.3], to: [32, 19.5], texture: [concrete]}
+  - {from: [32, 19.5], to: [32, 20.5], texture: [door], u_offset_m: 0}
+  - {from: [32, 20.5], to: [32, 24], texture: [blank]}
+  - {from: [32, 24], to: [32, 25.2], texture: [poster_graf], u_offset_m: 0}
+  - {from: [32, 25.2], to: [32, 28.5], texture: [concrete]}
+  - {from: [32, 28.5], to: [32, 29.5], texture: [door], u_offset_m: 0}
+  - {from: [32, 29.5], to: [32, 33.5], texture: [blank]}
+  - {from: [32, 33.5], to: [32, 34.7], texture: [poster_fruits], u_offset_m: 0}
+  - {from: [32, 34.7], to: [32, 37.5], texture: [concrete]}
+  - {from: [32, 37.5], to: [32, 39.3], texture: [notice_news], u_offset_m: 0}
+  - {from: [32, 39.3], to: [32, 42.5], texture: [blank]}
+  - {from: [2, 42.5], to: [5, 42.5], texture: [blank_warm]}
+  - {from: [5, 42.5], to: [6, 42.5], texture: [door], u_offset_m: 0}
+  - {from: [6, 42.5], to: [9, 42.5], texture: [blank]}
+  - {from: [9, 42.5], to: [10.2, 42.5], texture: [poster_starry], u_offset_m: 0}
+  - {from: [10.2, 42.5], to: [14, 42.5], texture: [blank_warm]}
+  - {from: [14, 42.5], to: [15.8, 42.5], texture: [notice], u_offset_m: 0}
+  - {from: [15.8, 42.5], to: [18, 42.5], texture: [blank]}
+  - {from: [18, 42.5], to: [19, 42.5], texture: [door], u_offset_m: 0}
+  - {from: [19, 42.5], to: [22, 42.5], texture: [blank_warm]}
+  - {from: [22, 42.5], to: [23.2, 42.5], texture: [poster_fish], u_offset_m: 0}
+  - {from: [23.2, 42.5], to: [26, 42.5], texture: [blank]}
+  - {from: [26, 42.5], to: [27, 42.5], texture: [door_grey], u_offset_m: 0}
+  - {from: [27, 42.5], to: [29, 42.5], texture: [blank_warm]}
+  - {from: [29, 42.5], to: [30.2, 42.5], texture: [poster_aero], u_offset_m: 0}
+  - {from: [30.2, 42.5], to: [32, 42.5], texture: [blank]}
+  - {from: [2, 2.5], to: [2, 5], texture: [blank]}
+  - {from: [2, 5], to: [2, 6.2], texture: [poster_orange], u_offset_m: 0}
+  - {from: [2, 6.2], to: [2, 8.5], texture: [blank_warm]}
+  - {from: [2, 8.5], to: [2, 9.5], texture: [door], u_offset_m: 0}
+  - {from: [2, 9.5], to: [2, 12.5], texture: [concrete]}
+  - {from: [2, 12.5], to: [2, 14.3], texture: [notice], u_offset_m: 0}
+  - {from: [2, 14.3], to: [2, 17.5], texture: [blank]}
+  - {from: [2, 17.5], to: [2, 18.5], texture: [door], u_offset_m: 0}
+  - {from: [2, 18.5], to: [2, 21.5], texture: [blank_warm]}
+  - {from: [2, 21.5], to: [2, 22.7], texture: [poster_messi], u_offset_m: 0}
+  - {from: [2, 22.7], to: [2, 26.5], texture: [concrete]}
+  - {from: [2, 26.5], to: [2, 27.5], texture: [door_grey], u_offset_m: 0}
+  - {from: [2, 27.5], to: [2, 30.5], texture: [blank]}
+  - {from: [2, 30.5], to: [2, 31.7], texture: [poster_squirrel], u_offset_m: 0}
+  - {from: [2, 31.7], to: [2, 35.5], texture: [blank_warm]}
+  - {from: [2, 35.5], to: [2, 36.5], texture: [door], u_offset_m: 0}
+  - {from: [2, 36.5], to: [2, 39], texture: [concrete]}
+  - {from: [2, 39], to: [2, 40.8], texture: [notice_news], u_offset_m: 0}
+  - {from: [2, 40.8], to: [2, 42.5], texture: [blank]}
   # ---- rooms (only those with open doorways are built) ----
   # office S1 (x 0..6, y -8..-2)
-  - {polyline: [[0, -2], [0, -8], [6, -8], [6, -2]], texture: [room_wall, room_wall2, room_wall]}
-  - {box: [0.6, -7.4, 2.4, -6.6], texture: [desk], height_m: 0.75}
-  - {box: [3.4, -7.4, 5.2, -6.6], texture: [desk], height_m: 0.75}
-  - {box: [0.05, -5, 0.5, -3], texture: [cabinet], height_m: 1.2}
+  - {polyline: [[2, 0.5], [2, -5.5], [8, -5.5], [8, 0.5]], texture: [room_wall, room_wall2, room_wall]}
+  - {box: [2.6, -4.9, 4.4, -4.1], texture: [desk], height_m: 0.75}
+  - {box: [5.4, -4.9, 7.2, -4.1], texture: [desk], height_m: 0.75}
+  - {box: [2.05, -2.5, 2.5, -0.5], texture: [cabinet], height_m: 1.2}
   # entrance lobby (x 12..19, y -9..-2), glass entrance doors x 14.5..16.5, reception desk
-  - {polyline: [[12, -2], [12, -9], [14.5, -9]], texture: [concrete, room_wall]}
-  - {from: [14.5, -9], to: [16.5, -9], texture: [glass], u_offset_m: 0}
-  - {polyline: [[16.5, -9], [19, -9], [19, -2]], texture: [room_wall, concrete]}
-  - {polygon: [[16.8, -6.2], [18.6, -6.2], [18.6, -4], [18, -4], [18, -5.6], [16.8, -5.6]], texture: [desk], height_m: 1.1}
-  - {box: [12.1, -8, 12.6, -4.5], texture: [sofa], height_m: 0.8}
+  - {polyline: [[14, 0.5], [14, -6.5], [16.5, -6.5]], texture: [concrete, room_wall]}
+  - {from: [16.5, -6.5], to: [18.5, -6.5], texture: [glass], u_offset_m: 0}
+  - {polyline: [[18.5, -6.5], [21, -6.5], [21, 0.5]], texture: [room_wall, concrete]}
+  - {polygon: [[18.8, -3.7], [20.6, -3.7], [20.6, -1.5], [20, -1.5], [20, -3.1], [18.8, -3.1]], texture: [desk], height_m: 1.1}
+  - {box: [14.1, -5.5, 14.6, -2], texture: [sofa], height_m: 0.8}
   # meeting room (x 19..26, y -8..-2)
-  - {polyline: [[19, -8], [26, -8], [26, -2]], texture: [room_wall2, room_wall]}
-  - {box: [20.5, -6.5, 24.5, -4.5], texture: [desk], height_m: 0.75}
+  - {polyline: [[21, -5.5], [28, -5.5], [28, 0.5]], texture: [room_wall2, room_wall]}
+  - {box: [22.5, -4, 26.5, -2], texture: [desk], height_m: 0.75}
   # copy room (x 32..37, y 1..7): printer
-  - {polyline: [[32, 1], [37, 1], [37, 7], [32, 7]], texture: [room_wall, room_wall2, room_wall]}
-  - {box: [35.8, 3, 36.9, 4], texture: [machine], height_m: 1.1}
-  - {box: [33, 1.05, 35, 1.5], texture: [shelf], height_m: 1.8}
+  - {polyline: [[34, 3.5], [39, 3.5], [39, 9.5], [34, 9.5]], texture: [room_wall, room_wall2, room_wall]}
+  - {box: [37.8, 5.5, 38.9, 6.5], texture: [machine], height_m: 1.1}
+  - {box: [35, 3.55, 37, 4], texture: [shelf], height_m: 1.8}
   # kitchen (x 32..38, y 13..21): counter, table, fridge
-  - {polyline: [[32, 13], [38, 13], [38, 21], [32, 21]], texture: [room_wall2, counter, room_wall]}
-  - {box: [37.3, 14, 37.95, 20], texture: [counter], height_m: 0.9}
-  - {box: [34.2, 16.5, 35.6, 18.5], texture: [desk], height_m: 0.75}
-  - {box: [37.2, 20.2, 37.95, 20.95], texture: [machine], height_m: 1.9}
+  - {polyline: [[34, 15.5], [40, 15.5], [40, 23.5], [34, 23.5]], texture: [room_wall2, counter, room_wall]}
+  - {box: [39.3, 16.5, 39.95, 22.5], texture: [counter], height_m: 0.9}
+  - {box: [36.2, 19, 37.6, 21], texture: [desk], height_m: 0.75}
+  - {box: [39.2, 22.7, 39.95, 23.45], texture: [machine], height_m: 1.9}
   # office E1 (x 32..38, y 25..32)
-  - {polyline: [[32, 25], [38, 25], [38, 32], [32, 32]], texture: [room_wall, room_wall2, room_wall]}
-  - {box: [36.4, 26, 37.2, 28], texture: [desk], height_m: 0.75}
-  - {box: [36.4, 29, 37.2, 31], texture: [desk], height_m: 0.75}
+  - {polyline: [[34, 27.5], [40, 27.5], [40, 34.5], [34, 34.5]], texture: [room_wall, room_wall2, room_wall]}
+  - {box: [38.4, 28.5, 39.2, 30.5], texture: [desk], height_m: 0.75}
+  - {box: [38.4, 31.5, 39.2, 33.5], texture: [desk], height_m: 0.75}
   # quiet room (x 6..12, y 42..47)
-  - {polyline: [[6, 42], [6, 47], [12, 47], [12, 42]], texture: [room_wall, room_wall2, room_wall]}
-  - {box: [6.6, 45.8, 9, 46.7], texture: [sofa], height_m: 0.8}
-  - {box: [7.2, 44.2, 8.4, 45], texture: [desk], height_m: 0.45}
+  - {polyline: [[8, 44.5], [8, 49.5], [14, 49.5], [14, 44.5]], texture: [room_wall, room_wall2, room_wall]}
+  - {box: [8.6, 48.3, 11, 49.2], texture: [sofa], height_m: 0.8}
+  - {box: [9.2, 46.7, 10.4, 47.5], texture: [desk], height_m: 0.45}
   # office N1 (x 18..24, y 42..48)
-  - {polyline: [[18, 42], [18, 48], [24, 48], [24, 42]], texture: [room_wall2, room_wall, room_wall]}
-  - {box: [19, 46.6, 21, 47.4], texture: [desk], height_m: 0.75}
-  - {box: [22, 46.6, 23.6, 47.4], texture: [desk], height_m: 0.75}
-  - {box: [23.5, 42.5, 23.95, 44.5], texture: [shelf], height_m: 1.8}
+  - {polyline: [[20, 44.5], [20, 50.5], [26, 50.5], [26, 44.5]], texture: [room_wall2, room_wall, room_wall]}
+  - {box: [21, 49.1, 23, 49.9], texture: [desk], height_m: 0.75}
+  - {box: [24, 49.1, 25.6, 49.9], texture: [desk], height_m: 0.75}
+  - {box: [25.5, 45, 25.95, 47], texture: [shelf], height_m: 1.8}
   # office W1 (x -8..-2, y 26..34)
-  - {polyline: [[-2, 26], [-8, 26], [-8, 34], [-2, 34]], texture: [room_wall, room_wall2, room_wall]}
-  - {box: [-7.4, 28, -6.6, 30], texture: [desk], height_m: 0.75}
-  - {box: [-7.4, 31, -6.6, 33], texture: [desk], height_m: 0.75}
+  - {polyline: [[0, 28.5], [-6, 28.5], [-6, 36.5], [0, 36.5]], texture: [room_wall, room_wall2, room_wall]}
+  - {box: [-5.4, 30.5, -4.6, 32.5], texture: [desk], height_m: 0.75}
+  - {box: [-5.4, 33.5, -4.6, 35.5], texture: [desk], height_m: 0.75}
 routes:
   # once round the corridor centre line, starting and ending outside the lobby
-  - {name: loop, points: [[15.5, -1], [31, -1], [31, 41], [-1, 41], [-1, -1], [15.5, -1]]}
+  - {name: loop, points: [[17.5, 1.5], [33, 1.5], [33, 43.5], [1, 43.5], [1, 1.5], [17.5, 1.5]]}
   # turning twice in the west corridor
-  - {name: spin, kind: spin, at: [-1, 20], turns: 2, start_yaw_deg: 90}
+  - {name: spin, kind: spin, at: [1, 22.5], turns: 2, start_yaw_deg: 90}
 places:
-  - {name: entrance, at: [15.5, -7.5]}
-  - {name: lobby, at: [15.5, -4]}
-  - {name: reception, at: [17.3, -3.6]}
-  - {name: meeting-room, at: [22.5, -3.3]}
-  - {name: office-s1, at: [3, -5]}
-  - {name: printer, at: [35, 3.5]}
-  - {name: kitchen, at: [34.5, 15.2]}
-  - {name: office-e1, at: [34.5, 28.5]}
-  - {name: quiet-room, at: [9, 43.5]}
-  - {name: office-n1, at: [21, 44.5]}
-  - {name: office-w1, at: [-5, 30]}
-  - {name: corridor-se, at: [31, -1]}
-  - {name: corridor-ne, at: [31, 41]}
-  - {name: corridor-nw, at: [-1, 41]}
-  - {name: corridor-sw, at: [-1, -1]}
+  - {name: entrance, at: [17.5, -5]}
+  - {name: lobby, at: [17.5, -1.5]}
+  - {name: reception, at: [19.3, -1.1]}
+  - {name: meeting-room, at: [24.5, -0.8]}
+  - {name: office-s1, at: [5, -2.5]}
+  - {name: printer, at: [37, 6]}
+  - {name: kitchen, at: [36.5, 17.7]}
+  - {name: office-e1, at: [36.5, 31]}
+  - {name: quiet-room, at: [11, 46]}
+  - {name: office-n1, at: [23, 47]}
+  - {name: office-w1, at: [-3, 32.5]}
+  - {name: corridor-se, at: [33, 1.5]}
+  - {name: corridor-ne, at: [33, 43.5]}
+  - {name: corridor-nw, at: [1, 43.5]}
+  - {name: corridor-sw, at: [1, 1.5]}
