@@ -7,5 +7,7 @@ namespace bodynav::app {
 int cmdSimWalk(int argc, char** argv, int first);
 int cmdSimRender(int argc, char** argv, int first);
 int cmdCheck(int argc, char** argv, int first);
+int cmdTrain(int argc, char** argv, int first);
+int cmdSimRun(int argc, char** argv, int first);
 
 }  // namespace bodynav::app

@@ -13,6 +13,8 @@ const char* kHelp =
     "Simulation:\n"
     "  sim walk     walk a simulated person through a world and record the cameras' frames\n"
     "  sim render   render one frame set at a given pose\n"
+    "Navigation:\n"
+    "  train        learn the rig model from a turn-in-place recording\n"
     "Tools:\n"
     "  check        validate a board file or tuning file\n";
 
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (cmd == "check") return cmdCheck(argc, argv, 2);
+  if (cmd == "train") return cmdTrain(argc, argv, 2);
   std::fprintf(stderr, "bodynav: unknown command '%s' (see bodynav --help)\n", cmd.c_str());
   return 1;
 }

@@ -1,0 +1,215 @@
+#include "rig_training.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/core.hpp>
+
+namespace bodynav::core {
+
+namespace {
+
+struct Obs {
+  uint8_t r, s;    // camera now (frame b), camera before (frame a)
+  float xb, xa;    // pixel columns
+  double eta_deg;  // body rotation from a to b
+};
+
+// Robust circular mean: 5° histogram peak (with neighbours), then the mean inside ±tol of it.
+double robustCircularMean(const std::vector<double>& v, double tol_deg, int* inliers) {
+  int hist[72] = {0};
+  for (double a : v) hist[static_cast<int>(std::floor((wrapDeg(a) + 180.0) / 5.0)) % 72]++;
+  int best = 0, best_score = -1;
+  for (int i = 0; i < 72; ++i) {
+    const int s = hist[(i + 71) % 72] + 2 * hist[i] + hist[(i + 1) % 72];
+    if (s > best_score) best_score = s, best = i;
+  }
+  const double peak = -180.0 + (best + 0.5) * 5.0;
+  double sx = 0, sy = 0;
+  int n = 0;
+  for (double a : v) {
+    const double d = wrapDeg(a - peak);
+    if (std::fabs(d) <= tol_deg) {
+      sx += std::cos(a * M_PI / 180), sy += std::sin(a * M_PI / 180);
+      ++n;
+    }
+  }
+  if (inliers) *inliers = n;
+  return n ? std::atan2(sy, sx) * 180 / M_PI : peak;
+}
+
+}  // namespace
+
+RigTrainer::RigTrainer(std::vector<CameraBearing> cameras, const TrainingParams& p)
+    : init_(std::move(cameras)), p_(p) {}
+
+void RigTrainer::add(const FeatureSet& f, double t_s) {
+  frames_.push_back(f);
+  t_.push_back(t_s);
+}
+
+Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& progress) const {
+  const size_t n = frames_.size(), N = init_.size();
+  if (n < 20) return makeError("rig training: " + std::to_string(n) + " frames, need at least 20");
+  const double T = t_.back() - t_.front();
+  if (T <= 0) return makeError("rig training: timestamps do not increase");
+  const double omega = 360.0 * p_.turns / T;  // deg/s
+  const size_t per_turn = static_cast<size_t>(std::max(1.0, n / p_.turns));
+  const size_t stride = p_.pair_stride ? p_.pair_stride : std::max<size_t>(1, per_turn / 20);
+
+  std::vector<Obs> obs;
+  std::vector<Match> m;
+  size_t total = 0, done = 0;
+  for (size_t a = 0; a < n; a += 1)
+    for (size_t g = 1; g <= per_turn && a + g < n; g += stride) ++total;
+  for (size_t a = 0; a < n; ++a) {
+    for (size_t g = 1; g <= per_turn && a + g < n; g += stride) {
+      const size_t b = a + g;
+      matchFeatures(frames_[b], frames_[a], p_.ratio, m);
+      const double eta = omega * (t_[b] - t_[a]);
+      for (const auto& mm : m) {
+        const Feature& fb = frames_[b].feature(mm.a);
+        const Feature& fa = frames_[a].feature(mm.b);
+        if (std::fabs(fb.y - fa.y) > 0.15 * init_[fb.camera].height)
+          continue;  // rotation keeps rows
+        obs.push_back({fb.camera, fa.camera, fb.x, fa.x, eta});
+      }
+      ++done;
+      if (progress && done % 200 == 0) progress(done, total);
+    }
+  }
+  if (progress) progress(total, total);
+  if (obs.size() < 50 * N)
+    return makeError("rig training: only " + std::to_string(obs.size()) +
+                     " feature matches in the rotation; turn slowly in a textured place");
+
+  RigModel rig;
+  rig.cameras = init_;
+  // Coarse H per camera pair.
+  rig.H.assign(N, std::vector<double>(N, -1000.0));
+  std::vector<std::vector<std::vector<double>>> per(N, std::vector<std::vector<double>>(N));
+  for (const auto& o : obs) per[o.r][o.s].push_back(o.eta_deg);
+  for (size_t i = 0; i < N; ++i)
+    for (size_t j = 0; j < N; ++j)
+      if (per[i][j].size() >= 10) rig.H[i][j] = robustCircularMean(per[i][j], 15.0, nullptr);
+  // Neighbour cameras (by their pair counts) for the circular check: i → the camera that shares
+  // the most matches with it in the positive rotation direction is simply i+1 in board order.
+  double asym = 0;
+  int asym_n = 0;
+  for (size_t i = 0; i < N; ++i)
+    for (size_t j = i + 1; j < N; ++j)
+      if (rig.H[i][j] > -999 && rig.H[j][i] > -999) {
+        asym += std::fabs(wrapDeg(rig.H[i][j] + rig.H[j][i]));
+        ++asym_n;
+      }
+  rig.antisymmetry_error_deg = asym_n ? asym / asym_n : 0;
+  double circ = 0;
+  bool circ_ok = N >= 2;
+  for (size_t i = 0; i < N; ++i) {
+    const double h = rig.H[i][(i + 1) % N];
+    if (h < -999) circ_ok = false;
+    circ += h;
+  }
+  rig.circular_error_deg = circ_ok ? std::fabs(wrapDeg(circ)) : -1;
+
+  // Fine model: θ_c (c ≥ 1) and k_c by robust linear least squares.
+  // Start from the coarse H along camera 0 and a 90° field of view guess.
+  for (size_t c = 0; c < N; ++c) {
+    auto& cb = rig.cameras[c];
+    cb.cx_px = cb.width / 2.0;
+    if (cb.k_deg_per_px == 0) cb.k_deg_per_px = -90.0 / std::max(1, cb.width);
+    if (c > 0 && rig.H[0][c] > -999) cb.theta_deg = rig.H[0][c];
+  }
+  rig.cameras[0].theta_deg = 0;
+  const int U = static_cast<int>(2 * N - 1);  // θ_1..θ_{N-1}, k_0..k_{N-1}
+  std::vector<char> inlier(obs.size(), 1);
+  size_t used = 0;
+  for (int iter = 0; iter < 6; ++iter) {
+    cv::Mat A = cv::Mat::zeros(U, U, CV_64F), bvec = cv::Mat::zeros(U, 1, CV_64F);
+    const double tol = iter < 2 ? 30.0 : p_.outlier_deg;
+    used = 0;
+    for (size_t q = 0; q < obs.size(); ++q) {
+      const Obs& o = obs[q];
+      const auto& cs = rig.cameras[o.s];
+      const auto& cr = rig.cameras[o.r];
+      const double pred = cs.bearingDeg(o.xa) - cr.bearingDeg(o.xb);
+      const double res = wrapDeg(o.eta_deg - pred);
+      inlier[q] = std::fabs(res) <= tol;
+      if (!inlier[q]) continue;
+      const double target = pred + res;  // η unwrapped next to the prediction
+      // target = θ_s − θ_r + k_s (xa − cx_s) − k_r (xb − cx_r)
+      double row[64] = {0};
+      if (o.s > 0) row[o.s - 1] += 1;
+      if (o.r > 0) row[o.r - 1] -= 1;
+      row[N - 1 + o.s] += o.xa - cs.cx_px;
+      row[N - 1 + o.r] -= o.xb - cr.cx_px;
+      for (int i = 0; i < U; ++i) {
+        if (row[i] == 0) continue;
+        for (int j = 0; j < U; ++j) A.at<double>(i, j) += row[i] * row[j];
+        bvec.at<double>(i) += row[i] * target;
+      }
+      ++used;
+    }
+    // A weak prior keeps unobserved parameters at their start values.
+    for (int i = 0; i < U; ++i) {
+      const double w = i < static_cast<int>(N) - 1 ? 1e-3 : 1e2;
+      const double start = i < static_cast<int>(N) - 1
+                               ? rig.cameras[static_cast<size_t>(i) + 1].theta_deg
+                               : rig.cameras[static_cast<size_t>(i) - N + 1].k_deg_per_px;
+      A.at<double>(i, i) += w;
+      bvec.at<double>(i) += w * start;
+    }
+    cv::Mat x;
+    if (!cv::solve(A, bvec, x, cv::DECOMP_CHOLESKY))
+      return makeError("rig training: the fit is singular");
+    for (size_t c = 1; c < N; ++c)
+      rig.cameras[c].theta_deg = wrapDeg(x.at<double>(static_cast<int>(c) - 1));
+    for (size_t c = 0; c < N; ++c)
+      rig.cameras[c].k_deg_per_px = x.at<double>(static_cast<int>(N - 1 + c));
+  }
+  rig.matches_used = used;
+  for (const auto& c : rig.cameras)
+    if (!(c.k_deg_per_px < 0))
+      return makeError("rig training: a camera's bearing model did not converge");
+  return rig;
+}
+
+Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
+                          const std::vector<Match>& matches, double bin_deg) {
+  Rotation r;
+  r.matches = static_cast<int>(matches.size());
+  if (matches.size() < 4 || !rig.valid()) return r;
+  constexpr int kMaxBins = 720;
+  const int bins = std::min(kMaxBins, static_cast<int>(std::lround(360.0 / bin_deg)));
+  int hist[kMaxBins] = {0};
+  // Reused scratch, never grows past the match capacity.
+  thread_local std::vector<double> g;
+  g.clear();
+  for (const auto& m : matches) {
+    const Feature& fn = now.feature(m.a);
+    const Feature& ft = then.feature(m.b);
+    const double v =
+        wrapDeg(rig.cameras[ft.camera].bearingDeg(ft.x) - rig.cameras[fn.camera].bearingDeg(fn.x));
+    g.push_back(v);
+    hist[static_cast<int>((v + 180.0) / 360.0 * bins) % bins]++;
+  }
+  int best = 0, best_score = -1;
+  for (int i = 0; i < bins; ++i) {
+    const int s = hist[(i + bins - 1) % bins] + 2 * hist[i] + hist[(i + 1) % bins];
+    if (s > best_score) best_score = s, best = i;
+  }
+  const double peak = -180.0 + (best + 0.5) * 360.0 / bins;
+  double sum = 0;
+  int n = 0;
+  for (double v : g) {
+    const double d = wrapDeg(v - peak);
+    if (std::fabs(d) <= 2.0 * bin_deg) sum += d, ++n;
+  }
+  if (n < 3) return r;
+  r.gamma_deg = wrapDeg(peak + sum / n);
+  r.votes = n;
+  r.confidence = static_cast<double>(n) / static_cast<double>(matches.size());
+  r.valid = true;
+  return r;
+}
+
+}  // namespace bodynav::core

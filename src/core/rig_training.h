@@ -1,0 +1,56 @@
+// Learns the rig model (match matrix H and per-camera bearing models) from a rotate-in-place
+// recording, and measures rotations between two observations with it.
+//
+// Training (design notes, "Match matrix"): the person turns in place `turns` times at a roughly
+// constant speed, so the body rotation between frames a and b is η = 360°·turns·(t_b − t_a)/T.
+// Every feature match between camera r in frame b and camera s in frame a then says
+//   η = bearing_s(x_a) − bearing_r(x_b),  bearing_c(x) = θ_c + k_c (x − cx_c).
+// H(r, s) is the robust circular mean of η per camera pair (the source's coarse matrix); θ and k
+// come from a robust least-squares fit over all matches (θ_0 = 0 fixes the body frame).
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "bodynav/common/result.h"
+#include "features.h"
+#include "rig_model.h"
+
+namespace bodynav::core {
+
+struct TrainingParams {
+  double turns = 2.0;
+  float ratio = 0.8f;
+  size_t pair_stride = 0;  // frame gap step between compared frames; 0 = about 1/20 turn
+  double outlier_deg = 6.0;
+};
+
+class RigTrainer {
+ public:
+  RigTrainer(std::vector<CameraBearing> cameras, const TrainingParams& p);
+  void add(const FeatureSet& features, double t_s);
+  size_t frames() const { return frames_.size(); }
+  // progress(done, total) is called while pairs are matched.
+  Result<RigModel> train(const std::function<void(size_t, size_t)>& progress = {}) const;
+
+ private:
+  std::vector<CameraBearing> init_;
+  TrainingParams p_;
+  std::vector<FeatureSet> frames_;
+  std::vector<double> t_;
+};
+
+struct Rotation {
+  double gamma_deg = 0;   // yaw_now − yaw_then, counter-clockwise positive
+  double confidence = 0;  // share of matches in the vote's peak
+  int votes = 0;
+  int matches = 0;
+  bool valid = false;
+};
+
+// Relative rotation between `now` and `then` from their matches (a = now, b = then): histogram
+// vote over the per-match rotations, then a circular mean inside the peak.
+Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
+                          const std::vector<Match>& matches, double bin_deg = 2.0);
+
+}  // namespace bodynav::core
