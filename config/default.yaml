@@ -10,6 +10,7 @@ graph:
   new_node_similarity: 48 # δ on Ψ (mean Hamming distance for ORB) [1, 256]
   max_nodes: 4000         # place-graph capacity [10, 100000]
   features_per_node: 150  # kept per camera per node [20, 2000]
+  min_node_matches: 40    # fewer matches to the last node: a new place [4, 2000]
 filter:
   neighbourhood_hops: 4   # the filter's local window [1, 50]
   transition_sigma_hops: 1.0

@@ -13,6 +13,7 @@ const char* kHelp =
     "Simulation:\n"
     "  sim walk     walk a simulated person through a world and record the cameras' frames\n"
     "  sim render   render one frame set at a given pose\n"
+    "  sim run      closed loop: train the rig, record a route, guide a simulated person home\n"
     "Navigation:\n"
     "  train        learn the rig model from a turn-in-place recording\n"
     "Tools:\n"
@@ -31,7 +32,8 @@ int main(int argc, char** argv) {
     const std::string sub = argc > 2 ? argv[2] : "";
     if (sub == "walk") return cmdSimWalk(argc, argv, 3);
     if (sub == "render") return cmdSimRender(argc, argv, 3);
-    std::fprintf(stderr, "bodynav: sim needs walk or render (see bodynav --help)\n");
+    if (sub == "run") return cmdSimRun(argc, argv, 3);
+    std::fprintf(stderr, "bodynav: sim needs walk, render or run (see bodynav --help)\n");
     return 1;
   }
   if (cmd == "check") return cmdCheck(argc, argv, 2);

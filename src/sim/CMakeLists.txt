@@ -1,5 +1,5 @@
 add_library(bodynav_sim STATIC
-  world.cpp texture.cpp renderer.cpp sensor.cpp rig.cpp walker.cpp plan.cpp session.cpp)
+  world.cpp texture.cpp renderer.cpp sensor.cpp rig.cpp walker.cpp plan.cpp session.cpp person.cpp)
 target_include_directories(bodynav_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(bodynav_sim PRIVATE BODYNAV_SOURCE_DIR="${BODYNAV_SOURCE_DIR}")
 target_link_libraries(bodynav_sim PUBLIC bodynav_common PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

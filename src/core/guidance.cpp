@@ -1,0 +1,219 @@
+#include "guidance.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bodynav::core {
+
+NodeFilter::NodeFilter(const PlaceGraph& g, const Tuning& t) : g_(g), t_(t) {
+  belief_.assign(t.graph.max_nodes, 0.0);
+  prior_.assign(t.graph.max_nodes, 0.0);
+  lik_.assign(t.graph.max_nodes, 0.0);
+  window_.reserve(t.graph.max_nodes);
+  scratch_.reserve(t.features.per_camera * 16);
+  map_matches_.reserve(t.features.per_camera * 16);
+}
+
+void NodeFilter::reset(uint32_t node) {
+  std::fill(belief_.begin(), belief_.end(), 0.0);
+  if (node < g_.size()) belief_[node] = 1.0;
+  map_ = node;
+  low_frames_ = 0;
+}
+
+void NodeFilter::resetUniform() {
+  std::fill(belief_.begin(), belief_.end(), 0.0);
+  for (size_t i = 0; i < g_.size(); ++i) belief_[i] = 1.0 / static_cast<double>(g_.size());
+  map_ = kNoNode;
+  low_frames_ = 1000;
+}
+
+void NodeFilter::score(uint32_t node, const FeatureSet& obs, double& lik) {
+  matchFeatures(obs, g_.node(node).features, static_cast<float>(t_.features.ratio), scratch_);
+  const Similarity s = similarity(scratch_, t_.features.min_matches);
+  const double m = std::isfinite(s.psi) ? s.matches : 0.0;
+  lik = (1.0 + m * m) / (t_.filter.epsilon + (std::isfinite(s.psi) ? s.psi : 100.0));
+  if (node == map_) map_matches_ = scratch_;
+}
+
+FilterEstimate NodeFilter::update(const FeatureSet& obs) {
+  FilterEstimate est;
+  const size_t n = g_.size();
+  if (n == 0) return est;
+  const bool global = map_ == kNoNode || low_frames_ >= 10;
+  window_.clear();
+  if (global) {
+    for (uint32_t i = 0; i < n; ++i) window_.push_back(i);
+    est.relocalized = true;
+  } else {
+    // Nodes within the neighbourhood of the current estimate.
+    for (uint32_t i = 0; i < n; ++i)
+      if (g_.hops(map_, i, t_.filter.neighbourhood_hops) <= t_.filter.neighbourhood_hops) window_.push_back(i);
+  }
+  // Prediction: Gaussian over hops from every node with belief.
+  const double s2 = 2 * t_.filter.transition_sigma_hops * t_.filter.transition_sigma_hops;
+  for (uint32_t i : window_) prior_[i] = 0;
+  if (global) {
+    for (uint32_t i : window_) prior_[i] = 1.0;
+  } else {
+    for (uint32_t j : window_) {
+      if (belief_[j] < 1e-9) continue;
+      for (uint32_t i : window_) {
+        const int h = g_.hops(j, i, 3);
+        if (h > 3) continue;
+        prior_[i] += belief_[j] * std::exp(-h * h / s2);
+      }
+    }
+  }
+  // Update.
+  double total = 0;
+  uint32_t best = window_.front();
+  const uint32_t old_map = map_;
+  for (uint32_t i : window_) {
+    score(i, obs, lik_[i]);
+    prior_[i] *= lik_[i];
+    total += prior_[i];
+  }
+  std::fill(belief_.begin(), belief_.begin() + static_cast<long>(n), 0.0);
+  if (total <= 0) return est;
+  for (uint32_t i : window_) {
+    belief_[i] = prior_[i] / total;
+    if (belief_[i] > belief_[best]) best = i;
+  }
+  map_ = best;
+  if (map_ != old_map) {  // matches of the new MAP node for the rotation
+    matchFeatures(obs, g_.node(map_).features, static_cast<float>(t_.features.ratio), map_matches_);
+  }
+  double conf = belief_[best];
+  for (const auto& e : g_.node(best).edges) conf += belief_[e.to];
+  est.node = best;
+  est.confidence = std::min(1.0, conf);
+  low_frames_ = est.confidence < t_.filter.lost_confidence ? low_frames_ + 1 : 0;
+  return est;
+}
+
+Guide::Guide(const PlaceGraph& g, const RigModel& rig, const Tuning& t)
+    : g_(g), rig_(rig), t_(t), filter_(g, t) {}
+
+void Guide::start(uint32_t from, uint32_t goal) {
+  goal_ = goal;
+  filter_.reset(from);
+  have_dir_ = false;
+  arrive_frames_ = lost_frames_ = 0;
+}
+
+void Guide::startLost(uint32_t goal) {
+  goal_ = goal;
+  filter_.resetUniform();
+  have_dir_ = false;
+  arrive_frames_ = lost_frames_ = 0;
+}
+
+GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
+  GuideStep out;
+  const FilterEstimate est = filter_.update(obs);
+  out.node = est.node;
+  out.confidence = est.confidence;
+  if (est.node == kNoNode) {
+    out.cue.kind = CueKind::Lost;
+    return out;
+  }
+  const Rotation rot = relativeRotation(rig_, obs, g_.node(est.node).features, filter_.mapMatches());
+  out.gamma_valid = rot.valid && rot.votes >= 5;
+  out.gamma_deg = rot.gamma_deg;
+  if (est.confidence < t_.filter.lost_confidence || !out.gamma_valid) {
+    if (++lost_frames_ >= 5) {
+      out.cue.kind = CueKind::Lost;
+      return out;
+    }
+  } else {
+    lost_frames_ = 0;
+  }
+  if (est.node == goal_) {
+    if (est.confidence >= t_.guide.arrive_confidence && ++arrive_frames_ >= 3) {
+      out.cue.kind = CueKind::Arrived;
+      return out;
+    }
+  } else {
+    arrive_frames_ = 0;
+  }
+  // Next via point: the node after this one on the shortest path to the goal.
+  const auto path = g_.path(est.node, goal_);
+  double dep = 0;
+  if (path.size() >= 2) {
+    out.next = path[1];
+    dep = g_.edge(path[0], path[1])->departure_bearing_deg;
+  } else if (path.size() == 1) {
+    // At the goal node but not sure yet: head on as when the node was made.
+    out.next = goal_;
+    const auto& edges = g_.node(goal_).edges;
+    dep = edges.empty() ? 0 : wrapDeg(edges.front().departure_bearing_deg + 180.0);
+  } else {
+    out.cue.kind = CueKind::Lost;
+    return out;
+  }
+  if (!out.gamma_valid) {
+    // Keep the last direction while the rotation is momentarily unknown.
+    out.cue.kind = have_dir_ ? CueKind::Go : CueKind::Lost;
+    out.cue.direction_body_deg = shown_deg_;
+    out.cue.strength = 0.5;
+    return out;
+  }
+  const double raw = wrapDeg(dep - rot.gamma_deg);
+  out.raw_direction_deg = raw;
+  // Exponential smoothing on the unit circle, then hysteresis on what is shown.
+  const double a = t_.guide.smoothing_s > 0 ? std::min(1.0, dt_s / t_.guide.smoothing_s) : 1.0;
+  if (!have_dir_) {
+    smooth_x_ = std::cos(raw * M_PI / 180), smooth_y_ = std::sin(raw * M_PI / 180);
+    shown_deg_ = raw;
+    have_dir_ = true;
+  } else {
+    smooth_x_ = (1 - a) * smooth_x_ + a * std::cos(raw * M_PI / 180);
+    smooth_y_ = (1 - a) * smooth_y_ + a * std::sin(raw * M_PI / 180);
+  }
+  const double smoothed = std::atan2(smooth_y_, smooth_x_) * 180 / M_PI;
+  if (std::fabs(wrapDeg(smoothed - shown_deg_)) > t_.guide.hysteresis_deg * 0.5) shown_deg_ = smoothed;
+  out.cue.direction_body_deg = shown_deg_;
+  out.cue.kind = std::fabs(shown_deg_) > 135.0 ? CueKind::TurnAround : CueKind::Go;
+  out.cue.strength = std::clamp(est.confidence, 0.3, 1.0);
+  return out;
+}
+
+void directionToMotors(double dir, const std::vector<double>& az, double strength,
+                       std::vector<float>& out) {
+  out.assign(az.size(), 0.0f);
+  if (az.empty()) return;
+  // The two motors on either side of the direction.
+  size_t lo = 0, hi = 0;
+  double dlo = -1e9, dhi = 1e9;
+  for (size_t i = 0; i < az.size(); ++i) {
+    const double d = wrapDeg(az[i] - dir);  // > 0: motor is counter-clockwise of the direction
+    if (d <= 0 && d > dlo) dlo = d, lo = i;
+    if (d >= 0 && d < dhi) dhi = d, hi = i;
+  }
+  if (dlo < -1e8) {  // all motors on one side: use the nearest
+    out[hi] = static_cast<float>(strength);
+    return;
+  }
+  if (dhi > 1e8) {
+    out[lo] = static_cast<float>(strength);
+    return;
+  }
+  const double gap = dhi - dlo;
+  if (lo == hi || gap < 1e-9) {
+    out[lo] = static_cast<float>(strength);
+    return;
+  }
+  const double f = -dlo / gap;  // 0 at lo, 1 at hi
+  // Within a quarter of the gap of a motor: that motor alone; else split by proximity.
+  if (f < 0.25) {
+    out[lo] = static_cast<float>(strength);
+  } else if (f > 0.75) {
+    out[hi] = static_cast<float>(strength);
+  } else {
+    out[lo] = static_cast<float>(strength * (1 - f));
+    out[hi] = static_cast<float>(strength * f);
+  }
+}
+
+}  // namespace bodynav::core

@@ -1,0 +1,88 @@
+// Localisation on the place graph (the node filter), and the body-relative guidance it feeds:
+// direction = departure bearing − γ, smoothed with hysteresis, plus arrived / lost / turn-around.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "place_graph.h"
+
+namespace bodynav::core {
+
+struct FilterEstimate {
+  uint32_t node = kNoNode;
+  double confidence = 0;  // posterior mass of the MAP node and its direct neighbours
+  bool relocalized = false;
+};
+
+// Discrete Bayes filter over node labels, on a window of nodes around the current estimate:
+// prediction with a Gaussian over graph hops, update with p(z|x) ∝ m_x² / (ε + Ψ_x), m_x the match
+// count. (The source uses 1/(ε + Ψ); the mean match distance alone barely separates nodes, the
+// match count does: documented deviation.)
+class NodeFilter {
+ public:
+  NodeFilter(const PlaceGraph& g, const Tuning& t);
+  void reset(uint32_t node);  // known start (e.g. the end of a recording)
+  void resetUniform();        // no idea (kidnapped)
+  FilterEstimate update(const FeatureSet& obs);
+  const std::vector<double>& belief() const { return belief_; }
+  // The matches of the last update against the MAP node (for the rotation).
+  const std::vector<Match>& mapMatches() const { return map_matches_; }
+
+ private:
+  void score(uint32_t node, const FeatureSet& obs, double& lik);
+  const PlaceGraph& g_;
+  const Tuning& t_;
+  std::vector<double> belief_, prior_, lik_;
+  std::vector<uint32_t> window_;
+  std::vector<Match> scratch_, map_matches_;
+  uint32_t map_ = kNoNode;
+  int low_frames_ = 0;
+};
+
+enum class CueKind : uint8_t { None, Go, Arrived, Lost, TurnAround };
+
+struct Cue {
+  CueKind kind = CueKind::None;
+  double direction_body_deg = 0;  // counter-clockwise positive, 0 = straight ahead
+  double strength = 0;            // 0..1
+};
+
+struct GuideStep {
+  Cue cue;
+  uint32_t node = kNoNode;      // where the filter thinks we are
+  uint32_t next = kNoNode;      // the via point we head for
+  double gamma_deg = 0;         // rotation now vs the node's frame
+  bool gamma_valid = false;
+  double raw_direction_deg = 0; // before smoothing
+  double confidence = 0;
+};
+
+class Guide {
+ public:
+  Guide(const PlaceGraph& g, const RigModel& rig, const Tuning& t);
+  void start(uint32_t from_node, uint32_t goal);
+  void startLost(uint32_t goal);
+  GuideStep step(const FeatureSet& obs, double dt_s);
+  const NodeFilter& filter() const { return filter_; }
+  uint32_t goal() const { return goal_; }
+
+ private:
+  const PlaceGraph& g_;
+  const RigModel& rig_;
+  const Tuning& t_;
+  NodeFilter filter_;
+  uint32_t goal_ = kNoNode;
+  double smooth_x_ = 1, smooth_y_ = 0;
+  double shown_deg_ = 0;
+  bool have_dir_ = false;
+  int arrive_frames_ = 0;
+  int lost_frames_ = 0;
+};
+
+// Belt mapping: intensities per motor for a direction — the nearest motor, or the two adjacent
+// motors with split intensity when the direction falls between them.
+void directionToMotors(double direction_deg, const std::vector<double>& motor_azimuths_deg,
+                       double strength, std::vector<float>& intensity_out);
+
+}  // namespace bodynav::core

@@ -1,0 +1,135 @@
+#include "place_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+namespace bodynav::core {
+
+PlaceGraph::PlaceGraph(const Tuning& t, DescriptorKind kind)
+    : t_(t), kind_(kind), max_nodes_(t.graph.max_nodes) {
+  nodes_.reserve(max_nodes_);
+  scratch_.reserve(t.features.per_camera * 16);
+}
+
+uint32_t PlaceGraph::addNode(const FeatureSet& obs, double t_s) {
+  Node n;
+  n.id = static_cast<uint32_t>(nodes_.size());
+  n.created_s = t_s;
+  // Keep the strongest features per camera, up to features_per_node each.
+  std::vector<uint32_t> idx(obs.size());
+  for (uint32_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::stable_sort(idx.begin(), idx.end(), [&](uint32_t a, uint32_t b) {
+    const auto& fa = obs.feature(a);
+    const auto& fb = obs.feature(b);
+    return fa.camera != fb.camera ? fa.camera < fb.camera : fa.response > fb.response;
+  });
+  std::vector<uint32_t> keep;
+  size_t count = 0;
+  int cam = -1;
+  for (uint32_t i : idx) {
+    if (obs.feature(i).camera != cam) cam = obs.feature(i).camera, count = 0;
+    if (count++ < t_.graph.features_per_node) keep.push_back(i);
+  }
+  n.features.reset(kind_, keep.size());
+  for (uint32_t i : keep) n.features.push(obs.feature(i), obs.descriptor(i));
+  nodes_.push_back(std::move(n));
+  return nodes_.back().id;
+}
+
+RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel& rig) {
+  RecordStep r;
+  if (nodes_.empty()) {
+    r.created = true;
+    r.node = addNode(obs, t_s);
+    dep_sx_ = dep_sy_ = 0;
+    return r;
+  }
+  Node& last = nodes_.back();
+  matchFeatures(obs, last.features, static_cast<float>(t_.features.ratio), scratch_);
+  r.sim = similarity(scratch_, t_.features.min_matches);
+  const Rotation rot = relativeRotation(rig, obs, last.features, scratch_);
+  const bool unrelated = !std::isfinite(r.sim.psi) ||
+                         r.sim.matches < static_cast<int>(t_.graph.min_node_matches);
+  if ((r.sim.psi > t_.graph.new_node_similarity || unrelated) && !full()) {
+    // Departure bearing of last → new: the mean heading walked since `last` (relative to its
+    // frame); the way back leaves the new node at 180° + the arrival rotation.
+    double dep = std::atan2(dep_sy_, dep_sx_) * 180.0 / M_PI;
+    if (dep_sx_ == 0 && dep_sy_ == 0) dep = last_gamma_valid_ ? last_gamma_deg_ : 0;
+    const uint32_t prev = last.id;
+    const uint32_t id = addNode(obs, t_s);
+    nodes_[prev].edges.push_back({id, wrapDeg(dep)});
+    nodes_[id].edges.push_back({prev, wrapDeg(180.0)});
+    dep_sx_ = dep_sy_ = 0;
+    last_gamma_valid_ = false;
+    r.created = true;
+    r.node = id;
+    return r;
+  }
+  if (rot.valid && rot.confidence > 0.2) {
+    dep_sx_ += std::cos(rot.gamma_deg * M_PI / 180.0);
+    dep_sy_ += std::sin(rot.gamma_deg * M_PI / 180.0);
+    last_gamma_deg_ = rot.gamma_deg;
+    last_gamma_valid_ = true;
+  }
+  r.node = last.id;
+  return r;
+}
+
+void PlaceGraph::mark(const std::string& name) {
+  if (!nodes_.empty()) nodes_.back().mark = name;
+}
+
+uint32_t PlaceGraph::findMark(const std::string& name) const {
+  for (const auto& n : nodes_)
+    if (n.mark == name) return n.id;
+  return kNoNode;
+}
+
+const Edge* PlaceGraph::edge(uint32_t from, uint32_t to) const {
+  if (from >= nodes_.size()) return nullptr;
+  for (const auto& e : nodes_[from].edges)
+    if (e.to == to) return &e;
+  return nullptr;
+}
+
+std::vector<uint32_t> PlaceGraph::path(uint32_t from, uint32_t to) const {
+  std::vector<uint32_t> out;
+  if (from >= nodes_.size() || to >= nodes_.size()) return out;
+  std::vector<uint32_t> prev(nodes_.size(), kNoNode);
+  std::deque<uint32_t> q{from};
+  prev[from] = from;
+  while (!q.empty()) {
+    const uint32_t v = q.front();
+    q.pop_front();
+    if (v == to) break;
+    for (const auto& e : nodes_[v].edges)
+      if (prev[e.to] == kNoNode) prev[e.to] = v, q.push_back(e.to);
+  }
+  if (prev[to] == kNoNode) return out;
+  for (uint32_t v = to; v != from; v = prev[v]) out.push_back(v);
+  out.push_back(from);
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+int PlaceGraph::hops(uint32_t a, uint32_t b, int limit) const {
+  if (a == b) return 0;
+  // Recorded walks are chains (plus loop-closure edges later): BFS bounded by `limit`.
+  std::vector<std::pair<uint32_t, int>> frontier{{a, 0}};
+  std::vector<uint32_t> seen{a};
+  for (size_t i = 0; i < frontier.size(); ++i) {
+    const auto [v, d] = frontier[i];
+    if (d >= limit) continue;
+    for (const auto& e : nodes_[v].edges) {
+      if (e.to == b) return d + 1;
+      if (std::find(seen.begin(), seen.end(), e.to) == seen.end()) {
+        seen.push_back(e.to);
+        frontier.push_back({e.to, d + 1});
+      }
+    }
+  }
+  return limit + 1;
+}
+
+}  // namespace bodynav::core

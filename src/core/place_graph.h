@@ -1,0 +1,71 @@
+// The place graph: nodes are places (their kept features per camera and their own frame, the body
+// orientation when they were made), edges are walked paths with departure bearings in the source
+// node's frame (≈ 0° along the walk, ≈ 180° back). Capacities are fixed at init.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "features.h"
+#include "rig_training.h"
+#include "tuning.h"
+
+namespace bodynav::core {
+
+constexpr uint32_t kNoNode = std::numeric_limits<uint32_t>::max();
+
+struct Edge {
+  uint32_t to = kNoNode;
+  double departure_bearing_deg = 0;  // in the source node's frame
+};
+
+struct Node {
+  uint32_t id = 0;
+  FeatureSet features;
+  std::vector<Edge> edges;
+  double created_s = 0;
+  std::string mark;  // a place the user marked here ("" = none)
+};
+
+struct RecordStep {
+  bool created = false;  // a new node was made this frame
+  uint32_t node = kNoNode;  // the current (last) node
+  Similarity sim;           // current vs last node
+};
+
+class PlaceGraph {
+ public:
+  PlaceGraph(const Tuning& t, DescriptorKind kind);
+  // RECORD: one observation of the walk. Makes a node when Ψ(current, last node) > δ or the views
+  // no longer match. Returns false in `created` when the graph is full.
+  RecordStep observe(const FeatureSet& obs, double t_s, const RigModel& rig);
+  void mark(const std::string& name);  // marks the last node
+
+  size_t size() const { return nodes_.size(); }
+  bool full() const { return nodes_.size() >= max_nodes_; }
+  const Node& node(uint32_t id) const { return nodes_[id]; }
+  const std::vector<Node>& nodes() const { return nodes_; }
+  uint32_t last() const { return nodes_.empty() ? kNoNode : static_cast<uint32_t>(nodes_.size() - 1); }
+  uint32_t findMark(const std::string& name) const;
+  // Shortest path in hops (BFS); empty if unreachable.
+  std::vector<uint32_t> path(uint32_t from, uint32_t to) const;
+  const Edge* edge(uint32_t from, uint32_t to) const;
+  int hops(uint32_t a, uint32_t b, int limit) const;
+
+ private:
+  uint32_t addNode(const FeatureSet& obs, double t_s);
+  const Tuning& t_;
+  DescriptorKind kind_;
+  size_t max_nodes_;
+  std::vector<Node> nodes_;
+  std::vector<Match> scratch_;
+  // Rotations (relative to the last node) of the frames walked since it was made: their mean is
+  // the departure bearing of the edge to the next node.
+  double dep_sx_ = 0, dep_sy_ = 0;
+  double last_gamma_deg_ = 0;
+  bool last_gamma_valid_ = false;
+};
+
+}  // namespace bodynav::core

@@ -1,0 +1,78 @@
+#include "person.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bodynav::sim {
+
+namespace {
+double wrapPi(double a) {
+  while (a > M_PI) a -= 2 * M_PI;
+  while (a <= -M_PI) a += 2 * M_PI;
+  return a;
+}
+}  // namespace
+
+Person::Person(const World& w, BodyPose start, const PersonParams& p, uint64_t seed)
+    : w_(w), p_(p), rng_(seed * 0x51ED27ull + 3), pose_(start) {
+  std::uniform_real_distribution<double> U(p.speed_min_mps, p.speed_max_mps);
+  speed_ = U(rng_);
+}
+
+void Person::feel(double t_s, const Felt& f) { pending_.push_back({t_s + p_.reaction_s, f}); }
+
+void Person::step(double t_s, double dt) {
+  // Act on what was felt a reaction time ago. A direction is felt relative to the body at that
+  // moment, so it becomes a heading target in the world.
+  while (!pending_.empty() && pending_.front().first <= t_s) {
+    acting_ = pending_.front().second;
+    if (acting_.go) {
+      target_yaw_ = wrapPi(pose_.yaw_rad + acting_.direction_deg * M_PI / 180.0);
+      has_target_ = true;
+    }
+    pending_.pop_front();
+  }
+  // Heading error: a slowly wandering offset with the given std (Ornstein–Uhlenbeck, τ = 2 s).
+  std::normal_distribution<double> N(0, 1);
+  const double tau = 2.0;
+  noise_deg_ += -noise_deg_ * dt / tau + p_.heading_noise_deg * std::sqrt(2 * dt / tau) * N(rng_);
+  const double prev_yaw = pose_.yaw_rad;
+  double speed = 0;
+  if (acting_.go && has_target_) {
+    const double want = wrapPi(target_yaw_ + noise_deg_ * M_PI / 180.0);
+    const double err = wrapPi(want - pose_.yaw_rad);
+    const double max_turn = p_.turn_rate_max_deg_s * M_PI / 180.0 * dt;
+    pose_.yaw_rad = wrapPi(pose_.yaw_rad + std::clamp(err, -max_turn, max_turn));
+    if (std::fabs(err) * 180 / M_PI < p_.walk_below_deg) speed = speed_;
+  } else if (acting_.lost) {
+    pose_.yaw_rad = wrapPi(pose_.yaw_rad + 20.0 * M_PI / 180.0 * dt);  // turn slowly to look
+  }
+  yaw_rate_ = wrapPi(pose_.yaw_rad - prev_yaw) / dt;
+  if (speed > 0) {
+    const double ds = speed * dt;
+    const Vec2 a{pose_.x_m, pose_.y_m};
+    const double dx = ds * std::cos(pose_.yaw_rad), dy = ds * std::sin(pose_.yaw_rad);
+    // Walls (and furniture above knee height) stop the person; slide along them if possible.
+    auto blocked = [&](double mx, double my) {
+      const Vec2 b{a.x + mx, a.y + my};
+      const double n = std::hypot(mx, my);
+      if (n < 1e-9) return true;
+      const Vec2 probe{a.x + mx / n * (n + 0.25), a.y + my / n * (n + 0.25)};
+      return segmentHitsWall(w_, a, probe, 0.3) || segmentHitsWall(w_, a, b, 0.3);
+    };
+    double mx = dx, my = dy;
+    if (blocked(mx, my)) {
+      if (!blocked(dx, 0))
+        my = 0;
+      else if (!blocked(0, dy))
+        mx = 0;
+      else
+        mx = my = 0;
+    }
+    pose_.x_m += mx;
+    pose_.y_m += my;
+    walked_m_ += std::hypot(mx, my);
+  }
+}
+
+}  // namespace bodynav::sim
