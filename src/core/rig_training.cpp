@@ -14,27 +14,22 @@ struct Obs {
   double eta_deg;  // body rotation from a to b
 };
 
-// Robust circular mean: 5° histogram peak (with neighbours), then the mean inside ±tol of it.
-double robustCircularMean(const std::vector<double>& v, double tol_deg, int* inliers) {
-  int hist[72] = {0};
-  for (double a : v) hist[static_cast<int>(std::floor((wrapDeg(a) + 180.0) / 5.0)) % 72]++;
-  int best = 0, best_score = -1;
-  for (int i = 0; i < 72; ++i) {
-    const int s = hist[(i + 71) % 72] + 2 * hist[i] + hist[(i + 1) % 72];
-    if (s > best_score) best_score = s, best = i;
-  }
-  const double peak = -180.0 + (best + 0.5) * 5.0;
-  double sx = 0, sy = 0;
-  int n = 0;
-  for (double a : v) {
-    const double d = wrapDeg(a - peak);
-    if (std::fabs(d) <= tol_deg) {
+// Circular mean of a camera pair's rotations (the source's estimate of H(r, s)). One camera pair's
+// matches spread over about ±FOV around the true value, so a narrow histogram peak would be noisy;
+// instead the mean is taken again within ±90° of the previous mean, which drops mismatches from
+// the far side of the circle.
+double robustCircularMean(const std::vector<double>& v) {
+  double mean = 0;
+  for (int iter = 0; iter < 3; ++iter) {
+    double sx = 0, sy = 0;
+    for (double a : v) {
+      if (iter > 0 && std::fabs(wrapDeg(a - mean)) > 90.0) continue;
       sx += std::cos(a * M_PI / 180), sy += std::sin(a * M_PI / 180);
-      ++n;
     }
+    if (sx == 0 && sy == 0) break;
+    mean = std::atan2(sy, sx) * 180 / M_PI;
   }
-  if (inliers) *inliers = n;
-  return n ? std::atan2(sy, sx) * 180 / M_PI : peak;
+  return mean;
 }
 
 }  // namespace
@@ -56,21 +51,32 @@ Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& pr
   const size_t per_turn = static_cast<size_t>(std::max(1.0, n / p_.turns));
   const size_t stride = p_.pair_stride ? p_.pair_stride : std::max<size_t>(1, per_turn / 20);
 
+  // Frame gaps symmetric about half a turn (g and per_turn − g), so every camera pair sees its
+  // rotations sampled evenly on both sides and the circular means are not biased.
+  std::vector<size_t> gaps;
+  for (size_t g = 1; g <= per_turn / 2; g += stride) {
+    gaps.push_back(g);
+    if (per_turn - g != g && per_turn > g) gaps.push_back(per_turn - g);
+  }
+  // Every gap is used with the same first frames, so no rotation is sampled more than another.
+  const size_t max_gap = gaps.empty() ? 0 : *std::max_element(gaps.begin(), gaps.end());
+  const size_t firsts = n > max_gap ? n - max_gap : 0;
   std::vector<Obs> obs;
   std::vector<Match> m;
   size_t total = 0, done = 0;
-  for (size_t a = 0; a < n; a += 1)
-    for (size_t g = 1; g <= per_turn && a + g < n; g += stride) ++total;
-  for (size_t a = 0; a < n; ++a) {
-    for (size_t g = 1; g <= per_turn && a + g < n; g += stride) {
+  for (size_t a = 0; a < firsts; ++a)
+    for (size_t g : gaps)
+      if (a + g < n) ++total;
+  for (size_t a = 0; a < firsts; ++a) {
+    for (size_t g : gaps) {
       const size_t b = a + g;
+      if (b >= n) continue;
       matchFeatures(frames_[b], frames_[a], p_.ratio, m);
       const double eta = omega * (t_[b] - t_[a]);
       for (const auto& mm : m) {
         const Feature& fb = frames_[b].feature(mm.a);
         const Feature& fa = frames_[a].feature(mm.b);
-        if (std::fabs(fb.y - fa.y) > 0.15 * init_[fb.camera].height)
-          continue;  // rotation keeps rows
+        if (std::fabs(fb.y - fa.y) > 0.15 * init_[fb.camera].height) continue;  // rotation keeps rows
         obs.push_back({fb.camera, fa.camera, fb.x, fa.x, eta});
       }
       ++done;
@@ -90,7 +96,7 @@ Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& pr
   for (const auto& o : obs) per[o.r][o.s].push_back(o.eta_deg);
   for (size_t i = 0; i < N; ++i)
     for (size_t j = 0; j < N; ++j)
-      if (per[i][j].size() >= 10) rig.H[i][j] = robustCircularMean(per[i][j], 15.0, nullptr);
+      if (per[i][j].size() >= 10) rig.H[i][j] = robustCircularMean(per[i][j]);
   // Neighbour cameras (by their pair counts) for the circular check: i → the camera that shares
   // the most matches with it in the positive rotation direction is simply i+1 in board order.
   double asym = 0;

@@ -1,0 +1,160 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/guidance.h"
+
+using namespace bodynav::core;
+
+namespace {
+
+std::vector<double> evenly(int m) {
+  std::vector<double> az;
+  for (int i = 0; i < m; ++i) az.push_back(wrapDeg(360.0 * i / m));
+  return az;
+}
+
+// A place: 200 random descriptors spread over 4 cameras.
+FeatureSet place(std::mt19937& rng) {
+  FeatureSet f(DescriptorKind::Orb, 200);
+  for (int i = 0; i < 200; ++i) {
+    uint8_t d[32];
+    for (auto& b : d) b = static_cast<uint8_t>(rng());
+    Feature ft;
+    ft.x = static_cast<float>(rng() % 640);
+    ft.y = static_cast<float>(rng() % 480);
+    ft.camera = static_cast<uint8_t>(i % 4);
+    ft.response = static_cast<float>(rng() % 100);
+    f.push(ft, d);
+  }
+  return f;
+}
+
+// The same place seen again: most features back with a few flipped bits, some lost.
+FeatureSet revisit(const FeatureSet& p, std::mt19937& rng, double keep) {
+  FeatureSet f(DescriptorKind::Orb, p.size());
+  std::uniform_real_distribution<double> U(0, 1);
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (U(rng) > keep) continue;
+    uint8_t d[32];
+    std::copy(p.orb(i), p.orb(i) + 32, d);
+    for (int k = 0; k < 6; ++k) d[rng() % 32] ^= static_cast<uint8_t>(1u << (rng() % 8));
+    f.push(p.feature(i), d);
+  }
+  return f;
+}
+
+RigModel flatRig() {
+  RigModel r;
+  for (double yaw : {0.0, 90.0, 180.0, -90.0}) r.cameras.push_back({yaw, -0.15, 320, 640, 480});
+  return r;
+}
+
+}  // namespace
+
+TEST(BeltMapping, EightMotors) {
+  const auto az = evenly(8);  // 0, 45, 90, ... counter-clockwise
+  std::vector<float> I;
+  directionToMotors(0, az, 1.0, I);
+  EXPECT_FLOAT_EQ(I[0], 1.0f);
+  for (size_t i = 1; i < 8; ++i) EXPECT_FLOAT_EQ(I[i], 0.0f);
+  directionToMotors(22.5, az, 1.0, I);  // halfway between 0° and 45°: split evenly
+  EXPECT_NEAR(I[0], 0.5f, 1e-6);
+  EXPECT_NEAR(I[1], 0.5f, 1e-6);
+  directionToMotors(-80, az, 0.8, I);  // near -90° (motor 6)
+  EXPECT_FLOAT_EQ(I[6], 0.8f);
+  directionToMotors(175, az, 1.0, I);  // near 180° (motor 4)
+  EXPECT_FLOAT_EQ(I[4], 1.0f);
+  directionToMotors(-160, az, 1.0, I);  // between 180° (4) and -135° (5), closer to 4
+  EXPECT_GT(I[4], I[5]);
+  EXPECT_GT(I[5], 0.0f);
+}
+
+TEST(BeltMapping, SixteenMotors) {
+  const auto az = evenly(16);  // 22.5° apart
+  std::vector<float> I;
+  directionToMotors(45, az, 1.0, I);
+  EXPECT_FLOAT_EQ(I[2], 1.0f);
+  directionToMotors(-33.75, az, 1.0, I);  // halfway between -22.5 (15) and -45 (14)
+  EXPECT_NEAR(I[15], 0.5f, 1e-6);
+  EXPECT_NEAR(I[14], 0.5f, 1e-6);
+  float sum = 0;
+  for (float v : I) sum += v;
+  EXPECT_NEAR(sum, 1.0f, 1e-6);
+}
+
+class ChainGraph : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    tuning.graph.max_nodes = 64;
+    tuning.features.per_camera = 50;
+    std::mt19937 rng(3);
+    for (int i = 0; i < 12; ++i) places.push_back(place(rng));
+    // Record the chain: the first view of each place makes a node (views of different places
+    // share nothing).
+    graph = std::make_unique<PlaceGraph>(tuning, DescriptorKind::Orb);
+    for (int i = 0; i < 12; ++i) {
+      for (int k = 0; k < 3; ++k) graph->observe(revisit(places[static_cast<size_t>(i)], rng, 0.9), i * 3.0 + k, rig);
+    }
+  }
+  Tuning tuning;
+  RigModel rig = flatRig();
+  std::vector<FeatureSet> places;
+  std::unique_ptr<PlaceGraph> graph;
+};
+
+TEST_F(ChainGraph, OneNodePerPlaceWithDepartureBearings) {
+  ASSERT_EQ(graph->size(), 12u);
+  for (uint32_t i = 0; i + 1 < 12; ++i) {
+    const Edge* fwd = graph->edge(i, i + 1);
+    const Edge* back = graph->edge(i + 1, i);
+    ASSERT_TRUE(fwd && back);
+    EXPECT_NEAR(fwd->departure_bearing_deg, 0.0, 1.0);  // the views did not rotate
+    EXPECT_NEAR(std::fabs(back->departure_bearing_deg), 180.0, 1e-9);
+  }
+}
+
+TEST_F(ChainGraph, PlannerFindsShortestPaths) {
+  const auto p = graph->path(9, 2);
+  ASSERT_EQ(p.size(), 8u);
+  EXPECT_EQ(p.front(), 9u);
+  EXPECT_EQ(p.back(), 2u);
+  for (size_t i = 1; i < p.size(); ++i) EXPECT_EQ(p[i], p[i - 1] - 1);
+  EXPECT_EQ(graph->path(4, 4).size(), 1u);
+  EXPECT_TRUE(graph->path(0, 99).empty());
+  EXPECT_EQ(graph->hops(0, 5, 10), 5);
+  EXPECT_EQ(graph->hops(0, 5, 3), 4);  // beyond the limit
+}
+
+TEST_F(ChainGraph, FilterConvergesAndFollowsTheWalk) {
+  std::mt19937 rng(11);
+  NodeFilter f(*graph, tuning);
+  f.reset(0);
+  // Walk the chain forward: the estimate follows node by node.
+  for (uint32_t i = 0; i < 12; ++i) {
+    FilterEstimate e;
+    for (int k = 0; k < 2; ++k) e = f.update(revisit(places[i], rng, 0.6));
+    EXPECT_EQ(e.node, i);
+    EXPECT_GT(e.confidence, 0.8);
+  }
+  // Kidnapped: no idea where we are, the whole graph is searched.
+  f.resetUniform();
+  const FilterEstimate e = f.update(revisit(places[7], rng, 0.6));
+  EXPECT_TRUE(e.relocalized);
+  EXPECT_EQ(e.node, 7u);
+}
+
+TEST_F(ChainGraph, GuideSaysTurnAroundThenArrives) {
+  std::mt19937 rng(13);
+  Guide g(*graph, rig, tuning);
+  g.start(11, 8);  // homing-like: back down the chain
+  GuideStep s = g.step(revisit(places[11], rng, 0.7), 0.1);
+  EXPECT_EQ(s.next, 10u);
+  EXPECT_EQ(s.cue.kind, CueKind::TurnAround);  // departure 180° with γ ≈ 0
+  EXPECT_NEAR(std::fabs(s.cue.direction_body_deg), 180.0, 2.0);
+  bool arrived = false;
+  for (uint32_t n : {10u, 9u, 8u})
+    for (int k = 0; k < 5 && !arrived; ++k) arrived = g.step(revisit(places[n], rng, 0.7), 0.1).cue.kind == CueKind::Arrived;
+  EXPECT_TRUE(arrived);
+}

@@ -1,0 +1,107 @@
+// Rig training on a perfect synthetic rig: four pinhole cameras at 0/90/180/-90°, landmarks on a
+// circle around the person, each with its own descriptor; the person turns twice at constant speed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/rig_training.h"
+
+using namespace bodynav::core;
+
+namespace {
+
+struct Landmark {
+  double bearing_deg;
+  double y;
+  uint8_t desc[32];
+};
+
+constexpr int kW = 640, kH = 480;
+const double kYaw[4] = {0, 90, 180, -90};
+
+// Features seen at body yaw `yaw_deg` (world bearings → each camera's pinhole column).
+FeatureSet observe(const std::vector<Landmark>& lms, double yaw_deg, std::mt19937& rng) {
+  FeatureSet fs(DescriptorKind::Orb, 4 * lms.size());
+  const double f = (kW / 2.0) / std::tan(M_PI / 4);
+  std::uniform_int_distribution<int> bit(0, 255);
+  for (uint8_t c = 0; c < 4; ++c)
+    for (const auto& l : lms) {
+      const double rel = wrapDeg(l.bearing_deg - yaw_deg - kYaw[c]);
+      if (std::fabs(rel) >= 44) continue;
+      Feature ft;
+      ft.x = static_cast<float>(kW / 2.0 - f * std::tan(rel * M_PI / 180));
+      ft.y = static_cast<float>(l.y);
+      ft.camera = c;
+      ft.response = 1;
+      uint8_t d[32];
+      std::copy(l.desc, l.desc + 32, d);
+      d[bit(rng) % 32] ^= static_cast<uint8_t>(1 << (bit(rng) % 8));  // a flipped bit of noise
+      fs.push(ft, d);
+    }
+  return fs;
+}
+
+std::vector<Landmark> landmarks(int n, std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(-180, 180), Y(40, 440);
+  std::vector<Landmark> out(static_cast<size_t>(n));
+  for (auto& l : out) {
+    l.bearing_deg = U(rng);
+    l.y = Y(rng);
+    for (auto& b : l.desc) b = static_cast<uint8_t>(rng());
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(RigTraining, PerfectRigGivesH0) {
+  std::mt19937 rng(5);
+  const auto lms = landmarks(240, rng);
+  std::vector<CameraBearing> init(4);
+  for (auto& c : init) c.width = kW, c.height = kH;
+  TrainingParams p;
+  p.turns = 2;
+  RigTrainer trainer(init, p);
+  const int frames = 160;
+  for (int i = 0; i < frames; ++i) {
+    const double t = i * 0.1;
+    trainer.add(observe(lms, 720.0 * t / ((frames - 1) * 0.1), rng), t);
+  }
+  auto rig = trainer.train();
+  ASSERT_TRUE(rig.ok()) << rig.message();
+  const double H0[4][4] = {{0, 90, 180, -90}, {-90, 0, 90, 180}, {180, -90, 0, 90}, {90, 180, -90, 0}};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      EXPECT_NEAR(std::fabs(wrapDeg(rig->H[static_cast<size_t>(i)][static_cast<size_t>(j)] - H0[i][j])), 0.0, 2.0)
+          << "H(" << i << "," << j << ") = " << rig->H[static_cast<size_t>(i)][static_cast<size_t>(j)];
+  EXPECT_LT(rig->antisymmetry_error_deg, 2.0);
+  EXPECT_LT(rig->circular_error_deg, 2.0);
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_NEAR(wrapDeg(rig->cameras[static_cast<size_t>(c)].theta_deg - kYaw[c]), 0.0, 1.0) << c;
+    // The linear bearing model's slope lies between the pinhole's centre and average slopes.
+    const double k = -rig->cameras[static_cast<size_t>(c)].k_deg_per_px;
+    EXPECT_GT(k, 90.0 / kW * 0.95);
+    EXPECT_LT(k, 57.2958 / (kW / 2.0) * 1.05);
+  }
+  // Relative rotation through the learned model: the same place seen 37° later.
+  const FeatureSet a = observe(lms, 10, rng), b = observe(lms, 47, rng);
+  std::vector<Match> m;
+  matchFeatures(b, a, 0.8f, m);
+  const Rotation r = relativeRotation(rig.value(), b, a, m);
+  ASSERT_TRUE(r.valid);
+  EXPECT_NEAR(r.gamma_deg, 37.0, 2.0);
+  // And a half turn: features move to the opposite cameras.
+  const FeatureSet c = observe(lms, 190, rng);
+  matchFeatures(c, a, 0.8f, m);
+  const Rotation r2 = relativeRotation(rig.value(), c, a, m);
+  ASSERT_TRUE(r2.valid);
+  EXPECT_NEAR(std::fabs(wrapDeg(r2.gamma_deg - 180.0)), 0.0, 2.0);
+}
+
+TEST(RigTraining, TooFewFramesIsAnError) {
+  RigTrainer t({CameraBearing{}}, TrainingParams{});
+  auto r = t.train();
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.message().find("need at least 20"), std::string::npos);
+}
