@@ -10,6 +10,8 @@ graph:
   new_node_similarity: 48 # δ on Ψ (mean Hamming distance for ORB) [1, 256]
   max_nodes: 4000         # place-graph capacity [10, 100000]
   features_per_node: 150  # kept per camera per node [20, 2000]
+  new_node_overlap: 0.4   # new node when matches to the last node fall below this share of
+                          # the matches just after it was made [0.05, 0.95]
   min_node_matches: 40    # fewer matches to the last node: a new place [4, 2000]
 filter:
   neighbourhood_hops: 4   # the filter's local window [1, 50]

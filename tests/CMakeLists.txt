@@ -37,3 +37,11 @@ if(BODYNAV_BUILD_BENCH)
   target_link_libraries(bench_render PRIVATE bodynav_sim benchmark::benchmark opencv_core opencv_imgproc)
   target_compile_definitions(bench_render PRIVATE BODYNAV_SOURCE_DIR="${BODYNAV_SOURCE_DIR}")
 endif()
+
+# End to end on the simulated board: rig training, a recorded walk and a guided homing walk in a
+# short corridor world, checked through its report (label: scenario).
+add_test(NAME scenario.corridor_homing
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/check_report.sh $<TARGET_FILE:bodynav>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/corridor.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-320.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/scenario-corridor)
+set_tests_properties(scenario.corridor_homing PROPERTIES LABELS scenario TIMEOUT 900)

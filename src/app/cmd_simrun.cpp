@@ -46,8 +46,8 @@ struct Stats {
   double max() const { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
   std::string json() const {
     char b[200];
-    std::snprintf(b, sizeof b, "{\"median\": %.3f, \"p95\": %.3f, \"max\": %.3f, \"count\": %zu}", pct(0.5),
-                  pct(0.95), max(), v.size());
+    std::snprintf(b, sizeof b, "{\"median\": %.3f, \"p95\": %.3f, \"max\": %.3f, \"count\": %zu}",
+                  pct(0.5), pct(0.95), max(), v.size());
     return b;
   }
 };
@@ -57,7 +57,8 @@ struct TruePose {
 };
 
 const char* kHelp =
-    "usage: bodynav sim run --world NAME --scenario homing|replay|point-to-point --seed N --out DIR\n"
+    "usage: bodynav sim run --world NAME --scenario homing|replay|point-to-point --seed N --out "
+    "DIR\n"
     "                       [--board FILE] [--config FILE] [--quiet]\n"
     "Runs the closed loop on the simulated board: rig training (turning in place twice), a\n"
     "recording walk along the world's first route, then a guided walk by a simulated person who\n"
@@ -67,8 +68,9 @@ const char* kHelp =
 }  // namespace
 
 int cmdSimRun(int argc, char** argv, int first) {
-  auto args = Args::parse(argc, argv, first, {"world", "scenario", "seed", "out", "board", "config"},
-                          {"help", "quiet"});
+  auto args =
+      Args::parse(argc, argv, first, {"world", "scenario", "seed", "out", "board", "config"},
+                  {"help", "quiet"});
   if (!args) return fail(args.message());
   const Args& a = args.value();
   if (a.has("help")) {
@@ -134,7 +136,8 @@ int cmdSimRun(int argc, char** argv, int first) {
     if (r.kind == sim::Route::Kind::Spin && !spin) spin = &r;
     if (r.kind == sim::Route::Kind::Path && !route) route = &r;
   }
-  if (!spin || !route) return fail("world '" + world.name + "' needs a spin route and a path route");
+  if (!spin || !route)
+    return fail("world '" + world.name + "' needs a spin route and a path route");
   std::vector<core::CameraBearing> init;
   for (size_t c = 0; c < ncam; ++c) {
     core::CameraBearing b;
@@ -146,7 +149,8 @@ int cmdSimRun(int argc, char** argv, int first) {
   tp.turns = spin->turns;
   tp.ratio = static_cast<float>(tuning.features.ratio);
   core::RigTrainer trainer(init, tp);
-  auto train_extractor = core::makeExtractor(tuning.features.type, std::min<size_t>(150, tuning.features.per_camera));
+  auto train_extractor =
+      core::makeExtractor(tuning.features.type, std::min<size_t>(150, tuning.features.per_camera));
   core::FeatureSet tfs(train_extractor->kind(), 150 * ncam);
   {
     sim::Walker w(*spin, sim::WalkerParams{}, seed);
@@ -159,7 +163,8 @@ int cmdSimRun(int argc, char** argv, int first) {
       tfs.clear();
       for (size_t c = 0; c < frames.frames.size(); ++c) {
         const auto& f = frames.frames[c];
-        train_extractor->extract(f.data, f.width, f.height, f.stride_bytes, static_cast<uint8_t>(c), tfs);
+        train_extractor->extract(f.data, f.width, f.height, f.stride_bytes, static_cast<uint8_t>(c),
+                                 tfs);
       }
       trainer.add(tfs, t);
       t += dt;
@@ -171,9 +176,10 @@ int cmdSimRun(int argc, char** argv, int first) {
   if (!rig_r) return fail(rig_r.message());
   const core::RigModel rig = rig_r.value();
   if (!quiet)
-    std::fprintf(stderr, "sim run %s/%s seed %llu: rig trained (antisymmetry %.2f deg, circular %.2f deg)\n",
-                 world.name.c_str(), scenario.c_str(), static_cast<unsigned long long>(seed),
-                 rig.antisymmetry_error_deg, rig.circular_error_deg);
+    std::fprintf(
+        stderr, "sim run %s/%s seed %llu: rig trained (antisymmetry %.2f deg, circular %.2f deg)\n",
+        world.name.c_str(), scenario.c_str(), static_cast<unsigned long long>(seed),
+        rig.antisymmetry_error_deg, rig.circular_error_deg);
 
   // 2. Recording walk; the MARK button is pressed at each named place the route passes.
   core::PlaceGraph graph(tuning, extractor->kind());
@@ -190,8 +196,10 @@ int cmdSimRun(int argc, char** argv, int first) {
       const auto t0 = std::chrono::steady_clock::now();
       if (auto s = captureAndExtract(obs); !s) return fail(s.message());
       const auto step = graph.observe(obs, ws.t_s, rig);
-      ms_frame.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      if (step.created) node_pose.push_back({ws.pose.x_m, ws.pose.y_m, ws.pose.yaw_rad * 180 / M_PI});
+      ms_frame.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      if (step.created)
+        node_pose.push_back({ws.pose.x_m, ws.pose.y_m, ws.pose.yaw_rad * 180 / M_PI});
       for (const auto& p : world.places)
         if (std::hypot(p.at.x - ws.pose.x_m, p.at.y - ws.pose.y_m) < 1.2 &&
             std::find(marked.begin(), marked.end(), p.name) == marked.end() && graph.size() > 2) {
@@ -209,23 +217,26 @@ int cmdSimRun(int argc, char** argv, int first) {
   const double taught_len = route->length();
   if (graph.size() < 2) return fail("recording made fewer than 2 nodes");
   if (!quiet)
-    std::fprintf(stderr, "  recorded %zu nodes over %.0f m in %.0f s; %zu places marked\n", graph.size(), taught_len,
-                 taught_time, marked.size());
+    std::fprintf(stderr, "  recorded %zu nodes over %.0f m in %.0f s; %zu places marked\n",
+                 graph.size(), taught_len, taught_time, marked.size());
 
   // 3. Scenario: start pose and goal node.
   uint32_t start_node = graph.last(), goal = 0;
-  sim::BodyPose start{route->points.back().x, route->points.back().y, node_pose.back().yaw_deg * M_PI / 180, 0};
+  sim::BodyPose start{route->points.back().x, route->points.back().y,
+                      node_pose.back().yaw_deg * M_PI / 180, 0};
   if (scenario == "replay") {
     start_node = 0;
     goal = graph.last();
-    start = {route->points.front().x, route->points.front().y, node_pose.front().yaw_deg * M_PI / 180, 0};
+    start = {route->points.front().x, route->points.front().y,
+             node_pose.front().yaw_deg * M_PI / 180, 0};
   } else if (scenario == "point-to-point") {
     // The marked place nearest the middle of the recording.
     goal = graph.size() / 2;
     size_t best = SIZE_MAX;
     for (const auto& n : graph.nodes())
       if (!n.mark.empty()) {
-        const size_t d = static_cast<size_t>(std::abs(static_cast<long>(n.id) - static_cast<long>(graph.size() / 2)));
+        const size_t d = static_cast<size_t>(
+            std::abs(static_cast<long>(n.id) - static_cast<long>(graph.size() / 2)));
         if (d < best) best = d, goal = n.id;
       }
   }
@@ -236,7 +247,8 @@ int cmdSimRun(int argc, char** argv, int first) {
   guide.start(start_node, goal);
   sim::Person person(world, start, sim::PersonParams{}, seed + 2000);
   std::vector<double> belt_az;
-  for (size_t m = 0; m < board.belt->motorCount(); ++m) belt_az.push_back(board.belt->motorAzimuthDeg(m));
+  for (size_t m = 0; m < board.belt->motorCount(); ++m)
+    belt_az.push_back(board.belt->motorAzimuthDeg(m));
   std::vector<float> intensity;
   std::vector<sim::Vec2> guided{{start.x_m, start.y_m}};
   struct Arrow {
@@ -257,7 +269,8 @@ int cmdSimRun(int argc, char** argv, int first) {
     const auto t0 = std::chrono::steady_clock::now();
     if (auto s = captureAndExtract(obs); !s) return fail(s.message());
     const core::GuideStep gs = guide.step(obs, dt);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ms_frame.push_back(ms);
     if (ms > 1000.0 / rate) ++deadline_misses;
     ++frames_n;
@@ -274,25 +287,31 @@ int cmdSimRun(int argc, char** argv, int first) {
     if (gs.node != core::kNoNode && gs.gamma_valid &&
         std::hypot(node_pose[gs.node].x - p.x_m, node_pose[gs.node].y - p.y_m) < 1.5)
       rot_err.add(std::fabs(core::wrapDeg(gs.gamma_deg - (yaw_deg - node_pose[gs.node].yaw_deg))));
-    if ((gs.cue.kind == core::CueKind::Go || gs.cue.kind == core::CueKind::TurnAround) && gs.next != core::kNoNode) {
+    if ((gs.cue.kind == core::CueKind::Go || gs.cue.kind == core::CueKind::TurnAround) &&
+        gs.next != core::kNoNode) {
       const auto& np = node_pose[gs.next];
-      const double true_bearing = core::wrapDeg(std::atan2(np.y - p.y_m, np.x - p.x_m) * 180 / M_PI - yaw_deg);
+      const double true_bearing =
+          core::wrapDeg(std::atan2(np.y - p.y_m, np.x - p.x_m) * 180 / M_PI - yaw_deg);
       if (std::hypot(np.x - p.x_m, np.y - p.y_m) > 0.5)
         guide_err.add(std::fabs(core::wrapDeg(gs.cue.direction_body_deg - true_bearing)));
-      if (frames_n % 40 == 0) arrows.push_back({{p.x_m, p.y_m}, yaw_deg + gs.cue.direction_body_deg});
+      if (frames_n % 40 == 0)
+        arrows.push_back({{p.x_m, p.y_m}, yaw_deg + gs.cue.direction_body_deg});
     }
     // Cue → belt and audio (only on change), and what the person feels.
     sim::Felt felt;
     if (gs.cue.kind == core::CueKind::Go || gs.cue.kind == core::CueKind::TurnAround) {
       core::directionToMotors(gs.cue.direction_body_deg, belt_az, gs.cue.strength, intensity);
       int key = 0;
-      for (size_t m = 0; m < intensity.size(); ++m) key = key * 31 + static_cast<int>(intensity[m] * 10);
+      for (size_t m = 0; m < intensity.size(); ++m)
+        key = key * 31 + static_cast<int>(intensity[m] * 10);
       if (key != last_motor_key || gs.cue.kind != last_kind) {
         (void)board.belt->allOff();
         for (size_t m = 0; m < intensity.size(); ++m)
           if (intensity[m] > 0) {
-            hal::MotorPattern mp{intensity[m], static_cast<uint16_t>(gs.cue.kind == core::CueKind::TurnAround ? 3 : 2),
-                                 80, 60, 1000};
+            hal::MotorPattern mp{
+                intensity[m],
+                static_cast<uint16_t>(gs.cue.kind == core::CueKind::TurnAround ? 3 : 2), 80, 60,
+                1000};
             (void)board.belt->set(m, mp);
           }
         hal::AudioCue ac;
@@ -313,8 +332,9 @@ int cmdSimRun(int argc, char** argv, int first) {
       (void)board.belt->allOff();
       const bool arrive = gs.cue.kind == core::CueKind::Arrived;
       for (size_t m = 0; m < belt_az.size(); ++m)
-        (void)board.belt->set(m, hal::MotorPattern{1.0f, static_cast<uint16_t>(arrive ? 3 : 1),
-                                                   static_cast<uint16_t>(arrive ? 300 : 150), 200, 2000});
+        (void)board.belt->set(
+            m, hal::MotorPattern{1.0f, static_cast<uint16_t>(arrive ? 3 : 1),
+                                 static_cast<uint16_t>(arrive ? 300 : 150), 200, 2000});
       hal::AudioCue ac;
       ac.kind = hal::AudioCue::Kind::Word;
       ac.word = arrive ? "arrived" : "lost";
@@ -338,7 +358,8 @@ int cmdSimRun(int argc, char** argv, int first) {
   const bool success = arrived && final_dist <= 2.0 && t <= t_limit;
   Stats msf;
   for (double m : ms_frame) msf.add(m);
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   // Report.
   const std::string rp = (fs::path(out) / "report.json").string();
@@ -354,14 +375,15 @@ int cmdSimRun(int argc, char** argv, int first) {
     f << b;
     f << " \"rotation_error_deg\": " << rot_err.json() << ",\n";
     f << " \"guidance_error_deg\": " << guide_err.json() << ",\n";
-    std::snprintf(b, sizeof b,
-                  " \"node_accuracy\": %.4f, \"nodes\": %zu, \"frames\": %zu, \"deadline_misses\": %zu,\n"
-                  " \"ms_per_frame\": {\"median\": %.2f, \"p95\": %.2f},\n"
-                  " \"rig\": {\"antisymmetry_error_deg\": %.3f, \"circular_error_deg\": %.3f},\n"
-                  " \"arrived\": %s, \"wall_time_s\": %.1f}\n",
-                  frames_n ? static_cast<double>(node_ok) / frames_n : 0.0, graph.size(), frames_n, deadline_misses,
-                  msf.pct(0.5), msf.pct(0.95), rig.antisymmetry_error_deg, rig.circular_error_deg,
-                  arrived ? "true" : "false", wall_s);
+    std::snprintf(
+        b, sizeof b,
+        " \"node_accuracy\": %.4f, \"nodes\": %zu, \"frames\": %zu, \"deadline_misses\": %zu,\n"
+        " \"ms_per_frame\": {\"median\": %.2f, \"p95\": %.2f},\n"
+        " \"rig\": {\"antisymmetry_error_deg\": %.3f, \"circular_error_deg\": %.3f},\n"
+        " \"arrived\": %s, \"wall_time_s\": %.1f}\n",
+        frames_n ? static_cast<double>(node_ok) / frames_n : 0.0, graph.size(), frames_n,
+        deadline_misses, msf.pct(0.5), msf.pct(0.95), rig.antisymmetry_error_deg,
+        rig.circular_error_deg, arrived ? "true" : "false", wall_s);
     f << b;
     if (!f.flush()) return fail(rp + ": write failed");
   }
@@ -378,7 +400,9 @@ int cmdSimRun(int argc, char** argv, int first) {
   paths.push_back(gp);
   for (const auto& ar : arrows) {
     sim::PlanPath ap;
-    ap.points = {ar.at, {ar.at.x + 1.5 * std::cos(ar.world_deg * M_PI / 180), ar.at.y + 1.5 * std::sin(ar.world_deg * M_PI / 180)}};
+    ap.points = {ar.at,
+                 {ar.at.x + 1.5 * std::cos(ar.world_deg * M_PI / 180),
+                  ar.at.y + 1.5 * std::sin(ar.world_deg * M_PI / 180)}};
     ap.r = 20, ap.g = 160, ap.b = 40;
     ap.thickness = 2;
     paths.push_back(ap);
@@ -386,12 +410,14 @@ int cmdSimRun(int argc, char** argv, int first) {
   std::vector<sim::PlanMarker> markers;
   for (size_t i = 0; i < node_pose.size(); ++i)
     markers.push_back({{node_pose[i].x, node_pose[i].y}, i == goal ? "goal" : "", 120, 120, 120});
-  if (auto s = sim::drawPlan(world, paths, markers, (fs::path(out) / "run.png").string()); !s) return fail(s.message());
-  std::printf("%s %s seed %llu: %s, %.1f m from goal, walked %.0f m (taught %.0f m) in %.0f s; "
-              "rotation error median %.1f deg, node accuracy %.0f %%; report %s\n",
-              world.name.c_str(), scenario.c_str(), static_cast<unsigned long long>(seed),
-              success ? "SUCCESS" : "FAILED", final_dist, person.walked(), taught_len, t, rot_err.pct(0.5),
-              frames_n ? 100.0 * node_ok / frames_n : 0.0, rp.c_str());
+  if (auto s = sim::drawPlan(world, paths, markers, (fs::path(out) / "run.png").string()); !s)
+    return fail(s.message());
+  std::printf(
+      "%s %s seed %llu: %s, %.1f m from goal, walked %.0f m (taught %.0f m) in %.0f s; "
+      "rotation error median %.1f deg, node accuracy %.0f %%; report %s\n",
+      world.name.c_str(), scenario.c_str(), static_cast<unsigned long long>(seed),
+      success ? "SUCCESS" : "FAILED", final_dist, person.walked(), taught_len, t, rot_err.pct(0.5),
+      frames_n ? 100.0 * node_ok / frames_n : 0.0, rp.c_str());
   return 0;
 }
 

@@ -27,6 +27,7 @@ core::Tuning read(config::Reader& r) {
         s->number("new_node_similarity", 1, 256, t.graph.new_node_similarity);
     t.graph.max_nodes = static_cast<size_t>(
         s->integer("max_nodes", 10, 100000, static_cast<long>(t.graph.max_nodes)));
+    t.graph.new_node_overlap = s->number("new_node_overlap", 0.05, 0.95, t.graph.new_node_overlap);
     t.graph.min_node_matches = static_cast<size_t>(
         s->integer("min_node_matches", 4, 2000, static_cast<long>(t.graph.min_node_matches)));
     t.graph.features_per_node = static_cast<size_t>(

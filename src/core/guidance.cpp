@@ -48,7 +48,8 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
   } else {
     // Nodes within the neighbourhood of the current estimate.
     for (uint32_t i = 0; i < n; ++i)
-      if (g_.hops(map_, i, t_.filter.neighbourhood_hops) <= t_.filter.neighbourhood_hops) window_.push_back(i);
+      if (g_.hops(map_, i, t_.filter.neighbourhood_hops) <= t_.filter.neighbourhood_hops)
+        window_.push_back(i);
   }
   // Prediction: Gaussian over hops from every node with belief.
   const double s2 = 2 * t_.filter.transition_sigma_hops * t_.filter.transition_sigma_hops;
@@ -118,7 +119,8 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     out.cue.kind = CueKind::Lost;
     return out;
   }
-  const Rotation rot = relativeRotation(rig_, obs, g_.node(est.node).features, filter_.mapMatches());
+  const Rotation rot =
+      relativeRotation(rig_, obs, g_.node(est.node).features, filter_.mapMatches());
   out.gamma_valid = rot.valid && rot.votes >= 5;
   out.gamma_deg = rot.gamma_deg;
   if (est.confidence < t_.filter.lost_confidence || !out.gamma_valid) {
@@ -130,7 +132,8 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     lost_frames_ = 0;
   }
   if (est.node == goal_) {
-    if (est.confidence >= t_.guide.arrive_confidence && ++arrive_frames_ >= 3) {
+    // Arrived only when the goal node itself (not its neighbourhood) holds the belief.
+    if (filter_.belief()[goal_] >= t_.guide.arrive_confidence && ++arrive_frames_ >= 5) {
       out.cue.kind = CueKind::Arrived;
       return out;
     }
@@ -172,7 +175,8 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     smooth_y_ = (1 - a) * smooth_y_ + a * std::sin(raw * M_PI / 180);
   }
   const double smoothed = std::atan2(smooth_y_, smooth_x_) * 180 / M_PI;
-  if (std::fabs(wrapDeg(smoothed - shown_deg_)) > t_.guide.hysteresis_deg * 0.5) shown_deg_ = smoothed;
+  if (std::fabs(wrapDeg(smoothed - shown_deg_)) > t_.guide.hysteresis_deg * 0.5)
+    shown_deg_ = smoothed;
   out.cue.direction_body_deg = shown_deg_;
   out.cue.kind = std::fabs(shown_deg_) > 135.0 ? CueKind::TurnAround : CueKind::Go;
   out.cue.strength = std::clamp(est.confidence, 0.3, 1.0);

@@ -49,9 +49,13 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
   matchFeatures(obs, last.features, static_cast<float>(t_.features.ratio), scratch_);
   r.sim = similarity(scratch_, t_.features.min_matches);
   const Rotation rot = relativeRotation(rig, obs, last.features, scratch_);
-  const bool unrelated = !std::isfinite(r.sim.psi) ||
-                         r.sim.matches < static_cast<int>(t_.graph.min_node_matches);
-  if ((r.sim.psi > t_.graph.new_node_similarity || unrelated) && !full()) {
+  if (ref_matches_ < 0) ref_matches_ = r.sim.matches;
+  const bool unrelated =
+      !std::isfinite(r.sim.psi) || r.sim.matches < static_cast<int>(t_.graph.min_node_matches);
+  // The view has moved on: its overlap with the last node fell below a share of what it was
+  // right after the node was made (the absolute level depends on how textured the place is).
+  const bool moved_on = r.sim.matches < t_.graph.new_node_overlap * ref_matches_;
+  if ((r.sim.psi > t_.graph.new_node_similarity || unrelated || moved_on) && !full()) {
     // Departure bearing of last → new: the mean heading walked since `last` (relative to its
     // frame); the way back leaves the new node at 180° + the arrival rotation.
     double dep = std::atan2(dep_sy_, dep_sx_) * 180.0 / M_PI;
@@ -62,6 +66,7 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
     nodes_[id].edges.push_back({prev, wrapDeg(180.0)});
     dep_sx_ = dep_sy_ = 0;
     last_gamma_valid_ = false;
+    ref_matches_ = -1;
     r.created = true;
     r.node = id;
     return r;

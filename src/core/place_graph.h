@@ -30,7 +30,7 @@ struct Node {
 };
 
 struct RecordStep {
-  bool created = false;  // a new node was made this frame
+  bool created = false;     // a new node was made this frame
   uint32_t node = kNoNode;  // the current (last) node
   Similarity sim;           // current vs last node
 };
@@ -47,7 +47,9 @@ class PlaceGraph {
   bool full() const { return nodes_.size() >= max_nodes_; }
   const Node& node(uint32_t id) const { return nodes_[id]; }
   const std::vector<Node>& nodes() const { return nodes_; }
-  uint32_t last() const { return nodes_.empty() ? kNoNode : static_cast<uint32_t>(nodes_.size() - 1); }
+  uint32_t last() const {
+    return nodes_.empty() ? kNoNode : static_cast<uint32_t>(nodes_.size() - 1);
+  }
   uint32_t findMark(const std::string& name) const;
   // Shortest path in hops (BFS); empty if unreachable.
   std::vector<uint32_t> path(uint32_t from, uint32_t to) const;
@@ -66,6 +68,7 @@ class PlaceGraph {
   double dep_sx_ = 0, dep_sy_ = 0;
   double last_gamma_deg_ = 0;
   bool last_gamma_valid_ = false;
+  int ref_matches_ = -1;  // matches of the first frame after the last node was made
 };
 
 }  // namespace bodynav::core

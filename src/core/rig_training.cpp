@@ -76,7 +76,8 @@ Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& pr
       for (const auto& mm : m) {
         const Feature& fb = frames_[b].feature(mm.a);
         const Feature& fa = frames_[a].feature(mm.b);
-        if (std::fabs(fb.y - fa.y) > 0.15 * init_[fb.camera].height) continue;  // rotation keeps rows
+        if (std::fabs(fb.y - fa.y) > 0.15 * init_[fb.camera].height)
+          continue;  // rotation keeps rows
         obs.push_back({fb.camera, fa.camera, fb.x, fa.x, eta});
       }
       ++done;

@@ -21,7 +21,8 @@ struct Tuning {
     double new_node_similarity = 48;  // δ: a new node when Ψ(current, last node) exceeds it
     size_t max_nodes = 4000;
     size_t features_per_node = 150;  // per camera
-    size_t min_node_matches = 40;  // fewer matches to the last node: a new place
+    double new_node_overlap = 0.4;   // new node when matches fall below this share of the first
+    size_t min_node_matches = 40;    // fewer matches to the last node: a new place
   } graph;
   struct Filter {
     int neighbourhood_hops = 4;

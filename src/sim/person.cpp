@@ -19,15 +19,18 @@ Person::Person(const World& w, BodyPose start, const PersonParams& p, uint64_t s
   speed_ = U(rng_);
 }
 
-void Person::feel(double t_s, const Felt& f) { pending_.push_back({t_s + p_.reaction_s, f}); }
+// A direction is felt relative to the body at that moment; the person turns by it after the
+// reaction time, keeping track of how they have turned since.
+void Person::feel(double t_s, const Felt& f) {
+  pending_.push_back({t_s + p_.reaction_s, f, pose_.yaw_rad});
+}
 
 void Person::step(double t_s, double dt) {
-  // Act on what was felt a reaction time ago. A direction is felt relative to the body at that
-  // moment, so it becomes a heading target in the world.
-  while (!pending_.empty() && pending_.front().first <= t_s) {
-    acting_ = pending_.front().second;
+  // Act on what was felt a reaction time ago.
+  while (!pending_.empty() && pending_.front().act_s <= t_s) {
+    acting_ = pending_.front().felt;
     if (acting_.go) {
-      target_yaw_ = wrapPi(pose_.yaw_rad + acting_.direction_deg * M_PI / 180.0);
+      target_yaw_ = wrapPi(pending_.front().yaw_at_feel_rad + acting_.direction_deg * M_PI / 180.0);
       has_target_ = true;
     }
     pending_.pop_front();

@@ -14,9 +14,9 @@ namespace bodynav::sim {
 struct PersonParams {
   double reaction_s = 0.6;
   double turn_rate_max_deg_s = 90;
-  double heading_noise_deg = 8;    // std of the person's heading error (slowly varying)
+  double heading_noise_deg = 8;  // std of the person's heading error (slowly varying)
   double speed_min_mps = 1.0, speed_max_mps = 1.3;
-  double walk_below_deg = 60;      // walks when the cue is within this of straight ahead
+  double walk_below_deg = 60;  // walks when the cue is within this of straight ahead
 };
 
 // What the person feels now: a direction (body frame, counter-clockwise positive) or nothing.
@@ -41,7 +41,12 @@ class Person {
   PersonParams p_;
   std::mt19937_64 rng_;
   BodyPose pose_;
-  std::deque<std::pair<double, Felt>> pending_;
+  struct Pending {
+    double act_s;
+    Felt felt;
+    double yaw_at_feel_rad;
+  };
+  std::deque<Pending> pending_;
   Felt acting_;
   double speed_ = 1.15;
   double noise_deg_ = 0;

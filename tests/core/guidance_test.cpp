@@ -95,7 +95,8 @@ class ChainGraph : public ::testing::Test {
     // share nothing).
     graph = std::make_unique<PlaceGraph>(tuning, DescriptorKind::Orb);
     for (int i = 0; i < 12; ++i) {
-      for (int k = 0; k < 3; ++k) graph->observe(revisit(places[static_cast<size_t>(i)], rng, 0.9), i * 3.0 + k, rig);
+      for (int k = 0; k < 3; ++k)
+        graph->observe(revisit(places[static_cast<size_t>(i)], rng, 0.9), i * 3.0 + k, rig);
     }
   }
   Tuning tuning;
@@ -155,6 +156,7 @@ TEST_F(ChainGraph, GuideSaysTurnAroundThenArrives) {
   EXPECT_NEAR(std::fabs(s.cue.direction_body_deg), 180.0, 2.0);
   bool arrived = false;
   for (uint32_t n : {10u, 9u, 8u})
-    for (int k = 0; k < 5 && !arrived; ++k) arrived = g.step(revisit(places[n], rng, 0.7), 0.1).cue.kind == CueKind::Arrived;
+    for (int k = 0; k < 5 && !arrived; ++k)
+      arrived = g.step(revisit(places[n], rng, 0.7), 0.1).cue.kind == CueKind::Arrived;
   EXPECT_TRUE(arrived);
 }

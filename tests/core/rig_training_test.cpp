@@ -70,11 +70,15 @@ TEST(RigTraining, PerfectRigGivesH0) {
   }
   auto rig = trainer.train();
   ASSERT_TRUE(rig.ok()) << rig.message();
-  const double H0[4][4] = {{0, 90, 180, -90}, {-90, 0, 90, 180}, {180, -90, 0, 90}, {90, 180, -90, 0}};
+  const double H0[4][4] = {
+      {0, 90, 180, -90}, {-90, 0, 90, 180}, {180, -90, 0, 90}, {90, 180, -90, 0}};
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j)
-      EXPECT_NEAR(std::fabs(wrapDeg(rig->H[static_cast<size_t>(i)][static_cast<size_t>(j)] - H0[i][j])), 0.0, 2.0)
-          << "H(" << i << "," << j << ") = " << rig->H[static_cast<size_t>(i)][static_cast<size_t>(j)];
+      EXPECT_NEAR(
+          std::fabs(wrapDeg(rig->H[static_cast<size_t>(i)][static_cast<size_t>(j)] - H0[i][j])),
+          0.0, 2.0)
+          << "H(" << i << "," << j
+          << ") = " << rig->H[static_cast<size_t>(i)][static_cast<size_t>(j)];
   EXPECT_LT(rig->antisymmetry_error_deg, 2.0);
   EXPECT_LT(rig->circular_error_deg, 2.0);
   for (int c = 0; c < 4; ++c) {

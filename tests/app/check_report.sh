@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# check_report.sh BODYNAV WORLD BOARD OUT: runs a homing scenario and checks its report.json.
+set -euo pipefail
+bin="$1" world="$2" board="$3" out="$4"
+rm -rf "$out"
+"$bin" sim run --world "$world" --board "$board" --scenario homing --seed 7 --out "$out" --quiet
+python3 - "$out/report.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+need = ["world", "scenario", "seed", "success", "final_distance_m", "path_length_m", "taught_length_m",
+        "duration_s", "rotation_error_deg", "guidance_error_deg", "node_accuracy", "nodes", "frames",
+        "deadline_misses", "ms_per_frame"]
+missing = [k for k in need if k not in r]
+assert not missing, f"report lacks {missing}"
+problems = []
+if not r["success"]: problems.append(f"not successful ({r['final_distance_m']:.1f} m from the goal)")
+if r["final_distance_m"] > 2.0: problems.append("ended more than 2 m from the goal")
+if r["duration_s"] > 3 * r["taught_length_m"] / 1.0: problems.append("took more than 3x the taught time")
+if r["nodes"] < 4: problems.append(f"only {r['nodes']} nodes over {r['taught_length_m']} m")
+if r["node_accuracy"] < 0.9: problems.append(f"node accuracy {r['node_accuracy']:.2f} < 0.9")
+if r["rotation_error_deg"]["count"] == 0: problems.append("no rotation checkpoints")
+if r["rig"]["antisymmetry_error_deg"] > 10 or r["rig"]["circular_error_deg"] > 3:
+    problems.append(f"rig training errors {r['rig']}")
+print(json.dumps(r))
+if problems:
+    print("FAILED: " + "; ".join(problems)); sys.exit(1)
+print("scenario ok")
+PY
