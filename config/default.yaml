@@ -22,3 +22,5 @@ guide:
   smoothing_s: 0.8        # cue direction time constant [0, 10]
   hysteresis_deg: 12      # belt moves to another motor only past this [0, 90]
   arrive_confidence: 0.5  # filter confidence needed to say "arrived" [0, 1]
+  gamma_gate_deg: 15      # a node's rotation is used when within this of the tracked one [1, 180]
+  gamma_gain: 0.15        # share of the disagreement corrected per frame [0, 1]

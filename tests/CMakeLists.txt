@@ -16,7 +16,7 @@ bodynav_test(common_tests common/config_reader_test.cpp)
 bodynav_test(hal_tests hal/registry_test.cpp hal/replay_test.cpp)
 bodynav_test(sim_tests sim/world_test.cpp sim/renderer_test.cpp sim/walker_test.cpp)
 bodynav_test(app_tests app/sim_walk_test.cpp app/tuning_test.cpp)
-bodynav_test(core_algo_tests core/rig_training_test.cpp core/guidance_test.cpp)
+bodynav_test(core_algo_tests core/rig_training_test.cpp core/guidance_test.cpp core/shift_test.cpp)
 
 # Command-line errors: one clear line and a non-zero exit.
 function(bodynav_cli_error name regex)
@@ -30,6 +30,11 @@ bodynav_cli_error(unknown_route "has no route 'nowhere'" sim walk --world home -
 bodynav_cli_error(unknown_option "unknown option --speed" sim walk --world home --speed 3)
 bodynav_cli_error(bad_at "--at: '1,2' is not X,Y,YAW_DEG" sim render --world home --at 1,2 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
 bodynav_cli_error(bad_board "sim.yaml:[0-9]+: cameras.devices\\[0\\].hfov_deg: 500 is out of range" check --board ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/sim.yaml)
+bodynav_cli_error(compare_missing "bodynav: .*no-such\\.png: no such file" compare ${CMAKE_CURRENT_SOURCE_DIR}/no-such.png ${CMAKE_CURRENT_SOURCE_DIR}/no-such-b.png)
+bodynav_cli_error(compare_not_image "CMakeLists\\.txt: cannot read the image" compare ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+bodynav_cli_error(compare_one_image "compare needs two images" compare ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+bodynav_cli_error(compare_bad_features "--features: 'surf' is not one of orb, sift" compare a.png b.png --features surf)
+bodynav_cli_error(compare_missing_rig "no-rig\\.yaml" compare a.png b.png --rig ${CMAKE_CURRENT_SOURCE_DIR}/no-rig.yaml)
 
 if(BODYNAV_BUILD_BENCH)
   find_package(benchmark REQUIRED)
@@ -45,3 +50,9 @@ add_test(NAME scenario.corridor_homing
           ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/corridor.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-320.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/scenario-corridor)
 set_tests_properties(scenario.corridor_homing PROPERTIES LABELS scenario TIMEOUT 900)
+
+# The device loop (`bodynav run`) on a scripted simulated board.
+add_test(NAME scenario.run_loop
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/run_loop.sh $<TARGET_FILE:bodynav>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-run.yaml ${CMAKE_CURRENT_BINARY_DIR}/scenario-run)
+set_tests_properties(scenario.run_loop PROPERTIES LABELS scenario TIMEOUT 600)

@@ -29,6 +29,7 @@ SimState& stateFor(BuildContext& ctx) {
     st->settings.sensor.noise_sigma = sim->number("noise_sigma", 0, 30, 2.0);
     st->settings.sensor.exposure_drift_per_s = sim->number("exposure_drift_per_s", 0, 1, 0.04);
     st->settings.sensor.motion_blur = sim->boolean("motion_blur", false);
+    st->motion = sim->choice("motion", {"none", "route"}, "none");
     if (auto p = sim->optionalChild("rig_perturbation")) {
       auto& q = st->settings.perturbation;
       q.yaw_deg = p->number("yaw_deg", 0, 30, q.yaw_deg);
@@ -76,6 +77,9 @@ class SimCameraRig final : public CameraRig {
       if (!s) return s.error();
       st_.session = std::move(s).value();
     }
+    if (st_.motion == "route")
+      st_.walker =
+          std::make_unique<bs::Walker>(st_.session->route(), bs::WalkerParams{}, st_.settings.seed);
     buffers_.clear();
     for (const auto& m : mounts_)
       buffers_.emplace_back(static_cast<size_t>(m.info.width) * m.info.height, uint8_t{0});
@@ -90,6 +94,13 @@ class SimCameraRig final : public CameraRig {
     if (!st_.session || buffers_.empty()) return makeError("sim cameras: capture before open");
     auto& ss = *st_.session;
     const int64_t t = st_.clock->nowNs();
+    if (st_.walker) {  // walk the route up to the clock's time
+      while (!st_.walker->state().done &&
+             st_.walker->state().t_s + 0.05 < static_cast<double>(t) * 1e-9)
+        st_.walker->step(0.05);
+      ss.pose = st_.walker->state().pose;
+      ss.yaw_rate_rad_s = st_.walker->state().yaw_rate_rad_s;
+    }
     const double dt = count_ == 0 ? 0.0 : static_cast<double>(t - last_t_ns_) * 1e-9;
     out.frames.resize(mounts_.size());
     for (size_t c = 0; c < mounts_.size(); ++c) {

@@ -10,6 +10,7 @@
 #include "bodynav/hal/board.h"
 #include "sim/renderer.h"
 #include "sim/session.h"
+#include "sim/walker.h"
 
 namespace bodynav::hal::sim {
 
@@ -44,6 +45,10 @@ struct SimState {
   std::vector<ButtonEvent> injected;  // presses added by a test or driver
   std::vector<std::string> button_names;
   double long_press_ms = 800;
+  // motion: route — the body walks the session's route by the clock (for `bodynav run`);
+  // none — whoever drives the simulation sets session->pose.
+  std::string motion = "none";
+  std::unique_ptr<bodynav::sim::Walker> walker;
 };
 
 // nullptr when the board has no sim devices.

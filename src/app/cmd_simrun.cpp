@@ -5,18 +5,19 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <mutex>
+#include <thread>
 #include "args.h"
 #include "bodynav/hal/board.h"
 #include "commands.h"
-#include "core/guidance.h"
-#include "core/place_graph.h"
-#include "core/rig_training.h"
+#include "navigator.h"
 #include "sim/person.h"
 #include "sim/plan.h"
 #include "sim/sim_board.h"
@@ -67,69 +68,78 @@ const char* kHelp =
 
 }  // namespace
 
-int cmdSimRun(int argc, char** argv, int first) {
-  auto args =
-      Args::parse(argc, argv, first, {"world", "scenario", "seed", "out", "board", "config"},
-                  {"help", "quiet"});
-  if (!args) return fail(args.message());
-  const Args& a = args.value();
-  if (a.has("help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (!a.has("world") || !a.has("seed") || !a.has("out") || !a.has("scenario"))
-    return fail("sim run needs --world, --scenario, --seed and --out (see --help)");
-  const std::string scenario = a.get("scenario");
-  if (scenario != "homing" && scenario != "replay" && scenario != "point-to-point")
-    return fail("--scenario: '" + scenario + "' is not one of: homing, replay, point-to-point");
-  auto seedr = parseInteger("--seed", a.get("seed"), 0, 1'000'000'000);
-  if (!seedr) return fail(seedr.message());
-  const uint64_t seed = static_cast<uint64_t>(seedr.value());
-  const bool quiet = a.has("quiet");
-  const std::string out = a.get("out");
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) return fail(out + ": cannot create output folder: " + ec.message());
-  auto cfg = findShipped("config", a.get("config", "default"));
-  if (!cfg) return fail(cfg.message());
-  auto tuning_r = loadTuning(cfg.value());
-  if (!tuning_r) return fail(tuning_r.message());
-  const core::Tuning tuning = tuning_r.value();
+struct ScenarioSpec {
+  std::string world, scenario, out, board = "sim", config = "default";
+  uint64_t seed = 1;
+  bool quiet = true;
+};
 
-  auto bpath = findShipped("board", a.get("board", "sim"));
-  if (!bpath) return fail(bpath.message());
+struct ScenarioReport {
+  std::string json;
+  bool success = false;
+  double final_distance_m = 0, rot_median = 0, rot_p95 = 0, guide_median = 0, node_accuracy = 0;
+  double antisym = 0, circular = 0, ms_median = 0, wall_s = 0, path_m = 0, taught_m = 0;
+  size_t nodes = 0;
+};
+
+// What the simulated person feels: the belt's current patterns, read back from the sim belt.
+sim::Felt readBelt(const hal::sim::SimState& st, const std::vector<double>& az) {
+  sim::Felt f;
+  size_t on = 0;
+  double sx = 0, sy = 0;
+  uint16_t pulses = 0;
+  for (size_t m = 0; m < st.belt_now.size(); ++m) {
+    const auto& p = st.belt_now[m];
+    if (p.intensity <= 0) continue;
+    ++on;
+    pulses = p.pulses;
+    sx += p.intensity * std::cos(az[m] * M_PI / 180);
+    sy += p.intensity * std::sin(az[m] * M_PI / 180);
+  }
+  if (on == 0) return f;
+  if (on == st.belt_now.size() && on > 2) {  // the whole belt: arrived (3 pulses) or lost (1)
+    f.stop = true;
+    f.lost = pulses == 1;
+    return f;
+  }
+  f.go = true;
+  f.direction_deg = std::atan2(sy, sx) * 180 / M_PI;
+  return f;
+}
+
+Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
+  const std::string& scenario = spec.scenario;
+  if (scenario != "homing" && scenario != "replay" && scenario != "point-to-point")
+    return makeError("--scenario: '" + scenario +
+                     "' is not one of: homing, replay, point-to-point");
+  std::error_code ec;
+  fs::create_directories(spec.out, ec);
+  if (ec) return makeError(spec.out + ": cannot create output folder: " + ec.message());
+  auto cfg = findShipped("config", spec.config);
+  if (!cfg) return cfg.error();
+  auto tuning_r = loadTuning(cfg.value());
+  if (!tuning_r) return tuning_r.error();
+  const core::Tuning tuning = tuning_r.value();
+  auto bpath = findShipped("board", spec.board);
+  if (!bpath) return bpath.error();
   auto board_r = hal::Registry::instance().loadBoard(bpath.value());
-  if (!board_r) return fail(board_r.message());
+  if (!board_r) return board_r.error();
   hal::Board board = std::move(board_r).value();
   auto* st = hal::sim::simState(board);
-  if (!st) return fail(bpath.value() + ": not a simulated board");
-  st->settings.world = a.get("world");
-  st->settings.seed = seed;
-  if (auto s = board.openAll(); !s) return fail(s.message());
+  if (!st) return makeError(bpath.value() + ": not a simulated board");
+  st->settings.world = spec.world;
+  st->settings.seed = spec.seed;
+  if (auto s = board.openAll(); !s) return s.error();
   auto& ss = *st->session;
   const sim::World& world = ss.world();
   auto* clock = dynamic_cast<hal::SimClock*>(board.clock.get());
   const double rate = tuning.loop.rate_hz;
   const double dt = 1.0 / rate;
   const int64_t dt_ns = static_cast<int64_t>(1e9 / rate);
-  const size_t ncam = board.cameras->cameraCount();
-
-  auto extractor = core::makeExtractor(tuning.features.type, tuning.features.per_camera);
-  core::FeatureSet obs(extractor->kind(), tuning.features.per_camera * ncam);
-  hal::FrameSet frames;
-  std::vector<double> ms_frame;
-  auto captureAndExtract = [&](core::FeatureSet& into) -> Status {
-    if (auto s = board.cameras->capture(frames); !s) return s;
-    into.clear();
-    for (size_t c = 0; c < frames.frames.size(); ++c) {
-      const auto& f = frames.frames[c];
-      extractor->extract(f.data, f.width, f.height, f.stride_bytes, static_cast<uint8_t>(c), into);
-    }
-    return {};
-  };
+  const uint64_t seed = spec.seed;
   const auto wall0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return static_cast<double>(clock->nowNs()) * 1e-9; };
 
-  // 1. Rig training: turn in place twice at the world's spin point.
   const sim::Route* spin = nullptr;
   const sim::Route* route = nullptr;
   for (const auto& r : world.routes) {
@@ -137,73 +147,54 @@ int cmdSimRun(int argc, char** argv, int first) {
     if (r.kind == sim::Route::Kind::Path && !route) route = &r;
   }
   if (!spin || !route)
-    return fail("world '" + world.name + "' needs a spin route and a path route");
-  std::vector<core::CameraBearing> init;
-  for (size_t c = 0; c < ncam; ++c) {
-    core::CameraBearing b;
-    b.width = board.cameras->info(c).width;
-    b.height = board.cameras->info(c).height;
-    init.push_back(b);
-  }
-  core::TrainingParams tp;
-  tp.turns = spin->turns;
-  tp.ratio = static_cast<float>(tuning.features.ratio);
-  core::RigTrainer trainer(init, tp);
-  auto train_extractor =
-      core::makeExtractor(tuning.features.type, std::min<size_t>(150, tuning.features.per_camera));
-  core::FeatureSet tfs(train_extractor->kind(), 150 * ncam);
+    return makeError("world '" + world.name + "' needs a spin route and a path route");
+
+  Navigator nav(board, tuning);
+  Stats ms_frame;
+  // 1. Rig training: turn in place twice at the world's spin point.
+  nav.startTraining(spin->turns);
   {
     sim::Walker w(*spin, sim::WalkerParams{}, seed);
-    double t = 0;
-    for (bool first_frame = true;; first_frame = false) {
-      const auto& ws = first_frame ? w.state() : w.step(dt);
+    for (bool first = true;; first = false) {
+      const auto& ws = first ? w.state() : w.step(dt);
       ss.pose = ws.pose;
       ss.yaw_rate_rad_s = ws.yaw_rate_rad_s;
-      if (auto s = board.cameras->capture(frames); !s) return fail(s.message());
-      tfs.clear();
-      for (size_t c = 0; c < frames.frames.size(); ++c) {
-        const auto& f = frames.frames[c];
-        train_extractor->extract(f.data, f.width, f.height, f.stride_bytes, static_cast<uint8_t>(c),
-                                 tfs);
-      }
-      trainer.add(tfs, t);
-      t += dt;
+      auto r = nav.step(elapsed(), dt);
+      if (!r) return r.error();
       clock->advanceNs(dt_ns);
       if (ws.done) break;
     }
   }
-  auto rig_r = trainer.train();
-  if (!rig_r) return fail(rig_r.message());
-  const core::RigModel rig = rig_r.value();
-  if (!quiet)
+  if (auto s = nav.finishTraining(); !s) return s.error();
+  const core::RigModel& rig = nav.rig();
+  if (!spec.quiet)
     std::fprintf(
         stderr, "sim run %s/%s seed %llu: rig trained (antisymmetry %.2f deg, circular %.2f deg)\n",
         world.name.c_str(), scenario.c_str(), static_cast<unsigned long long>(seed),
         rig.antisymmetry_error_deg, rig.circular_error_deg);
 
   // 2. Recording walk; the MARK button is pressed at each named place the route passes.
-  core::PlaceGraph graph(tuning, extractor->kind());
+  if (auto s = nav.startRecording(); !s) return s.error();
   std::vector<TruePose> node_pose;
   std::vector<sim::Vec2> taught;
   double taught_time = 0;
   std::vector<std::string> marked;
   {
     sim::Walker w(*route, sim::WalkerParams{}, seed + 1000);
-    for (bool first_frame = true;; first_frame = false) {
-      const auto& ws = first_frame ? w.state() : w.step(dt);
+    for (bool first = true;; first = false) {
+      const auto& ws = first ? w.state() : w.step(dt);
       ss.pose = ws.pose;
       ss.yaw_rate_rad_s = ws.yaw_rate_rad_s;
-      const auto t0 = std::chrono::steady_clock::now();
-      if (auto s = captureAndExtract(obs); !s) return fail(s.message());
-      const auto step = graph.observe(obs, ws.t_s, rig);
-      ms_frame.push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      if (step.created)
+      auto r = nav.step(elapsed(), dt);
+      if (!r) return r.error();
+      ms_frame.add(r->process_ms);
+      if (r->record.created)
         node_pose.push_back({ws.pose.x_m, ws.pose.y_m, ws.pose.yaw_rad * 180 / M_PI});
       for (const auto& p : world.places)
         if (std::hypot(p.at.x - ws.pose.x_m, p.at.y - ws.pose.y_m) < 1.2 &&
-            std::find(marked.begin(), marked.end(), p.name) == marked.end() && graph.size() > 2) {
-          graph.mark(p.name);
+            std::find(marked.begin(), marked.end(), p.name) == marked.end() &&
+            nav.graph().size() > 2) {
+          nav.mark(p.name);
           marked.push_back(p.name);
         }
       taught.push_back({ws.pose.x_m, ws.pose.y_m});
@@ -214,9 +205,11 @@ int cmdSimRun(int argc, char** argv, int first) {
       }
     }
   }
+  nav.stopRecording();
+  const core::PlaceGraph& graph = nav.graph();
   const double taught_len = route->length();
-  if (graph.size() < 2) return fail("recording made fewer than 2 nodes");
-  if (!quiet)
+  if (graph.size() < 2) return makeError("recording made fewer than 2 nodes");
+  if (!spec.quiet)
     std::fprintf(stderr, "  recorded %zu nodes over %.0f m in %.0f s; %zu places marked\n",
                  graph.size(), taught_len, taught_time, marked.size());
 
@@ -231,25 +224,44 @@ int cmdSimRun(int argc, char** argv, int first) {
              node_pose.front().yaw_deg * M_PI / 180, 0};
   } else if (scenario == "point-to-point") {
     // The marked place nearest the middle of the recording.
-    goal = graph.size() / 2;
+    goal = static_cast<uint32_t>(graph.size() / 2);
     size_t best = SIZE_MAX;
     for (const auto& n : graph.nodes())
       if (!n.mark.empty()) {
         const size_t d = static_cast<size_t>(
-            std::abs(static_cast<long>(n.id) - static_cast<long>(graph.size() / 2)));
+            std::labs(static_cast<long>(n.id) - static_cast<long>(graph.size() / 2)));
         if (d < best) best = d, goal = n.id;
       }
   }
   const TruePose goal_pose = node_pose[goal];
+  // The straight-line and taught distances the user would have to walk.
+  double taught_to_goal = 0;
+  {
+    // Taught path length between the start node's and goal's creation points.
+    auto idxNear = [&](const TruePose& p) {
+      size_t bi = 0;
+      double bd = 1e18;
+      for (size_t i = 0; i < taught.size(); ++i) {
+        const double d = std::hypot(taught[i].x - p.x, taught[i].y - p.y);
+        if (d < bd) bd = d, bi = i;
+      }
+      return bi;
+    };
+    size_t a = scenario == "replay" ? 0 : taught.size() - 1, b = idxNear(goal_pose);
+    if (scenario == "homing") b = 0;
+    if (a > b) std::swap(a, b);
+    for (size_t i = a + 1; i <= b; ++i)
+      taught_to_goal += std::hypot(taught[i].x - taught[i - 1].x, taught[i].y - taught[i - 1].y);
+  }
+  const double time_limit =
+      3.0 * taught_time * std::max(0.05, taught_to_goal / std::max(taught_len, 1e-9));
 
-  // 4. Guided walk.
-  core::Guide guide(graph, rig, tuning);
-  guide.start(start_node, goal);
+  // 4. Guided walk: the person feels only the belt.
+  if (auto s = nav.guideTo(goal, start_node); !s) return s.error();
   sim::Person person(world, start, sim::PersonParams{}, seed + 2000);
   std::vector<double> belt_az;
   for (size_t m = 0; m < board.belt->motorCount(); ++m)
     belt_az.push_back(board.belt->motorAzimuthDeg(m));
-  std::vector<float> intensity;
   std::vector<sim::Vec2> guided{{start.x_m, start.y_m}};
   struct Arrow {
     sim::Vec2 at;
@@ -260,23 +272,17 @@ int cmdSimRun(int argc, char** argv, int first) {
   size_t node_ok = 0, frames_n = 0, deadline_misses = 0;
   bool arrived = false;
   double t = 0;
-  const double t_limit = 3.0 * taught_time;
-  core::CueKind last_kind = core::CueKind::None;
-  int last_motor_key = -1;
-  while (t <= t_limit) {
+  while (t <= time_limit) {
     ss.pose = person.pose();
     ss.yaw_rate_rad_s = person.yawRate();
-    const auto t0 = std::chrono::steady_clock::now();
-    if (auto s = captureAndExtract(obs); !s) return fail(s.message());
-    const core::GuideStep gs = guide.step(obs, dt);
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    ms_frame.push_back(ms);
-    if (ms > 1000.0 / rate) ++deadline_misses;
+    auto fr = nav.step(elapsed(), dt);
+    if (!fr) return fr.error();
+    const core::GuideStep& gs = fr->guide;
+    ms_frame.add(fr->process_ms);
+    if (fr->process_ms > 1000.0 / rate) ++deadline_misses;
     ++frames_n;
     const auto& p = person.pose();
     const double yaw_deg = p.yaw_rad * 180 / M_PI;
-    // Ground truth: nearest node by creation position.
     uint32_t nearest = 0;
     double nd = 1e18;
     for (uint32_t i = 0; i < node_pose.size(); ++i) {
@@ -297,53 +303,20 @@ int cmdSimRun(int argc, char** argv, int first) {
       if (frames_n % 40 == 0)
         arrows.push_back({{p.x_m, p.y_m}, yaw_deg + gs.cue.direction_body_deg});
     }
-    // Cue → belt and audio (only on change), and what the person feels.
-    sim::Felt felt;
-    if (gs.cue.kind == core::CueKind::Go || gs.cue.kind == core::CueKind::TurnAround) {
-      core::directionToMotors(gs.cue.direction_body_deg, belt_az, gs.cue.strength, intensity);
-      int key = 0;
-      for (size_t m = 0; m < intensity.size(); ++m)
-        key = key * 31 + static_cast<int>(intensity[m] * 10);
-      if (key != last_motor_key || gs.cue.kind != last_kind) {
-        (void)board.belt->allOff();
-        for (size_t m = 0; m < intensity.size(); ++m)
-          if (intensity[m] > 0) {
-            hal::MotorPattern mp{
-                intensity[m],
-                static_cast<uint16_t>(gs.cue.kind == core::CueKind::TurnAround ? 3 : 2), 80, 60,
-                1000};
-            (void)board.belt->set(m, mp);
-          }
-        hal::AudioCue ac;
-        ac.pan = static_cast<float>(-std::sin(gs.cue.direction_body_deg * M_PI / 180));
-        ac.frequency_hz = std::fabs(gs.cue.direction_body_deg) < 90 ? 880.0f : 440.0f;
-        (void)board.audio->play(ac);
-        last_motor_key = key;
-      }
-      // The person reads the belt: the intensity-weighted direction of the active motors.
-      double sx = 0, sy = 0;
-      for (size_t m = 0; m < intensity.size(); ++m) {
-        sx += intensity[m] * std::cos(belt_az[m] * M_PI / 180);
-        sy += intensity[m] * std::sin(belt_az[m] * M_PI / 180);
-      }
-      felt.go = true;
-      felt.direction_deg = std::atan2(sy, sx) * 180 / M_PI;
-    } else if (gs.cue.kind != last_kind) {
-      (void)board.belt->allOff();
-      const bool arrive = gs.cue.kind == core::CueKind::Arrived;
-      for (size_t m = 0; m < belt_az.size(); ++m)
-        (void)board.belt->set(
-            m, hal::MotorPattern{1.0f, static_cast<uint16_t>(arrive ? 3 : 1),
-                                 static_cast<uint16_t>(arrive ? 300 : 150), 200, 2000});
-      hal::AudioCue ac;
-      ac.kind = hal::AudioCue::Kind::Word;
-      ac.word = arrive ? "arrived" : "lost";
-      (void)board.audio->play(ac);
-      last_motor_key = -1;
-    }
-    if (gs.cue.kind == core::CueKind::Lost) felt.stop = felt.lost = true;
-    last_kind = gs.cue.kind;
-    person.feel(t, felt);
+    if (std::getenv("BODYNAV_TRACE"))
+      std::fprintf(
+          stderr,
+          "t %.1f pos %.2f,%.2f yaw %.0f | node %u (true %u) conf %.2f next %u gamma %.1f (true "
+          "%.1f) dir %.0f kind %d\n",
+          t, p.x_m, p.y_m, yaw_deg, gs.node, nearest, gs.confidence, gs.next, gs.gamma_deg,
+          gs.node != core::kNoNode ? core::wrapDeg(yaw_deg - node_pose[gs.node].yaw_deg) : 0.0,
+          gs.cue.direction_body_deg, static_cast<int>(gs.cue.kind));
+    if (std::getenv("BODYNAV_TRACE") && nav.guide())
+      for (const auto& sc : nav.guide()->filter().lastScores())
+        std::fprintf(stderr, "    node %u (%.1f m away): %d matches, psi %.1f, lik %.1f\n", sc.node,
+                     std::hypot(node_pose[sc.node].x - p.x_m, node_pose[sc.node].y - p.y_m),
+                     sc.matches, sc.psi, sc.likelihood);
+    person.feel(t, readBelt(*st, belt_az));
     if (gs.cue.kind == core::CueKind::Arrived) {
       arrived = true;
       break;
@@ -354,40 +327,52 @@ int cmdSimRun(int argc, char** argv, int first) {
     clock->advanceNs(dt_ns);
   }
   const auto& pf = person.pose();
-  const double final_dist = std::hypot(pf.x_m - goal_pose.x, pf.y_m - goal_pose.y);
-  const bool success = arrived && final_dist <= 2.0 && t <= t_limit;
-  Stats msf;
-  for (double m : ms_frame) msf.add(m);
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-
-  // Report.
-  const std::string rp = (fs::path(out) / "report.json").string();
+  ScenarioReport rep;
+  rep.final_distance_m = std::hypot(pf.x_m - goal_pose.x, pf.y_m - goal_pose.y);
+  rep.success = arrived && rep.final_distance_m <= 2.0 && t <= time_limit;
+  rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  rep.rot_median = rot_err.pct(0.5);
+  rep.rot_p95 = rot_err.pct(0.95);
+  rep.guide_median = guide_err.pct(0.5);
+  rep.node_accuracy = frames_n ? static_cast<double>(node_ok) / frames_n : 0.0;
+  rep.antisym = rig.antisymmetry_error_deg;
+  rep.circular = rig.circular_error_deg;
+  rep.ms_median = ms_frame.pct(0.5);
+  rep.nodes = graph.size();
+  rep.path_m = person.walked();
+  rep.taught_m = taught_to_goal;
   {
-    std::ofstream f(rp);
-    char b[512];
+    char b[900];
     std::snprintf(b, sizeof b,
                   "{\"world\": \"%s\", \"scenario\": \"%s\", \"seed\": %llu, \"success\": %s, "
                   "\"final_distance_m\": %.3f, \"path_length_m\": %.3f, \"taught_length_m\": %.3f, "
                   "\"duration_s\": %.2f,\n",
                   world.name.c_str(), scenario.c_str(), static_cast<unsigned long long>(seed),
-                  success ? "true" : "false", final_dist, person.walked(), taught_len, t);
-    f << b;
-    f << " \"rotation_error_deg\": " << rot_err.json() << ",\n";
-    f << " \"guidance_error_deg\": " << guide_err.json() << ",\n";
+                  rep.success ? "true" : "false", rep.final_distance_m, person.walked(),
+                  taught_to_goal, t);
+    rep.json = b;
+    rep.json += " \"rotation_error_deg\": " + rot_err.json() + ",\n";
+    rep.json += " \"guidance_error_deg\": " + guide_err.json() + ",\n";
     std::snprintf(
         b, sizeof b,
         " \"node_accuracy\": %.4f, \"nodes\": %zu, \"frames\": %zu, \"deadline_misses\": %zu,\n"
         " \"ms_per_frame\": {\"median\": %.2f, \"p95\": %.2f},\n"
         " \"rig\": {\"antisymmetry_error_deg\": %.3f, \"circular_error_deg\": %.3f},\n"
-        " \"arrived\": %s, \"wall_time_s\": %.1f}\n",
-        frames_n ? static_cast<double>(node_ok) / frames_n : 0.0, graph.size(), frames_n,
-        deadline_misses, msf.pct(0.5), msf.pct(0.95), rig.antisymmetry_error_deg,
-        rig.circular_error_deg, arrived ? "true" : "false", wall_s);
-    f << b;
-    if (!f.flush()) return fail(rp + ": write failed");
+        " \"arrived\": %s, \"taught_route_m\": %.2f, \"taught_time_s\": %.2f, \"time_limit_s\": "
+        "%.2f,"
+        " \"marked_places\": %zu, \"wall_time_s\": %.1f}\n",
+        rep.node_accuracy, graph.size(), frames_n, deadline_misses, ms_frame.pct(0.5),
+        ms_frame.pct(0.95), rig.antisymmetry_error_deg, rig.circular_error_deg,
+        arrived ? "true" : "false", taught_len, taught_time, time_limit, marked.size(), rep.wall_s);
+    rep.json += b;
   }
-  // Picture: plan, taught route (blue), guided path (red), nodes, cue arrows.
+  const std::string rp = (fs::path(spec.out) / "report.json").string();
+  {
+    std::ofstream f(rp);
+    f << rep.json;
+    if (!f.flush()) return makeError(rp + ": write failed");
+  }
+  // Picture: plan, taught route (blue), guided path (red), nodes, cue arrows (green).
   std::vector<sim::PlanPath> paths;
   sim::PlanPath tp_path;
   tp_path.points = taught;
@@ -404,20 +389,213 @@ int cmdSimRun(int argc, char** argv, int first) {
                  {ar.at.x + 1.5 * std::cos(ar.world_deg * M_PI / 180),
                   ar.at.y + 1.5 * std::sin(ar.world_deg * M_PI / 180)}};
     ap.r = 20, ap.g = 160, ap.b = 40;
-    ap.thickness = 2;
     paths.push_back(ap);
   }
   std::vector<sim::PlanMarker> markers;
   for (size_t i = 0; i < node_pose.size(); ++i)
     markers.push_back({{node_pose[i].x, node_pose[i].y}, i == goal ? "goal" : "", 120, 120, 120});
-  if (auto s = sim::drawPlan(world, paths, markers, (fs::path(out) / "run.png").string()); !s)
-    return fail(s.message());
+  if (auto s = sim::drawPlan(world, paths, markers, (fs::path(spec.out) / "run.png").string()); !s)
+    return s.error();
+  return rep;
+}
+
+int cmdSimRun(int argc, char** argv, int first) {
+  auto args =
+      Args::parse(argc, argv, first, {"world", "scenario", "seed", "out", "board", "config"},
+                  {"help", "quiet"});
+  if (!args) return fail(args.message());
+  const Args& a = args.value();
+  if (a.has("help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (!a.has("world") || !a.has("seed") || !a.has("out") || !a.has("scenario"))
+    return fail("sim run needs --world, --scenario, --seed and --out (see --help)");
+  auto seedr = parseInteger("--seed", a.get("seed"), 0, 1'000'000'000);
+  if (!seedr) return fail(seedr.message());
+  ScenarioSpec spec;
+  spec.world = a.get("world");
+  spec.scenario = a.get("scenario");
+  spec.seed = static_cast<uint64_t>(seedr.value());
+  spec.out = a.get("out");
+  spec.board = a.get("board", "sim");
+  spec.config = a.get("config", "default");
+  spec.quiet = a.has("quiet");
+  auto rep = runScenario(spec);
+  if (!rep) return fail(rep.message());
   std::printf(
-      "%s %s seed %llu: %s, %.1f m from goal, walked %.0f m (taught %.0f m) in %.0f s; "
-      "rotation error median %.1f deg, node accuracy %.0f %%; report %s\n",
-      world.name.c_str(), scenario.c_str(), static_cast<unsigned long long>(seed),
-      success ? "SUCCESS" : "FAILED", final_dist, person.walked(), taught_len, t, rot_err.pct(0.5),
-      frames_n ? 100.0 * node_ok / frames_n : 0.0, rp.c_str());
+      "%s %s seed %llu: %s, %.1f m from goal, walked %.0f m (taught %.0f m); rotation error median "
+      "%.1f deg, "
+      "node accuracy %.0f %%; %.0f s; report %s/report.json, picture %s/run.png\n",
+      spec.world.c_str(), spec.scenario.c_str(), static_cast<unsigned long long>(spec.seed),
+      rep->success ? "SUCCESS" : "FAILED", rep->final_distance_m, rep->path_m, rep->taught_m,
+      rep->rot_median, 100 * rep->node_accuracy, rep->wall_s, spec.out.c_str(), spec.out.c_str());
+  return 0;
+}
+
+namespace {
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  size_t pos = 0;
+  while (pos <= s.size()) {
+    const size_t e = s.find(',', pos);
+    const std::string part = s.substr(pos, e == std::string::npos ? std::string::npos : e - pos);
+    if (!part.empty()) out.push_back(part);
+    if (e == std::string::npos) break;
+    pos = e + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+int cmdSimBatch(int argc, char** argv, int first) {
+  auto args =
+      Args::parse(argc, argv, first,
+                  {"worlds", "scenarios", "seeds", "out", "board", "config", "jobs"}, {"help"});
+  if (!args) return fail(args.message());
+  const Args& a = args.value();
+  if (a.has("help") || !a.has("worlds") || !a.has("out")) {
+    std::fputs(
+        "usage: bodynav sim batch --worlds A,B --scenarios homing,replay,point-to-point --seeds "
+        "1-10\n"
+        "                         --out DIR [--jobs N] [--board FILE] [--config FILE]\n"
+        "Runs every world × scenario × seed (N at a time, default 2), writes "
+        "DIR/<world>-<scenario>-<seed>/,\n"
+        "prints a summary table and writes DIR/summary.json.\n",
+        a.has("help") ? stdout : stderr);
+    return a.has("help") ? 0 : 1;
+  }
+  const auto worlds = splitList(a.get("worlds"));
+  const auto scenarios = splitList(a.get("scenarios", "homing,replay,point-to-point"));
+  long s0 = 1, s1 = 3;
+  {
+    const std::string sr = a.get("seeds", "1-3");
+    const auto dash = sr.find('-');
+    auto x = parseInteger("--seeds", sr.substr(0, dash), 0, 1'000'000'000);
+    if (!x) return fail(x.message());
+    s0 = s1 = x.value();
+    if (dash != std::string::npos) {
+      auto y = parseInteger("--seeds", sr.substr(dash + 1), s0, 1'000'000'000);
+      if (!y) return fail(y.message());
+      s1 = y.value();
+    }
+  }
+  auto jobs_r = parseInteger("--jobs", a.get("jobs", "2"), 1, 64);
+  if (!jobs_r) return fail(jobs_r.message());
+  std::vector<ScenarioSpec> specs;
+  for (const auto& w : worlds)
+    for (const auto& sc : scenarios)
+      for (long s = s0; s <= s1; ++s) {
+        ScenarioSpec sp;
+        sp.world = w;
+        sp.scenario = sc;
+        sp.seed = static_cast<uint64_t>(s);
+        sp.out = (fs::path(a.get("out")) / (w + "-" + sc + "-" + std::to_string(s))).string();
+        sp.board = a.get("board", "sim");
+        sp.config = a.get("config", "default");
+        specs.push_back(sp);
+      }
+  std::vector<std::optional<ScenarioReport>> reps(specs.size());
+  std::vector<std::string> errors(specs.size());
+  std::mutex mu;
+  size_t next = 0, finished = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto worker = [&] {
+    while (true) {
+      size_t i;
+      {
+        std::lock_guard<std::mutex> l(mu);
+        if (next >= specs.size()) return;
+        i = next++;
+      }
+      auto r = runScenario(specs[i]);
+      std::lock_guard<std::mutex> l(mu);
+      if (r)
+        reps[i] = r.value();
+      else
+        errors[i] = r.message();
+      ++finished;
+      std::fprintf(stderr, "[%zu/%zu] %s %s %llu: %s\n", finished, specs.size(),
+                   specs[i].world.c_str(), specs[i].scenario.c_str(),
+                   static_cast<unsigned long long>(specs[i].seed),
+                   r ? (r->success ? "success" : "FAILED") : ("error: " + errors[i]).c_str());
+    }
+  };
+  std::vector<std::thread> pool;
+  for (long j = 0; j < jobs_r.value(); ++j) pool.emplace_back(worker);
+  for (auto& th : pool) th.join();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Summary per world and overall.
+  std::map<std::string, std::vector<const ScenarioReport*>> by_world;
+  std::vector<const ScenarioReport*> all;
+  for (size_t i = 0; i < specs.size(); ++i)
+    if (reps[i]) by_world[specs[i].world].push_back(&*reps[i]), all.push_back(&*reps[i]);
+  auto summarize = [](const std::vector<const ScenarioReport*>& v, size_t expected) {
+    Stats rot, rot95, acc, as, circ;
+    size_t ok = 0;
+    for (const auto* r : v) {
+      ok += r->success;
+      rot.add(r->rot_median);
+      rot95.add(r->rot_p95);
+      acc.add(r->node_accuracy);
+      as.add(r->antisym);
+      circ.add(r->circular);
+    }
+    char b[512];
+    std::snprintf(b, sizeof b,
+                  "{\"runs\": %zu, \"completed\": %zu, \"success_rate\": %.3f, "
+                  "\"rotation_error_median_deg\": %.2f, "
+                  "\"rotation_error_p95_deg\": %.2f, \"node_accuracy_median\": %.3f, "
+                  "\"antisymmetry_max_deg\": %.2f, "
+                  "\"circular_max_deg\": %.2f}",
+                  expected, v.size(), expected ? static_cast<double>(ok) / expected : 0.0,
+                  rot.pct(0.5), rot95.pct(0.5), acc.pct(0.5), as.max(), circ.max());
+    return std::string(b);
+  };
+  std::printf("%-13s %6s %8s %9s %9s %9s %8s %8s\n", "world", "runs", "success", "rot_med",
+              "rot_p95", "node_acc", "antisym", "circ");
+  std::string json = "{\"wall_time_s\": " + std::to_string(wall) + ", \"worlds\": {";
+  bool firstw = true;
+  for (const auto& w : worlds) {
+    const auto& v = by_world[w];
+    const size_t expected = scenarios.size() * static_cast<size_t>(s1 - s0 + 1);
+    size_t ok = 0;
+    Stats rot, rot95, acc, as, circ;
+    for (const auto* r : v) {
+      ok += r->success;
+      rot.add(r->rot_median);
+      rot95.add(r->rot_p95);
+      acc.add(r->node_accuracy);
+      as.add(r->antisym);
+      circ.add(r->circular);
+    }
+    std::printf("%-13s %6zu %7.0f%% %8.1f° %8.1f° %8.0f%% %7.1f° %7.1f°\n", w.c_str(), expected,
+                expected ? 100.0 * ok / expected : 0.0, rot.pct(0.5), rot95.pct(0.5),
+                100 * acc.pct(0.5), as.max(), circ.max());
+    json += std::string(firstw ? "" : ", ") + "\"" + w + "\": " + summarize(v, expected);
+    firstw = false;
+  }
+  json += "}, \"overall\": " + summarize(all, specs.size()) + ", \"runs\": [";
+  for (size_t i = 0; i < specs.size(); ++i) {
+    json += i ? ",\n" : "\n";
+    json += reps[i] ? reps[i]->json
+                    : "{\"world\": \"" + specs[i].world + "\", \"error\": \"" + errors[i] + "\"}";
+  }
+  json += "]}\n";
+  size_t ok = 0;
+  for (const auto* r : all) ok += r->success;
+  std::printf("overall: %zu/%zu successful (%.0f%%) in %.0f s\n", ok, specs.size(),
+              specs.empty() ? 0.0 : 100.0 * ok / specs.size(), wall);
+  const std::string sp = (fs::path(a.get("out")) / "summary.json").string();
+  std::ofstream f(sp);
+  f << json;
+  if (!f.flush()) return fail(sp + ": write failed");
+  std::printf("summary: %s\n", sp.c_str());
+  for (const auto& e : errors)
+    if (!e.empty()) return 1;
   return 0;
 }
 

@@ -9,5 +9,8 @@ int cmdSimRender(int argc, char** argv, int first);
 int cmdCheck(int argc, char** argv, int first);
 int cmdTrain(int argc, char** argv, int first);
 int cmdSimRun(int argc, char** argv, int first);
+int cmdSimBatch(int argc, char** argv, int first);
+int cmdRun(int argc, char** argv, int first);
+int cmdCompare(int argc, char** argv, int first);
 
 }  // namespace bodynav::app

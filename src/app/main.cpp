@@ -14,10 +14,13 @@ const char* kHelp =
     "  sim walk     walk a simulated person through a world and record the cameras' frames\n"
     "  sim render   render one frame set at a given pose\n"
     "  sim run      closed loop: train the rig, record a route, guide a simulated person home\n"
+    "  sim batch    many sim runs (worlds × scenarios × seeds) on all cores, with a summary\n"
     "Navigation:\n"
+    "  run          the navigator loop on a board (the device service's job)\n"
     "  train        learn the rig model from a turn-in-place recording\n"
     "Tools:\n"
-    "  check        validate a board file or tuning file\n";
+    "  check        validate a board file or tuning file\n"
+    "  compare      similarity and horizontal shift (rotation with --rig) between two images\n";
 
 }  // namespace
 
@@ -33,11 +36,14 @@ int main(int argc, char** argv) {
     if (sub == "walk") return cmdSimWalk(argc, argv, 3);
     if (sub == "render") return cmdSimRender(argc, argv, 3);
     if (sub == "run") return cmdSimRun(argc, argv, 3);
-    std::fprintf(stderr, "bodynav: sim needs walk, render or run (see bodynav --help)\n");
+    if (sub == "batch") return cmdSimBatch(argc, argv, 3);
+    std::fprintf(stderr, "bodynav: sim needs walk, render, run or batch (see bodynav --help)\n");
     return 1;
   }
   if (cmd == "check") return cmdCheck(argc, argv, 2);
   if (cmd == "train") return cmdTrain(argc, argv, 2);
+  if (cmd == "run") return cmdRun(argc, argv, 2);
+  if (cmd == "compare") return cmdCompare(argc, argv, 2);
   std::fprintf(stderr, "bodynav: unknown command '%s' (see bodynav --help)\n", cmd.c_str());
   return 1;
 }

@@ -45,6 +45,8 @@ core::Tuning read(config::Reader& r) {
     t.guide.smoothing_s = s->number("smoothing_s", 0, 10, t.guide.smoothing_s);
     t.guide.hysteresis_deg = s->number("hysteresis_deg", 0, 90, t.guide.hysteresis_deg);
     t.guide.arrive_confidence = s->number("arrive_confidence", 0, 1, t.guide.arrive_confidence);
+    t.guide.gamma_gate_deg = s->number("gamma_gate_deg", 1, 180, t.guide.gamma_gate_deg);
+    t.guide.gamma_gain = s->number("gamma_gain", 0, 1, t.guide.gamma_gain);
   }
   r.finish();
   return t;

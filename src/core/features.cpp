@@ -50,11 +50,14 @@ namespace {
 
 class CvExtractor final : public FeatureExtractor {
  public:
-  CvExtractor(DescriptorKind kind, size_t per_camera) : kind_(kind), per_camera_(per_camera) {
+  CvExtractor(DescriptorKind kind, size_t per_camera, const ExtractorOptions& opt)
+      : kind_(kind), per_camera_(per_camera), upright_(opt.upright) {
     if (kind == DescriptorKind::Orb) {
       // FAST threshold lowered from 20: indoor walls are often low-contrast.
-      det_ = cv::ORB::create(static_cast<int>(per_camera), 1.2f, 6, 21, 0, 2, cv::ORB::HARRIS_SCORE,
-                             21, 12);
+      const int patch = opt.patch_px > 0 ? opt.patch_px : 21;
+      const int fast = opt.fast_threshold > 0 ? opt.fast_threshold : 12;
+      det_ = cv::ORB::create(static_cast<int>(per_camera), 1.2f, 6, patch, 0, 2,
+                             cv::ORB::HARRIS_SCORE, patch, fast);
     } else {
       det_ = cv::SIFT::create(static_cast<int>(per_camera));
     }
@@ -64,7 +67,14 @@ class CvExtractor final : public FeatureExtractor {
                FeatureSet& out) override {
     cv::Mat img(height, width, CV_8UC1, const_cast<uint8_t*>(image), static_cast<size_t>(stride));
     kps_.clear();
-    det_->detectAndCompute(img, cv::noArray(), kps_, desc_);
+    if (upright_) {
+      // Detect, drop the orientation, describe (compute keeps the given angles).
+      det_->detect(img, kps_);
+      for (auto& k : kps_) k.angle = 0;
+      det_->compute(img, kps_, desc_);
+    } else {
+      det_->detectAndCompute(img, cv::noArray(), kps_, desc_);
+    }
     const size_t n = std::min(kps_.size(), per_camera_);
     for (size_t i = 0; i < n; ++i) {
       Feature f;
@@ -79,6 +89,7 @@ class CvExtractor final : public FeatureExtractor {
  private:
   DescriptorKind kind_;
   size_t per_camera_;
+  bool upright_;
   cv::Ptr<cv::Feature2D> det_;
   std::vector<cv::KeyPoint> kps_;
   cv::Mat desc_;
@@ -87,10 +98,16 @@ class CvExtractor final : public FeatureExtractor {
 }  // namespace
 
 std::unique_ptr<FeatureExtractor> makeExtractor(const std::string& type, size_t per_camera) {
-  return std::make_unique<CvExtractor>(type == "sift" ? DescriptorKind::Sift : DescriptorKind::Orb,
-                                       per_camera);
+  return makeExtractor(type, per_camera, ExtractorOptions{});
 }
 
+std::unique_ptr<FeatureExtractor> makeExtractor(const std::string& type, size_t per_camera,
+                                                const ExtractorOptions& options) {
+  return std::make_unique<CvExtractor>(type == "sift" ? DescriptorKind::Sift : DescriptorKind::Orb,
+                                       per_camera, options);
+}
+
+BODYNAV_POPCNT_CLONES
 void matchFeatures(const FeatureSet& a, const FeatureSet& b, float ratio, std::vector<Match>& out) {
   out.clear();
   if (a.size() == 0 || b.size() < 2 || a.kind() != b.kind()) return;

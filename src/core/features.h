@@ -68,6 +68,18 @@ class FeatureExtractor {
 // type: "orb" or "sift"; per_camera: features kept per image.
 std::unique_ptr<FeatureExtractor> makeExtractor(const std::string& type, size_t per_camera);
 
+// Extraction beyond the defaults above (which equal ExtractorOptions{}).
+struct ExtractorOptions {
+  // No orientation: descriptors on the image axes. A body-worn or robot camera barely rolls, and
+  // dropping rotation invariance makes descriptors more distinctive (upright features match far
+  // better across seasons: Krajník et al. 2016; on stromovka-path see scripts/eval-stromovka.sh).
+  bool upright = false;
+  int patch_px = 0;        // ORB only: descriptor patch and border size; 0 = 21
+  int fast_threshold = 0;  // ORB only: 0 = 12
+};
+std::unique_ptr<FeatureExtractor> makeExtractor(const std::string& type, size_t per_camera,
+                                                const ExtractorOptions& options);
+
 struct Match {
   uint32_t a = 0, b = 0;  // indices into the two sets
   float distance = 0;
@@ -93,5 +105,14 @@ inline int hamming32(const uint8_t* a, const uint8_t* b) {
   return __builtin_popcountll(x[0] ^ y[0]) + __builtin_popcountll(x[1] ^ y[1]) +
          __builtin_popcountll(x[2] ^ y[2]) + __builtin_popcountll(x[3] ^ y[3]);
 }
+
+// On x86-64 a loop over hamming32 built for the baseline ISA calls libgcc's __popcountdi2 per
+// word; this attribute compiles the loop's function twice (with the POPCNT instruction and
+// without) and picks one at load time (an ifunc), so no CPU is assumed.
+#if defined(__x86_64__) && defined(__ELF__) && (defined(__GNUC__) || defined(__clang__))
+#define BODYNAV_POPCNT_CLONES __attribute__((target_clones("popcnt", "default")))
+#else
+#define BODYNAV_POPCNT_CLONES
+#endif
 
 }  // namespace bodynav::core

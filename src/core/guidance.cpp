@@ -11,6 +11,7 @@ NodeFilter::NodeFilter(const PlaceGraph& g, const Tuning& t) : g_(g), t_(t) {
   lik_.assign(t.graph.max_nodes, 0.0);
   window_.reserve(t.graph.max_nodes);
   scratch_.reserve(t.features.per_camera * 16);
+  scores_.reserve(t.graph.max_nodes);
   map_matches_.reserve(t.features.per_camera * 16);
 }
 
@@ -33,6 +34,7 @@ void NodeFilter::score(uint32_t node, const FeatureSet& obs, double& lik) {
   const Similarity s = similarity(scratch_, t_.features.min_matches);
   const double m = std::isfinite(s.psi) ? s.matches : 0.0;
   lik = (1.0 + m * m) / (t_.filter.epsilon + (std::isfinite(s.psi) ? s.psi : 100.0));
+  scores_.push_back({node, s.matches, s.psi, lik});
   if (node == map_) map_matches_ = scratch_;
 }
 
@@ -42,6 +44,7 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
   if (n == 0) return est;
   const bool global = map_ == kNoNode || low_frames_ >= 10;
   window_.clear();
+  scores_.clear();
   if (global) {
     for (uint32_t i = 0; i < n; ++i) window_.push_back(i);
     est.relocalized = true;
@@ -94,10 +97,13 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
 }
 
 Guide::Guide(const PlaceGraph& g, const RigModel& rig, const Tuning& t)
-    : g_(g), rig_(rig), t_(t), filter_(g, t) {}
+    : g_(g), rig_(rig), t_(t), filter_(g, t) {
+  vo_matches_.reserve(t.features.per_camera * 16);
+}
 
 void Guide::start(uint32_t from, uint32_t goal) {
   goal_ = goal;
+  track_valid_ = false;
   filter_.reset(from);
   have_dir_ = false;
   arrive_frames_ = lost_frames_ = 0;
@@ -105,6 +111,7 @@ void Guide::start(uint32_t from, uint32_t goal) {
 
 void Guide::startLost(uint32_t goal) {
   goal_ = goal;
+  track_valid_ = false;
   filter_.resetUniform();
   have_dir_ = false;
   arrive_frames_ = lost_frames_ = 0;
@@ -119,10 +126,57 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     out.cue.kind = CueKind::Lost;
     return out;
   }
-  const Rotation rot =
+  const Rotation meas =
       relativeRotation(rig_, obs, g_.node(est.node).features, filter_.mapMatches());
-  out.gamma_valid = rot.valid && rot.votes >= 5;
-  out.gamma_deg = rot.gamma_deg;
+  // Predict γ from the rotation since the last frame (many matches, little parallax), carried
+  // over to the new node's frame when the estimate moved along an edge whose frame rotation is
+  // known; the node's own measurement corrects the prediction when the two agree.
+  bool predicted = false;
+  double pred = 0;
+  if (track_valid_ && prev_obs_.size() > 0) {
+    matchFeatures(obs, prev_obs_, static_cast<float>(t_.features.ratio), vo_matches_);
+    const Rotation d = relativeRotation(rig_, obs, prev_obs_, vo_matches_);
+    if (d.valid && d.votes >= 8) {
+      pred = track_gamma_deg_ + d.gamma_deg;
+      predicted = true;
+      if (est.node != track_node_) {
+        const Edge* e = g_.edge(track_node_, est.node);
+        if (e && std::isfinite(e->frame_rotation_deg))
+          pred -= e->frame_rotation_deg;
+        else
+          predicted = false;
+      }
+    }
+  }
+  const bool meas_ok = meas.valid && meas.votes >= 5;
+  const bool meas_strong = meas_ok && meas.votes >= 10 && meas.confidence >= 0.3;
+  double gamma = 0;
+  bool gamma_ok = false;
+  if (predicted && meas_strong &&
+      std::fabs(wrapDeg(meas.gamma_deg - pred)) <= t_.guide.gamma_gate_deg) {
+    gamma = wrapDeg(pred + t_.guide.gamma_gain * wrapDeg(meas.gamma_deg - pred));
+    gamma_ok = true;
+    rejected_ = 0;
+  } else if (predicted && (rejected_ < 30 || !meas_ok)) {
+    // The node disagrees (parallax, a wrong peak): trust the prediction for a while.
+    gamma = wrapDeg(pred);
+    gamma_ok = true;
+    ++rejected_;
+  } else if (meas_ok) {
+    gamma = meas.gamma_deg;
+    gamma_ok = true;
+    rejected_ = 0;
+  }
+  track_valid_ = gamma_ok;
+  track_gamma_deg_ = gamma;
+  track_node_ = est.node;
+  if (prev_obs_.capacity() < obs.size()) prev_obs_.reset(obs.kind(), obs.capacity());
+  prev_obs_.clear();
+  for (size_t i = 0; i < obs.size(); ++i) prev_obs_.push(obs.feature(i), obs.descriptor(i));
+  Rotation rot = meas;
+  rot.gamma_deg = gamma;
+  out.gamma_valid = gamma_ok;
+  out.gamma_deg = gamma;
   if (est.confidence < t_.filter.lost_confidence || !out.gamma_valid) {
     if (++lost_frames_ >= 5) {
       out.cue.kind = CueKind::Lost;

@@ -28,6 +28,13 @@ class NodeFilter {
   const std::vector<double>& belief() const { return belief_; }
   // The matches of the last update against the MAP node (for the rotation).
   const std::vector<Match>& mapMatches() const { return map_matches_; }
+  struct Score {
+    uint32_t node;
+    int matches;
+    double psi, likelihood;
+  };
+  // What the last update measured for each node of its window (for inspection and tests).
+  const std::vector<Score>& lastScores() const { return scores_; }
 
  private:
   void score(uint32_t node, const FeatureSet& obs, double& lik);
@@ -36,6 +43,7 @@ class NodeFilter {
   std::vector<double> belief_, prior_, lik_;
   std::vector<uint32_t> window_;
   std::vector<Match> scratch_, map_matches_;
+  std::vector<Score> scores_;
   uint32_t map_ = kNoNode;
   int low_frames_ = 0;
 };
@@ -50,11 +58,11 @@ struct Cue {
 
 struct GuideStep {
   Cue cue;
-  uint32_t node = kNoNode;      // where the filter thinks we are
-  uint32_t next = kNoNode;      // the via point we head for
-  double gamma_deg = 0;         // rotation now vs the node's frame
+  uint32_t node = kNoNode;  // where the filter thinks we are
+  uint32_t next = kNoNode;  // the via point we head for
+  double gamma_deg = 0;     // rotation now vs the node's frame
   bool gamma_valid = false;
-  double raw_direction_deg = 0; // before smoothing
+  double raw_direction_deg = 0;  // before smoothing
   double confidence = 0;
 };
 
@@ -78,6 +86,14 @@ class Guide {
   bool have_dir_ = false;
   int arrive_frames_ = 0;
   int lost_frames_ = 0;
+  // γ tracking: the rotation since the previous frame (many matches, little parallax) predicts γ;
+  // the node's own measurement corrects it when it agrees (see Guide::step).
+  FeatureSet prev_obs_;
+  std::vector<Match> vo_matches_;
+  bool track_valid_ = false;
+  double track_gamma_deg_ = 0;
+  uint32_t track_node_ = kNoNode;
+  int rejected_ = 0;
 };
 
 // Belt mapping: intensities per motor for a direction — the nearest motor, or the two adjacent

@@ -62,8 +62,9 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
     if (dep_sx_ == 0 && dep_sy_ == 0) dep = last_gamma_valid_ ? last_gamma_deg_ : 0;
     const uint32_t prev = last.id;
     const uint32_t id = addNode(obs, t_s);
-    nodes_[prev].edges.push_back({id, wrapDeg(dep)});
-    nodes_[id].edges.push_back({prev, wrapDeg(180.0)});
+    const double frame_rot = rot.valid ? rot.gamma_deg : std::numeric_limits<double>::quiet_NaN();
+    nodes_[prev].edges.push_back({id, wrapDeg(dep), frame_rot});
+    nodes_[id].edges.push_back({prev, wrapDeg(180.0), rot.valid ? -frame_rot : frame_rot});
     dep_sx_ = dep_sy_ = 0;
     last_gamma_valid_ = false;
     ref_matches_ = -1;

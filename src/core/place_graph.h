@@ -19,6 +19,9 @@ constexpr uint32_t kNoNode = std::numeric_limits<uint32_t>::max();
 struct Edge {
   uint32_t to = kNoNode;
   double departure_bearing_deg = 0;  // in the source node's frame
+  // yaw(to) − yaw(from): how the target node's frame is turned against the source's, measured
+  // when the edge was walked (NaN when unknown).
+  double frame_rotation_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Node {

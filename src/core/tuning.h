@@ -34,6 +34,8 @@ struct Tuning {
     double smoothing_s = 0.8;
     double hysteresis_deg = 12;
     double arrive_confidence = 0.5;
+    double gamma_gate_deg = 15;  // node measurement accepted within this of the tracked γ
+    double gamma_gain = 0.15;    // share of the disagreement corrected per frame
   } guide;
 };
 

@@ -1,0 +1,143 @@
+// bodynav run: the navigator's bounded-rate loop on a board — the device's main job.
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include "args.h"
+#include "commands.h"
+#include "navigator.h"
+#include "rig_file.h"
+#include "tuning_file.h"
+
+namespace fs = std::filesystem;
+
+namespace bodynav::app {
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void onSignal(int) {
+  g_stop = 1;
+}
+
+int fail(const std::string& m) {
+  std::fprintf(stderr, "bodynav: %s\n", m.c_str());
+  return 1;
+}
+
+const char* kRunHelp =
+    "usage: bodynav run --board FILE [--config FILE] [--rig RIG.yaml] [--seconds N] [--quiet]\n"
+    "Runs the navigator at the tuning's frame rate (default 10 Hz): capture → features → record "
+    "or\n"
+    "guide → belt and audio cues. Frames that come while it is busy are dropped, never queued, "
+    "and\n"
+    "counted as deadline misses. Buttons: record (start/stop recording), mark (mark a place), "
+    "home\n"
+    "(guide home; long press: the next marked place; press while guiding: stop). The rig model "
+    "comes\n"
+    "from --rig, or STORAGE/rig.yaml of the board's map_dir. Stops on SIGINT/SIGTERM, at the end "
+    "of a\n"
+    "recorded dataset, or after --seconds of the board's clock.\n";
+
+}  // namespace
+
+int cmdRun(int argc, char** argv, int first) {
+  auto args =
+      Args::parse(argc, argv, first, {"board", "config", "rig", "seconds"}, {"help", "quiet"});
+  if (!args) return fail(args.message());
+  const Args& a = args.value();
+  if (a.has("help")) {
+    std::fputs(kRunHelp, stdout);
+    return 0;
+  }
+  if (!a.has("board")) return fail("run needs --board (see --help)");
+  double seconds = 1e18;
+  if (a.has("seconds")) {
+    auto s = parseNumber("--seconds", a.get("seconds"), 0.1, 1e9);
+    if (!s) return fail(s.message());
+    seconds = s.value();
+  }
+  auto cfg = findShipped("config", a.get("config", "default"));
+  if (!cfg) return fail(cfg.message());
+  auto tuning = loadTuning(cfg.value());
+  if (!tuning) return fail(tuning.message());
+  auto bpath = findShipped("board", a.get("board"));
+  if (!bpath) return fail(bpath.message());
+  auto board_r = hal::Registry::instance().loadBoard(bpath.value());
+  if (!board_r) return fail(board_r.message());
+  hal::Board board = std::move(board_r).value();
+  if (auto s = board.openAll(); !s) return fail(s.message());
+
+  Navigator nav(board, tuning.value());
+  std::string rig_path = a.get("rig");
+  if (rig_path.empty() && !board.map_dir.empty() &&
+      fs::exists(fs::path(board.map_dir) / "rig.yaml"))
+    rig_path = (fs::path(board.map_dir) / "rig.yaml").string();
+  if (!rig_path.empty()) {
+    auto rig = loadRigFile(rig_path);
+    if (!rig) return fail(rig.message());
+    if (rig->cameras.size() != board.cameras->cameraCount())
+      return fail(rig_path + ": rig has " + std::to_string(rig->cameras.size()) +
+                  " cameras, the board " + std::to_string(board.cameras->cameraCount()));
+    nav.setRig(rig.value());
+  }
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+
+  hal::Clock& clock = *board.clock;
+  const int64_t period_ns = static_cast<int64_t>(1e9 / tuning->loop.rate_hz);
+  const int64_t t_start = clock.nowNs();
+  int64_t next = t_start;
+  size_t misses = 0, frames = 0;
+  Mode last_mode = nav.mode();
+  int64_t last_status = t_start;
+  const bool quiet = a.has("quiet");
+  while (!g_stop) {
+    const int64_t now = clock.nowNs();
+    if (static_cast<double>(now - t_start) * 1e-9 >= seconds) break;
+    if (board.cameras->endOfStream()) break;
+    nav.handleButtons();
+    if (nav.mode() != last_mode && !quiet) {
+      std::fprintf(stderr, "bodynav: mode %s -> %s at %.1f s\n", modeName(last_mode),
+                   modeName(nav.mode()), static_cast<double>(now - t_start) * 1e-9);
+      last_mode = nav.mode();
+    }
+    auto r =
+        nav.step(static_cast<double>(now - t_start) * 1e-9, static_cast<double>(period_ns) * 1e-9);
+    if (!r) {
+      nav.stop();
+      board.closeAll();
+      return fail(r.message());
+    }
+    ++frames;
+    next += period_ns;
+    // Busy past the next slot: those frames are dropped (not queued) and counted.
+    const int64_t after = clock.nowNs();
+    if (after > next) {
+      const int64_t late = (after - next) / period_ns + 1;
+      misses += static_cast<size_t>(late);
+      next += late * period_ns;
+    }
+    if (!quiet && after - last_status >= 5'000'000'000LL) {
+      last_status = after;
+      std::fprintf(
+          stderr, "bodynav: %.0f s, mode %s, %zu nodes, cue %d %.0f deg, %zu deadline misses\n",
+          static_cast<double>(after - t_start) * 1e-9, modeName(nav.mode()), nav.graph().size(),
+          static_cast<int>(nav.lastCue().kind), nav.lastCue().direction_body_deg, misses);
+    }
+    clock.sleepUntilNs(next);
+  }
+  const Mode final_mode = nav.mode();
+  nav.stop();  // motors off
+  board.closeAll();
+  std::printf(
+      "run: %zu frames in %.1f s, %zu deadline misses, %zu nodes, %zu marked, mode %s\n", frames,
+      static_cast<double>(clock.nowNs() - t_start) * 1e-9, misses, nav.graph().size(),
+      static_cast<size_t>(std::count_if(nav.graph().nodes().begin(), nav.graph().nodes().end(),
+                                        [](const core::Node& n) { return !n.mark.empty(); })),
+      modeName(final_mode));
+  return 0;
+}
+
+}  // namespace bodynav::app

@@ -1,0 +1,86 @@
+// The navigator: the mode state machine that runs once per frame on any board — capture, extract,
+// then train / record / guide, then cue the belt and audio. `bodynav run` drives it at a bounded
+// rate from the board's clock; `bodynav sim run` drives it frame by frame next to a simulated
+// person. Capacities are taken at construction; the per-frame path reuses them.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bodynav/common/result.h"
+#include "bodynav/hal/board.h"
+#include "core/guidance.h"
+#include "core/place_graph.h"
+#include "core/rig_training.h"
+#include "core/tuning.h"
+
+namespace bodynav::app {
+
+enum class Mode : uint8_t { Idle, Train, Record, Guide };
+const char* modeName(Mode m);
+
+struct FrameResult {
+  Mode mode = Mode::Idle;
+  core::RecordStep record;  // Mode::Record
+  core::GuideStep guide;    // Mode::Guide
+  double process_ms = 0;
+};
+
+class Navigator {
+ public:
+  Navigator(hal::Board& board, const core::Tuning& tuning);
+
+  // One frame: capture and process in the current mode, then cue. Errors are the camera's.
+  Result<FrameResult> step(double t_s, double dt_s);
+
+  // Mode changes (also reachable through the board's buttons, see handleButtons()).
+  void startTraining(double turns);
+  Status finishTraining();  // learns the rig from the frames since startTraining()
+  void setRig(core::RigModel rig) { rig_ = std::move(rig); }
+  Status startRecording();  // needs a rig
+  void stopRecording();
+  void mark(const std::string& name);
+  // Guides to a node; `from` = where the user is known to be, or kNoNode to relocalise.
+  Status guideTo(uint32_t goal, uint32_t from);
+  Status guideHome();       // to the start of the recording, from its end
+  Status guideNextPlace();  // cycles through the marked places
+  void stop();
+
+  // Button events: record (press: start/stop recording), mark (press: mark a place), home (press:
+  // guide home; long press: next marked place).
+  void handleButtons();
+
+  Mode mode() const { return mode_; }
+  const core::RigModel& rig() const { return rig_; }
+  const core::PlaceGraph& graph() const { return *graph_; }
+  core::PlaceGraph& graph() { return *graph_; }
+  const core::Cue& lastCue() const { return last_cue_; }
+  size_t framesProcessed() const { return frames_; }
+  const core::Guide* guide() const { return guide_.get(); }
+
+ private:
+  void cue(const core::Cue& c);
+  hal::Board& board_;
+  core::Tuning tuning_;
+  std::unique_ptr<core::FeatureExtractor> extractor_, train_extractor_;
+  core::FeatureSet obs_, train_obs_;
+  hal::FrameSet frames_set_;
+  core::RigModel rig_;
+  std::unique_ptr<core::RigTrainer> trainer_;
+  double train_t0_ = -1;
+  std::unique_ptr<core::PlaceGraph> graph_;
+  std::unique_ptr<core::Guide> guide_;
+  Mode mode_ = Mode::Idle;
+  core::Cue last_cue_;
+  std::vector<double> belt_az_;
+  std::vector<float> intensity_;
+  int last_motor_key_ = -1;
+  size_t frames_ = 0;
+  size_t next_place_ = 0;
+  int marks_ = 0;
+};
+
+}  // namespace bodynav::app
