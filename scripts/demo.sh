@@ -10,3 +10,6 @@ cmake --build --preset host --target bodynav
 ./build/host/src/app/bodynav sim walk --world office-loop --seed 1 --max-seconds 60 --out "$out"
 ./build/host/src/app/bodynav sim render --world office-loop --at 3,1.5,0 --out "$out/view" >/dev/null
 echo "frames: $out/<camera>/*.png   plan with the walked path: $out/plan.png   one view: $out/view/mosaic.png"
+# The closed loop: train the rig, record the loop, then guide a simulated person home by the belt.
+./build/host/src/app/bodynav sim run --world office-loop --scenario homing --seed 1 --out "$out/homing"
+echo "guided homing: $out/homing/run.png (blue: taught route, red: guided walk, green: cues), report: $out/homing/report.json"

@@ -41,6 +41,8 @@ if(BODYNAV_BUILD_BENCH)
   add_executable(bench_render bench/bench_render.cpp)
   target_link_libraries(bench_render PRIVATE bodynav_sim benchmark::benchmark opencv_core opencv_imgproc)
   target_compile_definitions(bench_render PRIVATE BODYNAV_SOURCE_DIR="${BODYNAV_SOURCE_DIR}")
+  add_executable(bench_features bench/bench_features.cpp)
+  target_link_libraries(bench_features PRIVATE bodynav_core benchmark::benchmark opencv_core opencv_imgproc opencv_features2d)
 endif()
 
 # End to end on the simulated board: rig training, a recorded walk and a guided homing walk in a

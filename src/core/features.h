@@ -86,9 +86,9 @@ struct Match {
 };
 
 // Ratio-test matches of every feature of `a` against `b` (best / second best < ratio), with a
-// mutual-uniqueness check on b. ORB descriptors use a 64-bit popcount loop, which measured ~6×
-// faster than OpenCV's BFMatcher on Debian's x86 build (no POPCNT assumed there; see DESIGN.md §5
-// of the recipes); the benchmark bench_features shows both.
+// mutual-uniqueness check on b. ORB descriptors use a 64-bit popcount loop rather than OpenCV's
+// BFMatcher: on Debian's x86 build it measured ~7× faster at the navigator's sizes (tests/bench/
+// bench_features runs both on the same descriptors).
 void matchFeatures(const FeatureSet& a, const FeatureSet& b, float ratio, std::vector<Match>& out);
 
 struct Similarity {

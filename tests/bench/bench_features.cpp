@@ -1,0 +1,91 @@
+// Matcher speed: the project's popcount ratio-test matcher against OpenCV's BFMatcher (Hamming,
+// knnMatch k = 2 + ratio test) on the same ORB descriptors, at the navigator's sizes (a frame's
+// 4 × 300 features against a node's 4 × 150). Also ORB extraction on one 640×480 frame.
+#include <benchmark/benchmark.h>
+
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "core/features.h"
+
+using namespace bodynav::core;
+
+namespace {
+
+void randomSets(size_t na, size_t nb, FeatureSet& a, FeatureSet& b, cv::Mat& da, cv::Mat& db) {
+  std::mt19937 rng(1);
+  a.reset(DescriptorKind::Orb, na);
+  b.reset(DescriptorKind::Orb, nb);
+  da.create(static_cast<int>(na), 32, CV_8UC1);
+  db.create(static_cast<int>(nb), 32, CV_8UC1);
+  for (size_t i = 0; i < nb; ++i) {
+    uint8_t d[32];
+    for (auto& x : d) x = static_cast<uint8_t>(rng());
+    b.push(Feature{}, d);
+    std::copy(d, d + 32, db.ptr(static_cast<int>(i)));
+  }
+  for (size_t i = 0; i < na; ++i) {
+    uint8_t d[32];
+    if (i < nb / 2) {  // half of them are noisy copies: real matches
+      std::copy(b.orb(i), b.orb(i) + 32, d);
+      d[rng() % 32] ^= 0x11;
+    } else {
+      for (auto& x : d) x = static_cast<uint8_t>(rng());
+    }
+    a.push(Feature{}, d);
+    std::copy(d, d + 32, da.ptr(static_cast<int>(i)));
+  }
+}
+
+void BM_PopcountMatcher(benchmark::State& st) {
+  FeatureSet a, b;
+  cv::Mat da, db;
+  randomSets(1200, 600, a, b, da, db);
+  std::vector<Match> out;
+  out.reserve(1200);
+  for (auto _ : st) {
+    matchFeatures(a, b, 0.8f, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  st.counters["matches"] = static_cast<double>(out.size());
+}
+BENCHMARK(BM_PopcountMatcher)->Unit(benchmark::kMillisecond);
+
+void BM_Reference_BFMatcherKnn(benchmark::State& st) {
+  cv::setNumThreads(1);
+  FeatureSet a, b;
+  cv::Mat da, db;
+  randomSets(1200, 600, a, b, da, db);
+  cv::BFMatcher bf(cv::NORM_HAMMING);
+  std::vector<std::vector<cv::DMatch>> knn;
+  size_t good = 0;
+  for (auto _ : st) {
+    bf.knnMatch(da, db, knn, 2);
+    for (const auto& k : knn)
+      if (k.size() == 2 && k[0].distance < 0.8f * k[1].distance) ++good;
+    benchmark::DoNotOptimize(good);
+  }
+  st.counters["matches"] =
+      benchmark::Counter(static_cast<double>(good), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_Reference_BFMatcherKnn)->Unit(benchmark::kMillisecond);
+
+void BM_OrbExtract640x480(benchmark::State& st) {
+  cv::setNumThreads(1);
+  cv::Mat img(480, 640, CV_8UC1);
+  cv::randu(img, 0, 255);
+  cv::GaussianBlur(img, img, cv::Size(5, 5), 1.5);
+  auto ex = makeExtractor("orb", 300);
+  FeatureSet fs(DescriptorKind::Orb, 300);
+  for (auto _ : st) {
+    fs.clear();
+    ex->extract(img.data, 640, 480, 640, 0, fs);
+    benchmark::DoNotOptimize(fs.size());
+  }
+}
+BENCHMARK(BM_OrbExtract640x480)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
