@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace bodynav::app {
@@ -42,6 +43,13 @@ Result<Args> Args::parse(int argc, char** argv, int first, const std::set<std::s
 std::string Args::get(const std::string& k, const std::string& fallback) const {
   auto it = values_.find(k);
   return it == values_.end() ? fallback : it->second;
+}
+
+int fail(const std::string& message) {
+  // One line, whatever the message holds (library messages can carry newlines).
+  const std::string line = message.substr(0, message.find('\n'));
+  std::fprintf(stderr, "bodynav: %s\n", line.c_str());
+  return 1;
 }
 
 Result<long> parseInteger(const std::string& what, const std::string& s, long min, long max) {

@@ -26,6 +26,9 @@ class Args {
   std::vector<std::string> positional_;
 };
 
+// Prints "bodynav: MESSAGE" as one line on stderr and returns the exit code 1.
+int fail(const std::string& message);
+
 Result<long> parseInteger(const std::string& what, const std::string& s, long min, long max);
 Result<double> parseNumber(const std::string& what, const std::string& s, double min, double max);
 

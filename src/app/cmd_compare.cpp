@@ -24,13 +24,6 @@ namespace bodynav::app {
 
 namespace {
 
-int fail(const std::string& m) {
-  // One line, whatever the message holds.
-  const std::string line = m.substr(0, m.find('\n'));
-  std::fprintf(stderr, "bodynav: %s\n", line.c_str());
-  return 1;
-}
-
 const char* kCompareHelp =
     "usage: bodynav compare A.png B.png [--rig RIG.yaml] [--features orb|sift]\n"
     "                       [--max-features N]\n"

@@ -21,11 +21,6 @@ void onSignal(int) {
   g_stop = 1;
 }
 
-int fail(const std::string& m) {
-  std::fprintf(stderr, "bodynav: %s\n", m.c_str());
-  return 1;
-}
-
 const char* kRunHelp =
     "usage: bodynav run --board FILE [--config FILE] [--rig RIG.yaml] [--seconds N] [--quiet]\n"
     "Runs the navigator at the tuning's frame rate (default 10 Hz): capture → features → record "

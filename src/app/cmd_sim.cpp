@@ -23,11 +23,6 @@ namespace bodynav::app {
 
 namespace {
 
-int fail(const std::string& msg) {
-  std::fprintf(stderr, "bodynav: %s\n", msg.c_str());
-  return 1;
-}
-
 Status prepareOutDir(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);

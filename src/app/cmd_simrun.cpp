@@ -30,11 +30,6 @@ namespace bodynav::app {
 
 namespace {
 
-int fail(const std::string& m) {
-  std::fprintf(stderr, "bodynav: %s\n", m.c_str());
-  return 1;
-}
-
 struct Stats {
   std::vector<double> v;
   void add(double x) { v.push_back(x); }
@@ -533,62 +528,59 @@ int cmdSimBatch(int argc, char** argv, int first) {
   std::vector<const ScenarioReport*> all;
   for (size_t i = 0; i < specs.size(); ++i)
     if (reps[i]) by_world[specs[i].world].push_back(&*reps[i]), all.push_back(&*reps[i]);
-  auto summarize = [](const std::vector<const ScenarioReport*>& v, size_t expected) {
-    Stats rot, rot95, acc, as, circ;
-    size_t ok = 0;
-    for (const auto* r : v) {
-      ok += r->success;
-      rot.add(r->rot_median);
-      rot95.add(r->rot_p95);
-      acc.add(r->node_accuracy);
-      as.add(r->antisym);
-      circ.add(r->circular);
+  // Success rate and error medians over a group of runs; `expected` counts failed starts too.
+  struct Summary {
+    size_t expected = 0, completed = 0, ok = 0;
+    Stats rot, rot95, acc, antisym, circ;
+    double rate() const { return expected ? static_cast<double>(ok) / expected : 0.0; }
+    std::string json() const {
+      char b[512];
+      std::snprintf(b, sizeof b,
+                    "{\"runs\": %zu, \"completed\": %zu, \"success_rate\": %.3f, "
+                    "\"rotation_error_median_deg\": %.2f, \"rotation_error_p95_deg\": %.2f, "
+                    "\"node_accuracy_median\": %.3f, \"antisymmetry_max_deg\": %.2f, "
+                    "\"circular_max_deg\": %.2f}",
+                    expected, completed, rate(), rot.pct(0.5), rot95.pct(0.5), acc.pct(0.5),
+                    antisym.max(), circ.max());
+      return b;
     }
-    char b[512];
-    std::snprintf(b, sizeof b,
-                  "{\"runs\": %zu, \"completed\": %zu, \"success_rate\": %.3f, "
-                  "\"rotation_error_median_deg\": %.2f, "
-                  "\"rotation_error_p95_deg\": %.2f, \"node_accuracy_median\": %.3f, "
-                  "\"antisymmetry_max_deg\": %.2f, "
-                  "\"circular_max_deg\": %.2f}",
-                  expected, v.size(), expected ? static_cast<double>(ok) / expected : 0.0,
-                  rot.pct(0.5), rot95.pct(0.5), acc.pct(0.5), as.max(), circ.max());
-    return std::string(b);
+  };
+  auto summarize = [](const std::vector<const ScenarioReport*>& v, size_t expected) {
+    Summary s;
+    s.expected = expected;
+    s.completed = v.size();
+    for (const auto* r : v) {
+      s.ok += r->success;
+      s.rot.add(r->rot_median);
+      s.rot95.add(r->rot_p95);
+      s.acc.add(r->node_accuracy);
+      s.antisym.add(r->antisym);
+      s.circ.add(r->circular);
+    }
+    return s;
   };
   std::printf("%-13s %6s %8s %9s %9s %9s %8s %8s\n", "world", "runs", "success", "rot_med",
               "rot_p95", "node_acc", "antisym", "circ");
   std::string json = "{\"wall_time_s\": " + std::to_string(wall) + ", \"worlds\": {";
   bool firstw = true;
   for (const auto& w : worlds) {
-    const auto& v = by_world[w];
-    const size_t expected = scenarios.size() * static_cast<size_t>(s1 - s0 + 1);
-    size_t ok = 0;
-    Stats rot, rot95, acc, as, circ;
-    for (const auto* r : v) {
-      ok += r->success;
-      rot.add(r->rot_median);
-      rot95.add(r->rot_p95);
-      acc.add(r->node_accuracy);
-      as.add(r->antisym);
-      circ.add(r->circular);
-    }
-    std::printf("%-13s %6zu %7.0f%% %8.1f° %8.1f° %8.0f%% %7.1f° %7.1f°\n", w.c_str(), expected,
-                expected ? 100.0 * ok / expected : 0.0, rot.pct(0.5), rot95.pct(0.5),
-                100 * acc.pct(0.5), as.max(), circ.max());
-    json += std::string(firstw ? "" : ", ") + "\"" + w + "\": " + summarize(v, expected);
+    const Summary sw = summarize(by_world[w], scenarios.size() * static_cast<size_t>(s1 - s0 + 1));
+    std::printf("%-13s %6zu %7.0f%% %8.1f° %8.1f° %8.0f%% %7.1f° %7.1f°\n", w.c_str(), sw.expected,
+                100.0 * sw.rate(), sw.rot.pct(0.5), sw.rot95.pct(0.5), 100 * sw.acc.pct(0.5),
+                sw.antisym.max(), sw.circ.max());
+    json += std::string(firstw ? "" : ", ") + "\"" + w + "\": " + sw.json();
     firstw = false;
   }
-  json += "}, \"overall\": " + summarize(all, specs.size()) + ", \"runs\": [";
+  const Summary overall = summarize(all, specs.size());
+  json += "}, \"overall\": " + overall.json() + ", \"runs\": [";
   for (size_t i = 0; i < specs.size(); ++i) {
     json += i ? ",\n" : "\n";
     json += reps[i] ? reps[i]->json
                     : "{\"world\": \"" + specs[i].world + "\", \"error\": \"" + errors[i] + "\"}";
   }
   json += "]}\n";
-  size_t ok = 0;
-  for (const auto* r : all) ok += r->success;
-  std::printf("overall: %zu/%zu successful (%.0f%%) in %.0f s\n", ok, specs.size(),
-              specs.empty() ? 0.0 : 100.0 * ok / specs.size(), wall);
+  std::printf("overall: %zu/%zu successful (%.0f%%) in %.0f s\n", overall.ok, specs.size(),
+              100.0 * overall.rate(), wall);
   const std::string sp = (fs::path(a.get("out")) / "summary.json").string();
   std::ofstream f(sp);
   f << json;

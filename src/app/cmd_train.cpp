@@ -17,12 +17,7 @@ namespace fs = std::filesystem;
 
 namespace bodynav::app {
 
-namespace {
-int fail(const std::string& m) {
-  std::fprintf(stderr, "bodynav: %s\n", m.c_str());
-  return 1;
-}
-}  // namespace
+namespace {}  // namespace
 
 Result<core::RigModel> trainRig(hal::CameraRig& cams, const core::Tuning& tuning, double turns,
                                 bool show_progress) {

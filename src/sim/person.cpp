@@ -5,14 +5,6 @@
 
 namespace bodynav::sim {
 
-namespace {
-double wrapPi(double a) {
-  while (a > M_PI) a -= 2 * M_PI;
-  while (a <= -M_PI) a += 2 * M_PI;
-  return a;
-}
-}  // namespace
-
 Person::Person(const World& w, BodyPose start, const PersonParams& p, uint64_t seed)
     : w_(w), p_(p), rng_(seed * 0x51ED27ull + 3), pose_(start) {
   std::uniform_real_distribution<double> U(p.speed_min_mps, p.speed_max_mps);

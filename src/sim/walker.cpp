@@ -5,14 +5,6 @@
 
 namespace bodynav::sim {
 
-namespace {
-double wrapPi(double a) {
-  while (a > M_PI) a -= 2 * M_PI;
-  while (a <= -M_PI) a += 2 * M_PI;
-  return a;
-}
-}  // namespace
-
 Walker::Walker(const Route& route, const WalkerParams& p, uint64_t seed)
     : route_(route), p_(p), rng_(seed * 2654435761ull + 99) {
   std::uniform_real_distribution<double> U(p.speed_min_mps, p.speed_max_mps);

@@ -4,6 +4,7 @@
 // Coordinates are metres in the world frame (x east, y north); yaw is counter-clockwise from +x.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,6 +16,13 @@ namespace bodynav::sim {
 struct Vec2 {
   double x = 0, y = 0;
 };
+
+// An angle in radians wrapped into (-π, π].
+inline double wrapPi(double a) {
+  a = std::fmod(a + M_PI, 2 * M_PI);
+  if (a <= 0) a += 2 * M_PI;
+  return a - M_PI;
+}
 
 struct TextureSpec {
   std::string name;
