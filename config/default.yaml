@@ -24,3 +24,17 @@ guide:
   arrive_confidence: 0.5  # filter confidence needed to say "arrived" [0, 1]
   gamma_gate_deg: 15      # a node's rotation is used when within this of the tracked one [1, 180]
   gamma_gain: 0.15        # share of the disagreement corrected per frame [0, 1]
+closure:                  # loop closure and relocalization (incremental bag of words)
+  enabled: true
+  max_words: 200000       # vocabulary capacity; when full, descriptors go to the nearest word
+  word_radius_orb: 40     # a word covers descriptors within this Hamming distance [1, 128]
+  word_radius_sift: 200   # ... or this L2 distance for SIFT [1, 1000]
+  candidates: 10          # vocabulary hits kept per new node [1, 200]
+  min_similarity: 0.08    # TF-IDF cosine that counts as a look-alike [0, 1]
+  window_nodes: 12        # newest nodes aligned against the map (Smith–Waterman) [2, 200]
+  min_length: 4           # aligned nodes needed to close a loop [2, 100]
+  min_score: 3.0          # alignment score needed [0.5, 100]
+  exclude_s: 30           # nodes younger than this are not revisits [0, 3600]
+  verify_min_matches: 40  # feature matches a merged pair needs [4, 2000]
+  verify_min_confidence: 0.3  # share of matches agreeing on the pair's rotation [0, 1]
+  relocalize_candidates: 12   # vocabulary hits a lost filter compares [1, 500]

@@ -16,7 +16,8 @@ bodynav_test(common_tests common/config_reader_test.cpp)
 bodynav_test(hal_tests hal/registry_test.cpp hal/replay_test.cpp)
 bodynav_test(sim_tests sim/world_test.cpp sim/renderer_test.cpp sim/walker_test.cpp)
 bodynav_test(app_tests app/sim_walk_test.cpp app/tuning_test.cpp)
-bodynav_test(core_algo_tests core/rig_training_test.cpp core/guidance_test.cpp core/shift_test.cpp)
+bodynav_test(core_algo_tests core/rig_training_test.cpp core/guidance_test.cpp core/shift_test.cpp
+  core/loop_closure_test.cpp)
 
 # Command-line errors: one clear line and a non-zero exit.
 function(bodynav_cli_error name regex)
@@ -43,6 +44,8 @@ if(BODYNAV_BUILD_BENCH)
   target_compile_definitions(bench_render PRIVATE BODYNAV_SOURCE_DIR="${BODYNAV_SOURCE_DIR}")
   add_executable(bench_features bench/bench_features.cpp)
   target_link_libraries(bench_features PRIVATE bodynav_core benchmark::benchmark opencv_core opencv_imgproc opencv_features2d)
+  add_executable(bench_vocabulary bench/bench_vocabulary.cpp)
+  target_link_libraries(bench_vocabulary PRIVATE bodynav_core benchmark::benchmark)
 endif()
 
 # End to end on the simulated board: rig training, a recorded walk and a guided homing walk in a

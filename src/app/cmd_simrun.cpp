@@ -13,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <mutex>
+#include <random>
 #include <thread>
 #include "args.h"
 #include "bodynav/hal/board.h"
@@ -55,16 +56,19 @@ struct TruePose {
 const char* kHelp =
     "usage: bodynav sim run --world NAME --scenario homing|replay|point-to-point --seed N --out "
     "DIR\n"
-    "                       [--board FILE] [--config FILE] [--quiet]\n"
+    "                       [--route NAME] [--starts N] [--board FILE] [--config FILE] [--quiet]\n"
     "Runs the closed loop on the simulated board: rig training (turning in place twice), a\n"
-    "recording walk along the world's first route, then a guided walk by a simulated person who\n"
-    "follows only the belt. Writes DIR/report.json and DIR/run.png (plan, taught route, guided\n"
-    "path, nodes, cue arrows).\n";
+    "recording walk along the world's first route (or --route), then a guided walk by a simulated\n"
+    "person who follows only the belt. Writes DIR/report.json and DIR/run.png (plan, taught "
+    "route,\n"
+    "guided path, nodes, cue arrows). Scenario relocalize: --starts N kidnapped starts (default\n"
+    "20) on the recorded map; reports the seconds until the estimated node is right.\n";
 
 }  // namespace
 
 struct ScenarioSpec {
-  std::string world, scenario, out, board = "sim", config = "default";
+  std::string world, scenario, out, board = "sim", config = "default", route;
+  size_t starts = 20;  // relocalize: kidnapped starts
   uint64_t seed = 1;
   bool quiet = true;
 };
@@ -104,9 +108,10 @@ sim::Felt readBelt(const hal::sim::SimState& st, const std::vector<double>& az) 
 
 Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   const std::string& scenario = spec.scenario;
-  if (scenario != "homing" && scenario != "replay" && scenario != "point-to-point")
+  if (scenario != "homing" && scenario != "replay" && scenario != "point-to-point" &&
+      scenario != "relocalize")
     return makeError("--scenario: '" + scenario +
-                     "' is not one of: homing, replay, point-to-point");
+                     "' is not one of: homing, replay, point-to-point, relocalize");
   std::error_code ec;
   fs::create_directories(spec.out, ec);
   if (ec) return makeError(spec.out + ": cannot create output folder: " + ec.message());
@@ -139,8 +144,11 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   const sim::Route* route = nullptr;
   for (const auto& r : world.routes) {
     if (r.kind == sim::Route::Kind::Spin && !spin) spin = &r;
-    if (r.kind == sim::Route::Kind::Path && !route) route = &r;
+    if (r.kind == sim::Route::Kind::Path && !route && (spec.route.empty() || r.name == spec.route))
+      route = &r;
   }
+  if (!spec.route.empty() && !route)
+    return makeError("world '" + world.name + "' has no route '" + spec.route + "'");
   if (!spin || !route)
     return makeError("world '" + world.name + "' needs a spin route and a path route");
 
@@ -185,6 +193,14 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       ms_frame.add(r->process_ms);
       if (r->record.created)
         node_pose.push_back({ws.pose.x_m, ws.pose.y_m, ws.pose.yaw_rad * 180 / M_PI});
+      if (std::getenv("BODYNAV_TRACE"))
+        for (const auto& m : r->merges)
+          std::fprintf(
+              stderr, "  merge %u -> %u: gamma %.1f (true %.1f), %d matches, %.2f m apart\n",
+              m.from, m.into, m.gamma_deg,
+              core::wrapDeg(node_pose[m.from].yaw_deg - node_pose[m.into].yaw_deg), m.matches,
+              std::hypot(node_pose[m.from].x - node_pose[m.into].x,
+                         node_pose[m.from].y - node_pose[m.into].y));
       for (const auto& p : world.places)
         if (std::hypot(p.at.x - ws.pose.x_m, p.at.y - ws.pose.y_m) < 1.2 &&
             std::find(marked.begin(), marked.end(), p.name) == marked.end() &&
@@ -202,11 +218,116 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   }
   nav.stopRecording();
   const core::PlaceGraph& graph = nav.graph();
+  // Loop closure against ground truth: a node is a true revisit when an older node (made at
+  // least closure.exclude_s earlier) was made within 2 m of it; a merge is false when the two
+  // nodes' true creation points are more than 3 m apart.
+  size_t true_revisits = 0, revisits_merged = 0, false_merges = 0;
+  for (uint32_t i = 0; i < node_pose.size() && i < graph.size(); ++i) {
+    bool revisit = false;
+    for (uint32_t j = 0; j < i && !revisit; ++j)
+      revisit = graph.node(j).created_s < graph.node(i).created_s - tuning.closure.exclude_s &&
+                std::hypot(node_pose[i].x - node_pose[j].x, node_pose[i].y - node_pose[j].y) < 2.0;
+    const bool merged = !graph.node(i).active();
+    if (revisit) ++true_revisits, revisits_merged += merged ? 1 : 0;
+    if (merged) {
+      const uint32_t into = graph.resolve(i);
+      if (std::hypot(node_pose[i].x - node_pose[into].x, node_pose[i].y - node_pose[into].y) > 3.0)
+        ++false_merges;
+    }
+  }
+  char lc_json[300];
+  std::snprintf(lc_json, sizeof lc_json,
+                "{\"true_revisits\": %zu, \"merged\": %zu, \"false_merges\": %zu, "
+                "\"merges\": %zu, \"nodes_before\": %zu, \"nodes_after\": %zu}",
+                true_revisits, revisits_merged, false_merges, graph.merges(), graph.size(),
+                graph.activeCount());
+  // The true nearest map node to a point (merged nodes are no longer in the map).
+  auto nearestNode = [&](double x, double y) {
+    uint32_t best = 0;
+    double bd = 1e18;
+    for (uint32_t i = 0; i < node_pose.size() && i < graph.size(); ++i) {
+      if (!graph.node(i).active()) continue;
+      const double d = std::hypot(node_pose[i].x - x, node_pose[i].y - y);
+      if (d < bd) bd = d, best = i;
+    }
+    return best;
+  };
   const double taught_len = route->length();
   if (graph.size() < 2) return makeError("recording made fewer than 2 nodes");
   if (!spec.quiet)
-    std::fprintf(stderr, "  recorded %zu nodes over %.0f m in %.0f s; %zu places marked\n",
-                 graph.size(), taught_len, taught_time, marked.size());
+    std::fprintf(stderr,
+                 "  recorded %zu nodes over %.0f m in %.0f s; %zu places marked; loop closure %s\n",
+                 graph.size(), taught_len, taught_time, marked.size(), lc_json);
+  if (scenario == "relocalize") {
+    // Kidnapped starts: the unit knows the map but not where it is; the person walks on along
+    // the route from a random point. Measured: seconds until the estimate is right (the true
+    // nearest node or a neighbour of it) and stays right.
+    Stats secs, ms_reloc;
+    size_t within = 0, frames_r = 0, right_r = 0;
+    const double window_s = 8.0;
+    std::mt19937_64 rng(seed * 7919 + 17);
+    for (size_t k = 0; k < spec.starts; ++k) {
+      sim::Walker w(*route, sim::WalkerParams{}, seed + 3000 + k);
+      const double t_start = std::uniform_real_distribution<double>(0.02, 0.98)(rng) *
+                             std::max(0.0, taught_time - window_s - 1);
+      while (w.state().t_s < t_start && !w.state().done) w.step(dt);
+      if (auto s = nav.guideTo(0, core::kNoNode); !s) return s.error();
+      double last_wrong = -1;
+      for (double tt = 0; tt < window_s && !w.state().done; tt += dt) {
+        const auto& ws = w.step(dt);
+        ss.pose = ws.pose;
+        ss.yaw_rate_rad_s = ws.yaw_rate_rad_s;
+        auto fr = nav.step(elapsed(), dt);
+        if (!fr) return fr.error();
+        ms_reloc.add(fr->process_ms);
+        clock->advanceNs(dt_ns);
+        const uint32_t nearest = nearestNode(ws.pose.x_m, ws.pose.y_m);
+        const uint32_t est = fr->guide.node;
+        const bool right = est != core::kNoNode && (est == nearest || graph.edge(est, nearest));
+        ++frames_r;
+        if (right)
+          ++right_r;
+        else
+          last_wrong = tt;
+      }
+      const double sec = last_wrong + dt;
+      secs.add(sec);
+      if (sec <= 3.0 + 1e-9) ++within;
+      nav.stop();
+      if (!spec.quiet)
+        std::fprintf(stderr, "  start %zu at %.0f s of the route: right after %.1f s\n", k, t_start,
+                     sec);
+    }
+    ScenarioReport rep;
+    rep.success = spec.starts > 0 && within * 100 >= 95 * spec.starts;
+    rep.node_accuracy = frames_r ? static_cast<double>(right_r) / frames_r : 0.0;
+    rep.nodes = graph.activeCount();
+    rep.ms_median = ms_reloc.pct(0.5);
+    rep.antisym = rig.antisymmetry_error_deg;
+    rep.circular = rig.circular_error_deg;
+    rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    char b[1200];
+    std::snprintf(
+        b, sizeof b,
+        "{\"world\": \"%s\", \"scenario\": \"relocalize\", \"seed\": %llu, \"success\": %s,\n"
+        " \"relocalize\": {\"starts\": %zu, \"within_3s\": %zu, \"window_s\": %.1f, "
+        "\"seconds\": %s},\n"
+        " \"loop_closure\": %s,\n"
+        " \"node_accuracy\": %.4f, \"nodes\": %zu, \"frames\": %zu,\n"
+        " \"ms_per_frame\": {\"median\": %.2f, \"p95\": %.2f},\n"
+        " \"rig\": {\"antisymmetry_error_deg\": %.3f, \"circular_error_deg\": %.3f},"
+        " \"wall_time_s\": %.1f}\n",
+        world.name.c_str(), static_cast<unsigned long long>(seed), rep.success ? "true" : "false",
+        spec.starts, within, window_s, secs.json().c_str(), lc_json, rep.node_accuracy,
+        graph.activeCount(), frames_r, ms_reloc.pct(0.5), ms_reloc.pct(0.95),
+        rig.antisymmetry_error_deg, rig.circular_error_deg, rep.wall_s);
+    rep.json = b;
+    const std::string rp = (fs::path(spec.out) / "report.json").string();
+    std::ofstream f(rp);
+    f << rep.json;
+    if (!f.flush()) return makeError(rp + ": write failed");
+    return rep;
+  }
 
   // 3. Scenario: start pose and goal node.
   uint32_t start_node = graph.last(), goal = 0;
@@ -278,12 +399,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     ++frames_n;
     const auto& p = person.pose();
     const double yaw_deg = p.yaw_rad * 180 / M_PI;
-    uint32_t nearest = 0;
-    double nd = 1e18;
-    for (uint32_t i = 0; i < node_pose.size(); ++i) {
-      const double d = std::hypot(node_pose[i].x - p.x_m, node_pose[i].y - p.y_m);
-      if (d < nd) nd = d, nearest = i;
-    }
+    const uint32_t nearest = nearestNode(p.x_m, p.y_m);
     if (gs.node != core::kNoNode && (gs.node == nearest || graph.edge(gs.node, nearest))) ++node_ok;
     if (gs.node != core::kNoNode && gs.gamma_valid &&
         std::hypot(node_pose[gs.node].x - p.x_m, node_pose[gs.node].y - p.y_m) < 1.5)
@@ -348,6 +464,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     rep.json = b;
     rep.json += " \"rotation_error_deg\": " + rot_err.json() + ",\n";
     rep.json += " \"guidance_error_deg\": " + guide_err.json() + ",\n";
+    rep.json += std::string(" \"loop_closure\": ") + lc_json + ",\n";
     std::snprintf(
         b, sizeof b,
         " \"node_accuracy\": %.4f, \"nodes\": %zu, \"frames\": %zu, \"deadline_misses\": %zu,\n"
@@ -356,7 +473,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         " \"arrived\": %s, \"taught_route_m\": %.2f, \"taught_time_s\": %.2f, \"time_limit_s\": "
         "%.2f,"
         " \"marked_places\": %zu, \"wall_time_s\": %.1f}\n",
-        rep.node_accuracy, graph.size(), frames_n, deadline_misses, ms_frame.pct(0.5),
+        rep.node_accuracy, graph.activeCount(), frames_n, deadline_misses, ms_frame.pct(0.5),
         ms_frame.pct(0.95), rig.antisymmetry_error_deg, rig.circular_error_deg,
         arrived ? "true" : "false", taught_len, taught_time, time_limit, marked.size(), rep.wall_s);
     rep.json += b;
@@ -388,16 +505,17 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   }
   std::vector<sim::PlanMarker> markers;
   for (size_t i = 0; i < node_pose.size(); ++i)
-    markers.push_back({{node_pose[i].x, node_pose[i].y}, i == goal ? "goal" : "", 120, 120, 120});
+    if (i < graph.size() && graph.node(static_cast<uint32_t>(i)).active())
+      markers.push_back({{node_pose[i].x, node_pose[i].y}, i == goal ? "goal" : "", 120, 120, 120});
   if (auto s = sim::drawPlan(world, paths, markers, (fs::path(spec.out) / "run.png").string()); !s)
     return s.error();
   return rep;
 }
 
 int cmdSimRun(int argc, char** argv, int first) {
-  auto args =
-      Args::parse(argc, argv, first, {"world", "scenario", "seed", "out", "board", "config"},
-                  {"help", "quiet"});
+  auto args = Args::parse(
+      argc, argv, first, {"world", "scenario", "seed", "out", "board", "config", "route", "starts"},
+      {"help", "quiet"});
   if (!args) return fail(args.message());
   const Args& a = args.value();
   if (a.has("help")) {
@@ -415,6 +533,12 @@ int cmdSimRun(int argc, char** argv, int first) {
   spec.out = a.get("out");
   spec.board = a.get("board", "sim");
   spec.config = a.get("config", "default");
+  spec.route = a.get("route");
+  if (a.has("starts")) {
+    auto n = parseInteger("--starts", a.get("starts"), 1, 1000);
+    if (!n) return fail(n.message());
+    spec.starts = static_cast<size_t>(n.value());
+  }
   spec.quiet = a.has("quiet");
   auto rep = runScenario(spec);
   if (!rep) return fail(rep.message());
@@ -446,16 +570,17 @@ std::vector<std::string> splitList(const std::string& s) {
 }  // namespace
 
 int cmdSimBatch(int argc, char** argv, int first) {
-  auto args =
-      Args::parse(argc, argv, first,
-                  {"worlds", "scenarios", "seeds", "out", "board", "config", "jobs"}, {"help"});
+  auto args = Args::parse(
+      argc, argv, first,
+      {"worlds", "scenarios", "seeds", "out", "board", "config", "jobs", "route"}, {"help"});
   if (!args) return fail(args.message());
   const Args& a = args.value();
   if (a.has("help") || !a.has("worlds") || !a.has("out")) {
     std::fputs(
         "usage: bodynav sim batch --worlds A,B --scenarios homing,replay,point-to-point --seeds "
         "1-10\n"
-        "                         --out DIR [--jobs N] [--board FILE] [--config FILE]\n"
+        "                         --out DIR [--jobs N] [--route NAME] [--board FILE] [--config "
+        "FILE]\n"
         "Runs every world × scenario × seed (N at a time, default 2), writes "
         "DIR/<world>-<scenario>-<seed>/,\n"
         "prints a summary table and writes DIR/summary.json.\n",
@@ -490,6 +615,7 @@ int cmdSimBatch(int argc, char** argv, int first) {
         sp.out = (fs::path(a.get("out")) / (w + "-" + sc + "-" + std::to_string(s))).string();
         sp.board = a.get("board", "sim");
         sp.config = a.get("config", "default");
+        sp.route = a.get("route");
         specs.push_back(sp);
       }
   std::vector<std::optional<ScenarioReport>> reps(specs.size());

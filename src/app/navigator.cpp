@@ -67,6 +67,9 @@ Status Navigator::finishTraining() {
 Status Navigator::startRecording() {
   if (!rig_.valid()) return makeError("no rig model: train first (turn in place twice)");
   graph_ = std::make_unique<core::PlaceGraph>(tuning_, extractor_->kind());
+  closer_.reset();
+  if (tuning_.closure.enabled)
+    closer_ = std::make_unique<core::LoopCloser>(tuning_, extractor_->kind());
   guide_.reset();
   marks_ = 0;
   mode_ = Mode::Record;
@@ -84,7 +87,10 @@ void Navigator::mark(const std::string& name) {
 Status Navigator::guideTo(uint32_t goal, uint32_t from) {
   if (!rig_.valid()) return makeError("no rig model");
   if (goal >= graph_->size()) return makeError("no such place in the map");
+  goal = graph_->resolve(goal);
+  if (from != core::kNoNode) from = graph_->resolve(from);
   guide_ = std::make_unique<core::Guide>(*graph_, rig_, tuning_);
+  if (closer_) guide_->setVocabulary(&closer_->vocabulary());
   if (from == core::kNoNode)
     guide_->startLost(goal);
   else
@@ -162,6 +168,10 @@ Result<FrameResult> Navigator::step(double t_s, double dt_s) {
     case Mode::Record:
       extract(*extractor_, obs_);
       r.record = graph_->observe(obs_, t_s, rig_);
+      if (r.record.created && closer_) {
+        r.merges = closer_->onNewNode(*graph_, r.record.node, t_s, rig_);
+        r.record.node = graph_->last();
+      }
       break;
     case Mode::Guide:
       extract(*extractor_, obs_);

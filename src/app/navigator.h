@@ -13,6 +13,7 @@
 #include "bodynav/common/result.h"
 #include "bodynav/hal/board.h"
 #include "core/guidance.h"
+#include "core/loop_closure.h"
 #include "core/place_graph.h"
 #include "core/rig_training.h"
 #include "core/tuning.h"
@@ -24,8 +25,9 @@ const char* modeName(Mode m);
 
 struct FrameResult {
   Mode mode = Mode::Idle;
-  core::RecordStep record;  // Mode::Record
-  core::GuideStep guide;    // Mode::Guide
+  core::RecordStep record;               // Mode::Record
+  std::vector<core::MergeEvent> merges;  // loop-closure merges this frame (Mode::Record)
+  core::GuideStep guide;                 // Mode::Guide
   double process_ms = 0;
 };
 
@@ -60,6 +62,7 @@ class Navigator {
   const core::Cue& lastCue() const { return last_cue_; }
   size_t framesProcessed() const { return frames_; }
   const core::Guide* guide() const { return guide_.get(); }
+  const core::LoopCloser* loopCloser() const { return closer_.get(); }
 
  private:
   void cue(const core::Cue& c);
@@ -73,6 +76,7 @@ class Navigator {
   double train_t0_ = -1;
   std::unique_ptr<core::PlaceGraph> graph_;
   std::unique_ptr<core::Guide> guide_;
+  std::unique_ptr<core::LoopCloser> closer_;
   Mode mode_ = Mode::Idle;
   core::Cue last_cue_;
   std::vector<double> belt_az_;

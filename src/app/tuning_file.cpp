@@ -48,6 +48,31 @@ core::Tuning read(config::Reader& r) {
     t.guide.gamma_gate_deg = s->number("gamma_gate_deg", 1, 180, t.guide.gamma_gate_deg);
     t.guide.gamma_gain = s->number("gamma_gain", 0, 1, t.guide.gamma_gain);
   }
+  if (auto s = r.optionalChild("closure")) {
+    auto& c = t.closure;
+    c.enabled = s->boolean("enabled", c.enabled);
+    c.max_words = static_cast<size_t>(
+        s->integer("max_words", 1000, 20000000, static_cast<long>(c.max_words)));
+    c.word_radius_orb = s->number("word_radius_orb", 1, 128, c.word_radius_orb);
+    c.word_radius_sift = s->number("word_radius_sift", 1, 1000, c.word_radius_sift);
+    c.candidates =
+        static_cast<size_t>(s->integer("candidates", 1, 200, static_cast<long>(c.candidates)));
+    c.min_similarity = s->number("min_similarity", 0, 1, c.min_similarity);
+    c.window_nodes =
+        static_cast<size_t>(s->integer("window_nodes", 2, 200, static_cast<long>(c.window_nodes)));
+    c.min_length =
+        static_cast<size_t>(s->integer("min_length", 2, 100, static_cast<long>(c.min_length)));
+    c.min_score = s->number("min_score", 0.5, 100, c.min_score);
+    c.exclude_s = s->number("exclude_s", 0, 3600, c.exclude_s);
+    c.verify_min_matches = static_cast<size_t>(
+        s->integer("verify_min_matches", 4, 2000, static_cast<long>(c.verify_min_matches)));
+    c.verify_min_confidence = s->number("verify_min_confidence", 0, 1, c.verify_min_confidence);
+    c.relocalize_candidates = static_cast<size_t>(
+        s->integer("relocalize_candidates", 1, 500, static_cast<long>(c.relocalize_candidates)));
+    if (c.min_length >= c.window_nodes)
+      s->fail("min_length",
+              "must be less than window_nodes (" + std::to_string(c.window_nodes) + ")");
+  }
   r.finish();
   return t;
 }

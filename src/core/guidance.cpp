@@ -46,7 +46,21 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
   window_.clear();
   scores_.clear();
   if (global) {
-    for (uint32_t i = 0; i < n; ++i) window_.push_back(i);
+    if (vocab_ && vocab_->nodes() > 0) {
+      vocab_->query(obs, t_.closure.relocalize_candidates, hits_);
+      auto add = [&](uint32_t i) {
+        if (i < n && g_.node(i).active() &&
+            std::find(window_.begin(), window_.end(), i) == window_.end())
+          window_.push_back(i);
+      };
+      for (const auto& h : hits_) {
+        add(h.node);
+        for (const auto& e : g_.node(h.node).edges) add(e.to);
+      }
+    }
+    if (window_.empty())
+      for (uint32_t i = 0; i < n; ++i)
+        if (g_.node(i).active()) window_.push_back(i);
     est.relocalized = true;
   } else {
     // Nodes within the neighbourhood of the current estimate.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "place_graph.h"
+#include "vocabulary.h"
 
 namespace bodynav::core {
 
@@ -24,6 +25,9 @@ class NodeFilter {
   NodeFilter(const PlaceGraph& g, const Tuning& t);
   void reset(uint32_t node);  // known start (e.g. the end of a recording)
   void resetUniform();        // no idea (kidnapped)
+  // With a vocabulary, relocalization compares against its best hits and their neighbours
+  // instead of every node.
+  void setVocabulary(const Vocabulary* v) { vocab_ = v; }
   FilterEstimate update(const FeatureSet& obs);
   const std::vector<double>& belief() const { return belief_; }
   // The matches of the last update against the MAP node (for the rotation).
@@ -40,6 +44,8 @@ class NodeFilter {
   void score(uint32_t node, const FeatureSet& obs, double& lik);
   const PlaceGraph& g_;
   const Tuning& t_;
+  const Vocabulary* vocab_ = nullptr;
+  std::vector<Vocabulary::Hit> hits_;
   std::vector<double> belief_, prior_, lik_;
   std::vector<uint32_t> window_;
   std::vector<Match> scratch_, map_matches_;
@@ -73,6 +79,7 @@ class Guide {
   void startLost(uint32_t goal);
   GuideStep step(const FeatureSet& obs, double dt_s);
   const NodeFilter& filter() const { return filter_; }
+  void setVocabulary(const Vocabulary* v) { filter_.setVocabulary(v); }
   uint32_t goal() const { return goal_; }
 
  private:

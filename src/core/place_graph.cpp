@@ -34,7 +34,8 @@ uint32_t PlaceGraph::addNode(const FeatureSet& obs, double t_s) {
   n.features.reset(kind_, keep.size());
   for (uint32_t i : keep) n.features.push(obs.feature(i), obs.descriptor(i));
   nodes_.push_back(std::move(n));
-  return nodes_.back().id;
+  last_ = nodes_.back().id;
+  return last_;
 }
 
 RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel& rig) {
@@ -45,7 +46,7 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
     dep_sx_ = dep_sy_ = 0;
     return r;
   }
-  Node& last = nodes_.back();
+  Node& last = nodes_[resolve(last_)];
   matchFeatures(obs, last.features, static_cast<float>(t_.features.ratio), scratch_);
   r.sim = similarity(scratch_, t_.features.min_matches);
   const Rotation rot = relativeRotation(rig, obs, last.features, scratch_);
@@ -83,12 +84,101 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
 }
 
 void PlaceGraph::mark(const std::string& name) {
-  if (!nodes_.empty()) nodes_.back().mark = name;
+  if (!nodes_.empty()) nodes_[last()].mark = name;
+}
+
+uint32_t PlaceGraph::resolve(uint32_t id) const {
+  while (id < nodes_.size() && !nodes_[id].active()) id = nodes_[id].merged_into;
+  return id;
+}
+
+void PlaceGraph::merge(uint32_t from, uint32_t into, double gamma_deg,
+                       const std::vector<Match>& matches, const RigModel& rig) {
+  if (from >= nodes_.size() || into >= nodes_.size() || from == into) return;
+  Node& f = nodes_[from];
+  Node& t = nodes_[into];
+  if (!f.active() || !t.active()) return;
+  // Edges leaving `from`: departure bearings turn into `into`'s frame (world bearing = yaw_f +
+  // d = yaw_t + d'), and the target's frame rotation relative to the source changes by γ.
+  for (const Edge& e : f.edges) {
+    if (e.to == into) continue;
+    Edge moved{e.to, wrapDeg(e.departure_bearing_deg + gamma_deg),
+               std::isnan(e.frame_rotation_deg) ? e.frame_rotation_deg
+                                                : wrapDeg(e.frame_rotation_deg + gamma_deg)};
+    if (!edge(into, e.to)) t.edges.push_back(moved);
+    // The reverse edge e.to → from now arrives at `into`.
+    Node& o = nodes_[e.to];
+    for (auto it = o.edges.begin(); it != o.edges.end(); ++it) {
+      if (it->to != from) continue;
+      Edge back = *it;
+      o.edges.erase(it);
+      back.to = into;
+      if (!std::isnan(back.frame_rotation_deg))
+        back.frame_rotation_deg = wrapDeg(back.frame_rotation_deg - gamma_deg);
+      if (!edge(e.to, into)) o.edges.push_back(back);
+      break;
+    }
+  }
+  // Edges into `from` whose reverse was missing (not made by the walk) still arrive at `into`.
+  for (auto& e : t.edges)
+    if (e.to == from) e.to = into;
+  t.edges.erase(
+      std::remove_if(t.edges.begin(), t.edges.end(), [&](const Edge& e) { return e.to == into; }),
+      t.edges.end());
+  // Features `into` lacks, turned into its frame.
+  if (rig.valid()) {
+    std::vector<uint8_t> matched(f.features.size(), 0);
+    for (const auto& m : matches)
+      if (m.a < matched.size()) matched[m.a] = 1;
+    std::vector<size_t> per_cam(rig.cameras.size(), 0);
+    for (size_t i = 0; i < t.features.size(); ++i)
+      if (t.features.feature(i).camera < per_cam.size()) ++per_cam[t.features.feature(i).camera];
+    std::vector<std::pair<Feature, size_t>> add;
+    for (size_t i = 0; i < f.features.size(); ++i) {
+      if (matched[i]) continue;
+      const Feature& ft = f.features.feature(i);
+      if (ft.camera >= rig.cameras.size()) continue;
+      const double b = wrapDeg(rig.cameras[ft.camera].bearingDeg(ft.x) + gamma_deg);
+      // The camera whose view centre is nearest that bearing, if the bearing falls inside it.
+      int best = -1;
+      double bd = 1e9;
+      for (size_t c = 0; c < rig.cameras.size(); ++c) {
+        const CameraBearing& cb = rig.cameras[c];
+        const double x = cb.cx_px + wrapDeg(b - cb.theta_deg) / cb.k_deg_per_px;
+        const double off = std::fabs(x - 0.5 * cb.width);
+        if (x >= 0 && x < cb.width && off < bd) bd = off, best = static_cast<int>(c);
+      }
+      if (best < 0 || per_cam[static_cast<size_t>(best)] >= t_.graph.features_per_node) continue;
+      const CameraBearing& cb = rig.cameras[static_cast<size_t>(best)];
+      Feature moved = ft;
+      moved.camera = static_cast<uint8_t>(best);
+      moved.x = static_cast<float>(cb.cx_px + wrapDeg(b - cb.theta_deg) / cb.k_deg_per_px);
+      ++per_cam[static_cast<size_t>(best)];
+      add.push_back({moved, i});
+    }
+    if (!add.empty()) {
+      FeatureSet u(kind_, t.features.size() + add.size());
+      for (size_t i = 0; i < t.features.size(); ++i)
+        u.push(t.features.feature(i), t.features.descriptor(i));
+      for (const auto& [ft, i] : add) u.push(ft, f.features.descriptor(i));
+      t.features = std::move(u);
+    }
+  }
+  if (t.mark.empty()) t.mark = f.mark;
+  f.mark.clear();
+  f.edges.clear();
+  f.features = FeatureSet(kind_, 0);
+  f.merged_into = into;
+  ++merged_;
+  if (last_ == from) {
+    last_ = into;
+    ref_matches_ = -1;
+  }
 }
 
 uint32_t PlaceGraph::findMark(const std::string& name) const {
   for (const auto& n : nodes_)
-    if (n.mark == name) return n.id;
+    if (n.active() && n.mark == name) return n.id;
   return kNoNode;
 }
 
@@ -102,6 +192,8 @@ const Edge* PlaceGraph::edge(uint32_t from, uint32_t to) const {
 std::vector<uint32_t> PlaceGraph::path(uint32_t from, uint32_t to) const {
   std::vector<uint32_t> out;
   if (from >= nodes_.size() || to >= nodes_.size()) return out;
+  from = resolve(from);
+  to = resolve(to);
   std::vector<uint32_t> prev(nodes_.size(), kNoNode);
   std::deque<uint32_t> q{from};
   prev[from] = from;

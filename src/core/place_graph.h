@@ -30,6 +30,10 @@ struct Node {
   std::vector<Edge> edges;
   double created_s = 0;
   std::string mark;  // a place the user marked here ("" = none)
+  // A node merged into another by loop closure keeps its id but nothing else: its features,
+  // edges and mark moved to `merged_into`.
+  uint32_t merged_into = kNoNode;
+  bool active() const { return merged_into == kNoNode; }
 };
 
 struct RecordStep {
@@ -46,13 +50,23 @@ class PlaceGraph {
   RecordStep observe(const FeatureSet& obs, double t_s, const RigModel& rig);
   void mark(const std::string& name);  // marks the last node
 
-  size_t size() const { return nodes_.size(); }
+  size_t size() const { return nodes_.size(); }  // ids in use, merged nodes included
+  size_t activeCount() const { return nodes_.size() - merged_; }
+  size_t merges() const { return merged_; }
   bool full() const { return nodes_.size() >= max_nodes_; }
   const Node& node(uint32_t id) const { return nodes_[id]; }
   const std::vector<Node>& nodes() const { return nodes_; }
-  uint32_t last() const {
-    return nodes_.empty() ? kNoNode : static_cast<uint32_t>(nodes_.size() - 1);
-  }
+  // The node the recording is at: the newest, or the one it was merged into.
+  uint32_t last() const { return nodes_.empty() ? kNoNode : resolve(last_); }
+  // Follows merges to the node that holds an id now.
+  uint32_t resolve(uint32_t id) const;
+
+  // Loop closure: merges node `from` into `into`. gamma_deg = yaw(from) − yaw(into), measured
+  // with the match matrix; every edge of `from` is re-expressed in `into`'s frame, and the
+  // features of `from` that `into` lacks (per `matches`, a = from, b = into) are added within
+  // the per-camera capacity, their bearings turned into `into`'s frame through the rig model.
+  void merge(uint32_t from, uint32_t into, double gamma_deg, const std::vector<Match>& matches,
+             const RigModel& rig);
   uint32_t findMark(const std::string& name) const;
   // Shortest path in hops (BFS); empty if unreachable.
   std::vector<uint32_t> path(uint32_t from, uint32_t to) const;
@@ -65,6 +79,8 @@ class PlaceGraph {
   DescriptorKind kind_;
   size_t max_nodes_;
   std::vector<Node> nodes_;
+  uint32_t last_ = kNoNode;
+  size_t merged_ = 0;
   std::vector<Match> scratch_;
   // Rotations (relative to the last node) of the frames walked since it was made: their mean is
   // the departure bearing of the edge to the next node.

@@ -37,6 +37,21 @@ struct Tuning {
     double gamma_gate_deg = 15;  // node measurement accepted within this of the tracked γ
     double gamma_gain = 0.15;    // share of the disagreement corrected per frame
   } guide;
+  struct Closure {
+    bool enabled = true;
+    size_t max_words = 200000;    // vocabulary capacity
+    double word_radius_orb = 40;  // Hamming bits
+    double word_radius_sift = 200;
+    size_t candidates = 10;        // vocabulary hits kept per node
+    double min_similarity = 0.08;  // TF-IDF cosine that counts as a look-alike
+    size_t window_nodes = 12;      // newest nodes aligned against the map
+    size_t min_length = 4;         // aligned nodes needed to close a loop
+    double min_score = 3.0;        // Smith–Waterman score needed
+    double exclude_s = 30;         // nodes younger than this are not revisits
+    size_t verify_min_matches = 40;
+    double verify_min_confidence = 0.3;
+    size_t relocalize_candidates = 12;  // vocabulary hits the lost filter looks at
+  } closure;
 };
 
 }  // namespace bodynav::core

@@ -259,6 +259,10 @@ walls:
 routes:
   # once round the corridor centre line, starting and ending outside the lobby
   - {name: loop, points: [[17.5, 1.5], [33, 1.5], [33, 43.5], [1, 43.5], [1, 1.5], [17.5, 1.5]]}
+  # round the loop, on along its first side, then back the other way: revisits in both walking
+  # directions (loop closure); homing from its end is far shorter across the closed loop
+  - {name: revisit, points: [[17.5, 1.5], [33, 1.5], [33, 43.5], [1, 43.5], [1, 1.5], [17.5, 1.5],
+                             [33, 1.5], [33, 22], [33, 1.5], [25, 1.5]]}
   # turning twice in the west corridor
   - {name: spin, kind: spin, at: [1, 22.5], turns: 2, start_yaw_deg: 90}
 places:

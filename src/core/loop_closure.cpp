@@ -1,0 +1,202 @@
+#include "loop_closure.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bodynav::core {
+
+namespace {
+
+VocabularyOptions vocabOptions(const Tuning& t) {
+  VocabularyOptions o;
+  o.max_words = t.closure.max_words;
+  o.max_nodes = t.graph.max_nodes;
+  o.radius_orb = static_cast<float>(t.closure.word_radius_orb);
+  o.radius_sift = static_cast<float>(t.closure.word_radius_sift);
+  return o;
+}
+
+}  // namespace
+
+LoopCloser::LoopCloser(const Tuning& t, DescriptorKind kind)
+    : t_(t), vocab_(kind, vocabOptions(t)) {
+  scratch_.reserve(t.features.per_camera * 16);
+}
+
+void LoopCloser::index(const PlaceGraph& g, uint32_t id) {
+  if (id < g.size() && g.node(id).active()) vocab_.addNode(id, g.node(id).features);
+}
+
+std::vector<std::pair<size_t, size_t>> LoopCloser::align(const std::vector<float>& reward,
+                                                         size_t rows, size_t cols, float gap,
+                                                         float& score) {
+  std::vector<std::pair<size_t, size_t>> out;
+  score = 0;
+  if (rows == 0 || cols == 0) return out;
+  const size_t w = cols + 1;
+  std::vector<float> h((rows + 1) * w, 0.0f);
+  std::vector<uint8_t> from((rows + 1) * w, 0);  // 0 stop, 1 diagonal, 2 up, 3 left
+  size_t bi = 0, bj = 0;
+  for (size_t i = 1; i <= rows; ++i)
+    for (size_t j = 1; j <= cols; ++j) {
+      const float d = h[(i - 1) * w + j - 1] + reward[(i - 1) * cols + j - 1];
+      const float u = h[(i - 1) * w + j] - gap;
+      const float l = h[i * w + j - 1] - gap;
+      float best = 0;
+      uint8_t f = 0;
+      if (d > best) best = d, f = 1;
+      if (u > best) best = u, f = 2;
+      if (l > best) best = l, f = 3;
+      h[i * w + j] = best;
+      from[i * w + j] = f;
+      if (best > score) score = best, bi = i, bj = j;
+    }
+  for (size_t i = bi, j = bj; i > 0 && j > 0 && from[i * w + j] != 0;) {
+    const uint8_t f = from[i * w + j];
+    if (f == 1) {
+      out.push_back({i - 1, j - 1});
+      --i, --j;
+    } else if (f == 2) {
+      --i;
+    } else {
+      --j;
+    }
+  }
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+bool LoopCloser::verify(const PlaceGraph& g, uint32_t a, uint32_t b, const RigModel& rig,
+                        double& gamma, int& matches) {
+  const Node& na = g.node(a);
+  const Node& nb = g.node(b);
+  if (!na.active() || !nb.active() || a == b) return false;
+  matchFeatures(na.features, nb.features, static_cast<float>(t_.features.ratio), scratch_);
+  matches = static_cast<int>(scratch_.size());
+  if (scratch_.size() < t_.closure.verify_min_matches) return false;
+  const Rotation rot = relativeRotation(rig, na.features, nb.features, scratch_);
+  if (!rot.valid || rot.confidence < t_.closure.verify_min_confidence) return false;
+  gamma = rot.gamma_deg;
+  return true;
+}
+
+bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
+  // The map nodes within 3 hops of the last merge.
+  const double t_new = g.node(id).created_s;
+  std::vector<std::pair<uint32_t, int>> frontier{{follow_, 0}};
+  std::vector<uint32_t> seen{follow_, id};
+  uint32_t best = kNoNode;
+  int best_matches = 0;
+  double best_gamma = 0;
+  for (size_t k = 0; k < frontier.size(); ++k) {
+    const auto [v, d] = frontier[k];
+    if (v != id && g.node(v).created_s < t_new - t_.closure.exclude_s) {
+      double gamma = 0;
+      int m = 0;
+      if (verify(g, id, v, rig, gamma, m) && m > best_matches)
+        best = v, best_matches = m, best_gamma = gamma;
+    }
+    if (d >= 3) continue;
+    for (const auto& e : g.node(v).edges)
+      if (std::find(seen.begin(), seen.end(), e.to) == seen.end()) {
+        seen.push_back(e.to);
+        frontier.push_back({e.to, d + 1});
+      }
+  }
+  if (best == kNoNode) return false;
+  matchFeatures(g.node(id).features, g.node(best).features, static_cast<float>(t_.features.ratio),
+                scratch_);
+  g.merge(id, best, best_gamma, scratch_, rig);
+  vocab_.mergeNodes(id, best);
+  events_.push_back({id, best, best_gamma, best_matches});
+  follow_ = best;
+  follow_misses_ = 0;
+  return true;
+}
+
+bool LoopCloser::tryAlign(PlaceGraph& g, double t_s, const RigModel& rig) {
+  if (recent_.size() < t_.closure.min_length) return false;
+  // Columns: the map's nodes old enough to be revisits, in the order they were made.
+  std::vector<uint32_t> cols;
+  std::vector<int> col_of(g.size(), -1);
+  for (const Node& n : g.nodes())
+    if (n.active() && n.created_s < t_s - t_.closure.exclude_s) {
+      col_of[n.id] = static_cast<int>(cols.size());
+      cols.push_back(n.id);
+    }
+  if (cols.size() < t_.closure.min_length) return false;
+  const size_t rows = recent_.size(), nc = cols.size();
+  float best_score = 0;
+  std::vector<std::pair<uint32_t, uint32_t>> best_pairs;
+  for (int dir = 0; dir < 2; ++dir) {  // the map walked the same way, then the other way
+    std::vector<float> reward(rows * nc, -1.0f);
+    for (size_t r = 0; r < rows; ++r)
+      for (const auto& h : recent_[r].hits) {
+        if (h.node >= col_of.size() || col_of[h.node] < 0) continue;
+        const size_t c = static_cast<size_t>(col_of[h.node]);
+        reward[r * nc + (dir == 0 ? c : nc - 1 - c)] = 1.0f;
+      }
+    float score = 0;
+    const auto pairs = align(reward, rows, nc, 0.6f, score);
+    if (score <= best_score) continue;
+    best_score = score;
+    best_pairs.clear();
+    for (const auto& [r, c] : pairs)
+      if (reward[r * nc + c] > 0)
+        best_pairs.push_back({recent_[r].id, cols[dir == 0 ? c : nc - 1 - c]});
+  }
+  if (best_score < t_.closure.min_score || best_pairs.size() < t_.closure.min_length) return false;
+  // Every pair must pass the feature check (enough of them, or the run is not a loop).
+  struct Verified {
+    uint32_t a, b;
+    double gamma;
+    int matches;
+  };
+  std::vector<Verified> ok;
+  for (const auto& [a, b] : best_pairs) {
+    double gamma = 0;
+    int m = 0;
+    if (verify(g, a, b, rig, gamma, m)) ok.push_back({a, b, gamma, m});
+  }
+  if (ok.size() < t_.closure.min_length) return false;
+  for (const auto& v : ok) {
+    if (!g.node(v.a).active() || !g.node(v.b).active()) continue;
+    matchFeatures(g.node(v.a).features, g.node(v.b).features, static_cast<float>(t_.features.ratio),
+                  scratch_);
+    g.merge(v.a, v.b, v.gamma, scratch_, rig);
+    vocab_.mergeNodes(v.a, v.b);
+    events_.push_back({v.a, v.b, v.gamma, v.matches});
+  }
+  ++closures_;
+  follow_ = ok.back().b;
+  follow_misses_ = 0;
+  recent_.clear();
+  return true;
+}
+
+const std::vector<MergeEvent>& LoopCloser::onNewNode(PlaceGraph& g, uint32_t id, double t_s,
+                                                     const RigModel& rig) {
+  events_.clear();
+  if (id >= g.size() || !g.node(id).active()) return events_;
+  std::vector<Vocabulary::Hit> hits;
+  vocab_.query(g.node(id).features, t_.closure.candidates, hits);
+  hits.erase(std::remove_if(hits.begin(), hits.end(),
+                            [&](const Vocabulary::Hit& h) {
+                              return h.node == id || !g.node(h.node).active() ||
+                                     g.node(h.node).created_s >= t_s - t_.closure.exclude_s ||
+                                     h.score < t_.closure.min_similarity;
+                            }),
+             hits.end());
+  vocab_.addNode(id, g.node(id).features);
+  if (!rig.valid()) return events_;
+  if (follow_ != kNoNode) {
+    if (tryFollow(g, id, rig)) return events_;
+    if (++follow_misses_ > 2) follow_ = kNoNode;
+  }
+  recent_.push_back({id, std::move(hits)});
+  while (recent_.size() > t_.closure.window_nodes) recent_.pop_front();
+  tryAlign(g, t_s, rig);
+  return events_;
+}
+
+}  // namespace bodynav::core

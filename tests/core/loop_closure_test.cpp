@@ -1,0 +1,245 @@
+// Bag of words, Smith–Waterman alignment, node merging and loop closure on hand-made inputs.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/loop_closure.h"
+#include "core/place_graph.h"
+#include "core/vocabulary.h"
+
+namespace bodynav::core {
+namespace {
+
+// A place: n random ORB descriptors at fixed image positions of one camera.
+FeatureSet randomPlace(std::mt19937& rng, size_t n) {
+  FeatureSet fs(DescriptorKind::Orb, n);
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::uniform_real_distribution<float> px(10, 630);
+  for (size_t i = 0; i < n; ++i) {
+    uint8_t d[32];
+    for (auto& b : d) b = static_cast<uint8_t>(byte(rng));
+    fs.push({px(rng), px(rng) * 0.7f, 1.0f, 0}, d);
+  }
+  return fs;
+}
+
+// The same place seen again: every descriptor with `flips` bits flipped, positions shifted by dx.
+FeatureSet revisit(const FeatureSet& p, std::mt19937& rng, int flips, float dx = 0) {
+  FeatureSet fs(DescriptorKind::Orb, p.size());
+  std::uniform_int_distribution<int> bit(0, 255);
+  for (size_t i = 0; i < p.size(); ++i) {
+    uint8_t d[32];
+    std::copy(p.orb(i), p.orb(i) + 32, d);
+    for (int k = 0; k < flips; ++k) {
+      const int b = bit(rng);
+      d[b / 8] ^= static_cast<uint8_t>(1u << (b % 8));
+    }
+    Feature f = p.feature(i);
+    f.x += dx;
+    fs.push(f, d);
+  }
+  return fs;
+}
+
+RigModel oneCameraRig() {
+  RigModel rig;
+  CameraBearing c;
+  c.theta_deg = 0;
+  c.k_deg_per_px = -0.25;  // 160° over 640 px, so shifted features stay in view
+  c.cx_px = 320;
+  c.width = 640;
+  c.height = 480;
+  rig.cameras.push_back(c);
+  rig.H = {{0.0}};
+  return rig;
+}
+
+TEST(Vocabulary, FindsTheNodeANoisyViewCameFrom) {
+  std::mt19937 rng(1);
+  VocabularyOptions o;
+  o.max_nodes = 100;
+  Vocabulary v(DescriptorKind::Orb, o);
+  std::vector<FeatureSet> places;
+  for (uint32_t n = 0; n < 60; ++n) {
+    places.push_back(randomPlace(rng, 150));
+    v.addNode(n, places.back());
+  }
+  EXPECT_EQ(v.nodes(), 60u);
+  EXPECT_GT(v.words(), 60u * 100);  // random descriptors rarely share a word
+  std::vector<Vocabulary::Hit> hits;
+  for (uint32_t n : {0u, 17u, 59u}) {
+    v.query(revisit(places[n], rng, 6), 5, hits);
+    ASSERT_FALSE(hits.empty());
+    EXPECT_EQ(hits[0].node, n);
+    EXPECT_GT(hits[0].score, 0.5f);
+    if (hits.size() > 1) {
+      EXPECT_LT(hits[1].score, 0.1f);
+    }
+  }
+  // An unrelated view scores low everywhere.
+  v.query(randomPlace(rng, 150), 5, hits);
+  for (const auto& h : hits) EXPECT_LT(h.score, 0.1f);
+}
+
+TEST(Vocabulary, FullVocabularyStillIndexesEveryNode) {
+  std::mt19937 rng(2);
+  VocabularyOptions o;
+  o.max_nodes = 50;
+  o.max_words = 500;
+  Vocabulary v(DescriptorKind::Orb, o);
+  std::vector<FeatureSet> places;
+  for (uint32_t n = 0; n < 20; ++n) {
+    places.push_back(randomPlace(rng, 100));
+    v.addNode(n, places.back());
+  }
+  EXPECT_EQ(v.words(), 500u);
+  EXPECT_TRUE(v.full());
+  EXPECT_EQ(v.overflowed(), 20u * 100 - 500);
+  EXPECT_EQ(v.nodes(), 20u);
+  std::vector<Vocabulary::Hit> hits;
+  v.query(places[3], 3, hits);  // words of early nodes are still exact
+  ASSERT_FALSE(hits.empty());
+  EXPECT_EQ(hits[0].node, 3u);
+}
+
+TEST(Vocabulary, MergedNodeAnswersForBoth) {
+  std::mt19937 rng(3);
+  VocabularyOptions o;
+  o.max_nodes = 10;
+  Vocabulary v(DescriptorKind::Orb, o);
+  const FeatureSet a = randomPlace(rng, 100), b = randomPlace(rng, 100), c = randomPlace(rng, 100);
+  v.addNode(0, a);
+  v.addNode(1, b);
+  v.addNode(2, c);
+  v.mergeNodes(2, 0);
+  EXPECT_EQ(v.nodes(), 2u);
+  std::vector<Vocabulary::Hit> hits;
+  v.query(c, 3, hits);
+  ASSERT_FALSE(hits.empty());
+  EXPECT_EQ(hits[0].node, 0u);
+  EXPECT_GT(v.score(0, a), 0.3f);
+  EXPECT_EQ(v.score(2, c), 0.0f);
+}
+
+TEST(SmithWaterman, FindsTheDiagonalRunAndIgnoresSingleHits) {
+  const size_t rows = 8, cols = 30;
+  std::vector<float> r(rows * cols, -1.0f);
+  for (size_t i = 2; i < 7; ++i) r[i * cols + (i + 10)] = 1.0f;  // rows 2..6 ↔ cols 12..16
+  r[0 * cols + 3] = 1.0f;                                        // a lone look-alike
+  float score = 0;
+  const auto pairs = LoopCloser::align(r, rows, cols, 0.6f, score);
+  ASSERT_EQ(pairs.size(), 5u);
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    EXPECT_EQ(pairs[k].first, 2 + k);
+    EXPECT_EQ(pairs[k].second, 12 + k);
+  }
+  EXPECT_FLOAT_EQ(score, 5.0f);
+  // Only lone hits: the best alignment is one cell.
+  std::vector<float> lone(rows * cols, -1.0f);
+  lone[1 * cols + 5] = lone[4 * cols + 20] = lone[6 * cols + 2] = 1.0f;
+  const auto p2 = LoopCloser::align(lone, rows, cols, 0.6f, score);
+  EXPECT_FLOAT_EQ(score, 1.0f);
+  EXPECT_EQ(p2.size(), 1u);
+}
+
+TEST(PlaceGraphMerge, EdgesMoveIntoTheTargetFrame) {
+  Tuning t;
+  t.graph.max_nodes = 20;
+  PlaceGraph g(t, DescriptorKind::Orb);
+  std::mt19937 rng(4);
+  const RigModel rig = oneCameraRig();
+  for (int i = 0; i < 4; ++i) g.observe(randomPlace(rng, 80), i * 10.0, rig);
+  ASSERT_EQ(g.size(), 4u);  // unrelated views: a chain 0-1-2-3
+  const double back_dep = g.edge(3, 2)->departure_bearing_deg;
+  g.merge(3, 0, 90.0, {}, rig);
+  EXPECT_FALSE(g.node(3).active());
+  EXPECT_EQ(g.resolve(3), 0u);
+  EXPECT_EQ(g.last(), 0u);
+  EXPECT_EQ(g.activeCount(), 3u);
+  EXPECT_EQ(g.merges(), 1u);
+  ASSERT_NE(g.edge(0, 2), nullptr);
+  ASSERT_NE(g.edge(2, 0), nullptr);
+  EXPECT_EQ(g.edge(2, 3), nullptr);
+  EXPECT_NEAR(g.edge(0, 2)->departure_bearing_deg, wrapDeg(back_dep + 90.0), 1e-9);
+  // The loop 0-1-2-0 now gives the short way.
+  EXPECT_EQ(g.path(2, 0), (std::vector<uint32_t>{2, 0}));
+  EXPECT_EQ(g.path(3, 1), (std::vector<uint32_t>{0, 1}));
+  // Unmatched features of node 3 were added to node 0 (turned by 90°: some leave its view).
+  EXPECT_GT(g.node(0).features.size(), 80u);
+}
+
+TEST(LoopCloser, ClosesARevisitedRunAndNotALoneLookAlike) {
+  Tuning t;
+  t.graph.max_nodes = 200;
+  t.closure.exclude_s = 30;
+  PlaceGraph g(t, DescriptorKind::Orb);
+  LoopCloser lc(t, DescriptorKind::Orb);
+  std::mt19937 rng(5);
+  const RigModel rig = oneCameraRig();
+  std::vector<FeatureSet> places;
+  double time = 0;
+  auto add = [&](const FeatureSet& fs) {
+    const auto r = g.observe(fs, time, rig);
+    EXPECT_TRUE(r.created);
+    const auto ev = lc.onNewNode(g, r.node, time, rig);
+    time += 10;
+    return ev;
+  };
+  for (int i = 0; i < 12; ++i) {
+    places.push_back(randomPlace(rng, 150));
+    EXPECT_TRUE(add(places.back()).empty());
+  }
+  // One look-alike of place 5 among new places: no closure.
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(add(randomPlace(rng, 150)).empty());
+  EXPECT_TRUE(add(revisit(places[5], rng, 8)).empty());
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(add(randomPlace(rng, 150)).empty());
+  EXPECT_EQ(g.merges(), 0u);
+  // Places 2..7 walked again (views shifted by 20 px = 5°): closes after min_length nodes.
+  size_t merged = 0;
+  for (int p = 2; p <= 7; ++p) {  // nodes 19..24
+    for (const auto& m : add(revisit(places[p], rng, 8, 20.0f))) {
+      ++merged;
+      EXPECT_EQ(m.into + 17, m.from);      // node 19 saw place 2, node 20 place 3, ...
+      EXPECT_NEAR(m.gamma_deg, 5.0, 1.0);  // content 20 px right = turned 5° to the left
+    }
+  }
+  EXPECT_EQ(merged, 6u);
+  EXPECT_EQ(g.merges(), 6u);
+  EXPECT_EQ(lc.closures(), 1u);
+  EXPECT_EQ(g.last(), 7u);
+  // The node before the revisit now leads straight to place 2: the loop is closed.
+  EXPECT_EQ(g.path(18, 2), (std::vector<uint32_t>{18, 2}));
+  EXPECT_EQ(g.activeCount(), 19u);
+}
+
+TEST(LoopCloser, ClosesARunWalkedTheOtherWay) {
+  Tuning t;
+  t.graph.max_nodes = 200;
+  PlaceGraph g(t, DescriptorKind::Orb);
+  LoopCloser lc(t, DescriptorKind::Orb);
+  std::mt19937 rng(6);
+  const RigModel rig = oneCameraRig();
+  std::vector<FeatureSet> places;
+  double time = 0;
+  size_t merged = 0;
+  auto add = [&](const FeatureSet& fs) {
+    const auto r = g.observe(fs, time, rig);
+    for (const auto& m : lc.onNewNode(g, r.node, time, rig)) {
+      ++merged;
+      EXPECT_EQ(m.from + m.into, 22u) << m.from << " into " << m.into;
+    }
+    time += 10;
+  };
+  for (int i = 0; i < 12; ++i) {
+    places.push_back(randomPlace(rng, 150));
+    add(places.back());
+  }
+  add(randomPlace(rng, 150));  // node 12
+  for (int p = 9; p >= 4; --p) add(revisit(places[p], rng, 8));
+  // Node 13 saw place 9, node 14 place 8, ... node 18 place 4: from + into = 22 (see add()).
+  EXPECT_EQ(merged, 6u);
+  EXPECT_EQ(lc.closures(), 1u);
+}
+
+}  // namespace
+}  // namespace bodynav::core
