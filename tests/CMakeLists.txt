@@ -56,6 +56,14 @@ add_test(NAME scenario.corridor_homing
           ${CMAKE_CURRENT_BINARY_DIR}/scenario-corridor)
 set_tests_properties(scenario.corridor_homing PROPERTIES LABELS scenario TIMEOUT 900)
 
+# Loop closure, the short way home across the closed loop, and kidnapped relocalization, in a
+# corridor round one block (tests/data/worlds/ring.yaml, made by scripts/gen-campus-world.py ring).
+add_test(NAME scenario.ring_loop_closure
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/check_loop.sh $<TARGET_FILE:bodynav>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/ring.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-320.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/scenario-ring)
+set_tests_properties(scenario.ring_loop_closure PROPERTIES LABELS scenario TIMEOUT 900)
+
 # The device loop (`bodynav run`) on a scripted simulated board.
 add_test(NAME scenario.run_loop
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/run_loop.sh $<TARGET_FILE:bodynav>

@@ -272,8 +272,8 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
                              std::max(0.0, taught_time - window_s - 1);
       while (w.state().t_s < t_start && !w.state().done) w.step(dt);
       if (auto s = nav.guideTo(0, core::kNoNode); !s) return s.error();
-      double last_wrong = -1;
-      for (double tt = 0; tt < window_s && !w.state().done; tt += dt) {
+      long last_wrong = -1, frame = 0;
+      for (; static_cast<double>(frame) * dt < window_s && !w.state().done; ++frame) {
         const auto& ws = w.step(dt);
         ss.pose = ws.pose;
         ss.yaw_rate_rad_s = ws.yaw_rate_rad_s;
@@ -288,15 +288,18 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         if (right)
           ++right_r;
         else
-          last_wrong = tt;
+          last_wrong = frame;
       }
-      const double sec = last_wrong + dt;
+      // Frame k's estimate comes (k + 1)·dt after the start; right from the frame after the
+      // last wrong one. Wrong on the last frame counts as never (the whole window).
+      const bool never = last_wrong + 1 >= frame;
+      const double sec = never ? window_s : static_cast<double>(last_wrong + 2) * dt;
       secs.add(sec);
-      if (sec <= 3.0 + 1e-9) ++within;
+      if (!never && sec <= 3.0 + 1e-9) ++within;
       nav.stop();
       if (!spec.quiet)
-        std::fprintf(stderr, "  start %zu at %.0f s of the route: right after %.1f s\n", k, t_start,
-                     sec);
+        std::fprintf(stderr, "  start %zu at %.0f s of the route: right after %.1f s%s\n", k,
+                     t_start, sec, never ? " (never)" : "");
     }
     ScenarioReport rep;
     rep.success = spec.starts > 0 && within * 100 >= 95 * spec.starts;
