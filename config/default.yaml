@@ -26,7 +26,8 @@ guide:
   gamma_gain: 0.15        # share of the disagreement corrected per frame [0, 1]
 closure:                  # loop closure and relocalization (incremental bag of words)
   enabled: true
-  max_words: 200000       # vocabulary capacity; when full, descriptors go to the nearest word
+  max_words: 1000000      # vocabulary capacity (~3 descriptors per word seen in the worlds);
+                          # when full, descriptors go to the nearest word [1000, 20000000]
   word_radius_orb: 40     # a word covers descriptors within this Hamming distance [1, 128]
   word_radius_sift: 200   # ... or this L2 distance for SIFT [1, 1000]
   candidates: 10          # vocabulary hits kept per new node [1, 200]

@@ -235,12 +235,14 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         ++false_merges;
     }
   }
-  char lc_json[300];
+  char lc_json[400];
   std::snprintf(lc_json, sizeof lc_json,
                 "{\"true_revisits\": %zu, \"merged\": %zu, \"false_merges\": %zu, "
-                "\"merges\": %zu, \"nodes_before\": %zu, \"nodes_after\": %zu}",
+                "\"merges\": %zu, \"nodes_before\": %zu, \"nodes_after\": %zu, "
+                "\"vocabulary_words\": %zu, \"descriptors_indexed\": %zu}",
                 true_revisits, revisits_merged, false_merges, graph.merges(), graph.size(),
-                graph.activeCount());
+                graph.activeCount(), nav.loopCloser() ? nav.loopCloser()->vocabulary().words() : 0,
+                nav.loopCloser() ? nav.loopCloser()->vocabulary().indexed() : 0);
   // The true nearest map node to a point (merged nodes are no longer in the map).
   auto nearestNode = [&](double x, double y) {
     uint32_t best = 0;

@@ -39,7 +39,7 @@ struct Tuning {
   } guide;
   struct Closure {
     bool enabled = true;
-    size_t max_words = 200000;    // vocabulary capacity
+    size_t max_words = 1000000;   // vocabulary capacity
     double word_radius_orb = 40;  // Hamming bits
     double word_radius_sift = 200;
     size_t candidates = 10;        // vocabulary hits kept per node

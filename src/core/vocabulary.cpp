@@ -178,6 +178,7 @@ void Vocabulary::addNode(uint32_t node, const FeatureSet& fs) {
   if (node >= o_.max_nodes || fs.kind() != kind_) return;
   std::vector<uint32_t> words;
   for (size_t i = 0; i < fs.size(); ++i) words.push_back(assign(fs.descriptor(i)));
+  indexed_ += fs.size();
   std::vector<std::pair<uint32_t, uint16_t>> counts;
   countWords(words, counts);
   auto& mine = node_words_[node];

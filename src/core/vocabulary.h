@@ -61,6 +61,7 @@ class Vocabulary {
   size_t nodes() const { return active_nodes_; }
   bool full() const { return word_count_ >= o_.max_words; }
   size_t overflowed() const { return overflowed_; }
+  size_t indexed() const { return indexed_; }  // descriptors indexed so far
   size_t memoryBytes() const;
   DescriptorKind kind() const { return kind_; }
 
@@ -95,6 +96,7 @@ class Vocabulary {
   std::vector<std::vector<std::pair<uint32_t, uint16_t>>> node_words_;
   size_t active_nodes_ = 0;
   size_t overflowed_ = 0;
+  size_t indexed_ = 0;
   // Node norms with the idf of the time they were computed; refreshed when the node changes or
   // the node count has grown by a tenth since (idf drifts slowly).
   mutable std::vector<float> norm_;
