@@ -17,6 +17,7 @@ bodynav_test(hal_tests hal/registry_test.cpp hal/replay_test.cpp)
 bodynav_test(sim_tests sim/world_test.cpp sim/renderer_test.cpp sim/walker_test.cpp)
 bodynav_test(app_tests app/sim_walk_test.cpp app/tuning_test.cpp)
 bodynav_test(core_algo_tests core/rig_training_test.cpp core/guidance_test.cpp core/shift_test.cpp)
+bodynav_test(map_tests core/map_file_test.cpp app/map_store_test.cpp)
 
 # Command-line errors: one clear line and a non-zero exit.
 function(bodynav_cli_error name regex)
@@ -35,6 +36,10 @@ bodynav_cli_error(compare_not_image "CMakeLists\\.txt: cannot read the image" co
 bodynav_cli_error(compare_one_image "compare needs two images" compare ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
 bodynav_cli_error(compare_bad_features "--features: 'surf' is not one of orb, sift" compare a.png b.png --features surf)
 bodynav_cli_error(compare_missing_rig "no-rig\\.yaml" compare a.png b.png --rig ${CMAKE_CURRENT_SOURCE_DIR}/no-rig.yaml)
+bodynav_cli_error(map_foreign "CMakeLists\\.txt: not a bodynav map \\(no BNMAP magic number at offset 0\\)" map info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+bodynav_cli_error(map_truncated "truncated\\.bnm: truncated: section 2 of 4 'RIGM' at offset 57" map info ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/truncated.bnm)
+bodynav_cli_error(map_missing "no-map\\.bnm: cannot read the map" map info ${CMAKE_CURRENT_SOURCE_DIR}/no-map.bnm)
+bodynav_cli_error(map_plot_needs_out "map plot needs --out PNG" map plot ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/truncated.bnm)
 
 if(BODYNAV_BUILD_BENCH)
   find_package(benchmark REQUIRED)
@@ -58,3 +63,9 @@ add_test(NAME scenario.run_loop
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/run_loop.sh $<TARGET_FILE:bodynav>
           ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-run.yaml ${CMAKE_CURRENT_BINARY_DIR}/scenario-run)
 set_tests_properties(scenario.run_loop PROPERTIES LABELS scenario TIMEOUT 600)
+
+# SIGTERM while recording leaves a saved map that loads; a damaged map falls back to its backup.
+add_test(NAME scenario.run_sigterm_map
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/run_sigterm.sh $<TARGET_FILE:bodynav>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-run.yaml ${CMAKE_CURRENT_BINARY_DIR}/scenario-sigterm)
+set_tests_properties(scenario.run_sigterm_map PROPERTIES LABELS scenario TIMEOUT 600)

@@ -22,7 +22,8 @@ void onSignal(int) {
 }
 
 const char* kRunHelp =
-    "usage: bodynav run --board FILE [--config FILE] [--rig RIG.yaml] [--seconds N] [--quiet]\n"
+    "usage: bodynav run --board FILE [--config FILE] [--rig RIG.yaml] [--map FILE] [--seconds N]\n"
+    "                   [--quiet]\n"
     "Runs the navigator at the tuning's frame rate (default 10 Hz): capture → features → record "
     "or\n"
     "guide → belt and audio cues. Frames that come while it is busy are dropped, never queued, "
@@ -33,13 +34,16 @@ const char* kRunHelp =
     "comes\n"
     "from --rig, or STORAGE/rig.yaml of the board's map_dir. Stops on SIGINT/SIGTERM, at the end "
     "of a\n"
-    "recorded dataset, or after --seconds of the board's clock.\n";
+    "recorded dataset, or after --seconds of the board's clock.\n"
+    "The map (--map, default STORAGE/map.bnm) is loaded at start (its backup MAP.bak when it is\n"
+    "corrupt), and saved when recording stops, when guidance starts or stops, and on exit; the\n"
+    "map's own rig is used unless --rig is given.\n";
 
 }  // namespace
 
 int cmdRun(int argc, char** argv, int first) {
-  auto args =
-      Args::parse(argc, argv, first, {"board", "config", "rig", "seconds"}, {"help", "quiet"});
+  auto args = Args::parse(argc, argv, first, {"board", "config", "rig", "map", "seconds"},
+                          {"help", "quiet"});
   if (!args) return fail(args.message());
   const Args& a = args.value();
   if (a.has("help")) {
@@ -65,8 +69,13 @@ int cmdRun(int argc, char** argv, int first) {
   if (auto s = board.openAll(); !s) return fail(s.message());
 
   Navigator nav(board, tuning.value());
+  std::string map_path = a.get("map");
+  if (map_path.empty() && !board.map_dir.empty())
+    map_path = (fs::path(board.map_dir) / "map.bnm").string();
+  MapKeeper keeper(nav, map_path, a.has("quiet"));
+  keeper.loadAtStart();
   std::string rig_path = a.get("rig");
-  if (rig_path.empty() && !board.map_dir.empty() &&
+  if (rig_path.empty() && !nav.rig().valid() && !board.map_dir.empty() &&
       fs::exists(fs::path(board.map_dir) / "rig.yaml"))
     rig_path = (fs::path(board.map_dir) / "rig.yaml").string();
   if (!rig_path.empty()) {
@@ -96,6 +105,9 @@ int cmdRun(int argc, char** argv, int first) {
     if (nav.mode() != last_mode && !quiet) {
       std::fprintf(stderr, "bodynav: mode %s -> %s at %.1f s\n", modeName(last_mode),
                    modeName(nav.mode()), static_cast<double>(now - t_start) * 1e-9);
+    }
+    if (nav.mode() != last_mode) {
+      keeper.onModeChange(last_mode, nav.mode());
       last_mode = nav.mode();
     }
     auto r =
@@ -103,6 +115,7 @@ int cmdRun(int argc, char** argv, int first) {
     if (!r) {
       nav.stop();
       board.closeAll();
+      (void)keeper.saveIfChanged();
       return fail(r.message());
     }
     ++frames;
@@ -126,13 +139,14 @@ int cmdRun(int argc, char** argv, int first) {
   const Mode final_mode = nav.mode();
   nav.stop();  // motors off
   board.closeAll();
+  const Status saved = keeper.saveIfChanged();  // also after SIGTERM / SIGINT
   std::printf(
       "run: %zu frames in %.1f s, %zu deadline misses, %zu nodes, %zu marked, mode %s\n", frames,
       static_cast<double>(clock.nowNs() - t_start) * 1e-9, misses, nav.graph().size(),
       static_cast<size_t>(std::count_if(nav.graph().nodes().begin(), nav.graph().nodes().end(),
                                         [](const core::Node& n) { return !n.mark.empty(); })),
       modeName(final_mode));
-  return 0;
+  return saved ? 0 : 1;
 }
 
 }  // namespace bodynav::app

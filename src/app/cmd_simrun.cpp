@@ -48,9 +48,7 @@ struct Stats {
   }
 };
 
-struct TruePose {
-  double x, y, yaw_deg;
-};
+using core::TruePose;  // where each node was made (x, y, yaw_deg), also saved in the map
 
 const char* kHelp =
     "usage: bodynav sim run --world NAME --scenario homing|replay|point-to-point --seed N --out "
@@ -58,8 +56,8 @@ const char* kHelp =
     "                       [--board FILE] [--config FILE] [--quiet]\n"
     "Runs the closed loop on the simulated board: rig training (turning in place twice), a\n"
     "recording walk along the world's first route, then a guided walk by a simulated person who\n"
-    "follows only the belt. Writes DIR/report.json and DIR/run.png (plan, taught route, guided\n"
-    "path, nodes, cue arrows).\n";
+    "follows only the belt. Writes DIR/report.json, DIR/run.png (plan, taught route, guided\n"
+    "path, nodes, cue arrows) and DIR/map.bnm (the recorded map with the nodes' true poses).\n";
 
 }  // namespace
 
@@ -204,6 +202,9 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   const core::PlaceGraph& graph = nav.graph();
   const double taught_len = route->length();
   if (graph.size() < 2) return makeError("recording made fewer than 2 nodes");
+  // The recorded map, with where each node truly was (for `bodynav map plot` and checks).
+  if (auto s = nav.saveMap((fs::path(spec.out) / "map.bnm").string(), node_pose, world.name); !s)
+    return s.error();
   if (!spec.quiet)
     std::fprintf(stderr, "  recorded %zu nodes over %.0f m in %.0f s; %zu places marked\n",
                  graph.size(), taught_len, taught_time, marked.size());

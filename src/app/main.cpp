@@ -20,7 +20,9 @@ const char* kHelp =
     "  train        learn the rig model from a turn-in-place recording\n"
     "Tools:\n"
     "  check        validate a board file or tuning file\n"
-    "  compare      similarity and horizontal shift (rotation with --rig) between two images\n";
+    "  compare      similarity and horizontal shift (rotation with --rig) between two images\n"
+    "  map info     what a saved map holds (nodes, edges, places, loop closures, sections)\n"
+    "  map plot     draw a saved map's graph to a PNG\n";
 
 }  // namespace
 
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
   if (cmd == "train") return cmdTrain(argc, argv, 2);
   if (cmd == "run") return cmdRun(argc, argv, 2);
   if (cmd == "compare") return cmdCompare(argc, argv, 2);
+  if (cmd == "map") return cmdMap(argc, argv, 2);
   std::fprintf(stderr, "bodynav: unknown command '%s' (see bodynav --help)\n", cmd.c_str());
   return 1;
 }

@@ -1,7 +1,12 @@
 #include "navigator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "map_store.h"
 
 namespace bodynav::app {
 
@@ -69,6 +74,7 @@ Status Navigator::startRecording() {
   graph_ = std::make_unique<core::PlaceGraph>(tuning_, extractor_->kind());
   guide_.reset();
   marks_ = 0;
+  ++map_revision_;
   mode_ = Mode::Record;
   return {};
 }
@@ -79,6 +85,53 @@ void Navigator::stopRecording() {
 
 void Navigator::mark(const std::string& name) {
   graph_->mark(name.empty() ? "place-" + std::to_string(++marks_) : name);
+  ++map_revision_;
+}
+
+Status Navigator::saveMap(const std::string& path, std::span<const core::TruePose> truth,
+                          const std::string& truth_world) {
+  core::MapView v;
+  v.kind = extractor_->kind();
+  v.cameras = static_cast<uint32_t>(board_.cameras->cameraCount());
+  v.features_per_node = static_cast<uint32_t>(tuning_.graph.features_per_node);
+  v.max_nodes = static_cast<uint32_t>(tuning_.graph.max_nodes);
+  v.rig = &rig_;
+  v.nodes = graph_->nodes();
+  v.merges = graph_->merges();
+  if (!truth.empty() && truth.size() != graph_->size())
+    return makeError(path + ": " + std::to_string(truth.size()) + " true poses for " +
+                     std::to_string(graph_->size()) + " nodes");
+  v.truth = truth;
+  v.truth_world = truth_world;
+  const auto bytes = core::encodeMap(v).encode();
+  if (auto s = saveMapBytes(path, bytes); !s) return s;
+  saved_revision_ = map_revision_;
+  return {};
+}
+
+Status Navigator::restoreMap(core::MapData map) {
+  const size_t ncam = board_.cameras->cameraCount();
+  if (map.cameras != ncam)
+    return makeError("the map was made with " + std::to_string(map.cameras) +
+                     " cameras, the board has " + std::to_string(ncam));
+  if (map.kind != extractor_->kind()) return makeError("the map holds other descriptors");
+  stop();
+  guide_.reset();
+  if (map.rig.valid()) rig_ = std::move(map.rig);
+  graph_ = std::make_unique<core::PlaceGraph>(tuning_, extractor_->kind());
+  graph_->restore(std::move(map.nodes), map.merges);
+  marks_ = static_cast<int>(std::count_if(graph_->nodes().begin(), graph_->nodes().end(),
+                                          [](const core::Node& n) { return !n.mark.empty(); }));
+  saved_revision_ = ++map_revision_;
+  return {};
+}
+
+Result<LoadedMapInfo> Navigator::loadMap(const std::string& path) {
+  auto m = loadMapWithBackup(path, core::MapLimits::fromTuning(tuning_));
+  if (!m) return m.error();
+  LoadedMapInfo info{m->from, m->notes, m->map.nodes.size()};
+  if (auto s = restoreMap(std::move(m->map)); !s) return makeError(m->from + ": " + s.message());
+  return info;
 }
 
 Status Navigator::guideTo(uint32_t goal, uint32_t from) {
@@ -162,6 +215,7 @@ Result<FrameResult> Navigator::step(double t_s, double dt_s) {
     case Mode::Record:
       extract(*extractor_, obs_);
       r.record = graph_->observe(obs_, t_s, rig_);
+      ++map_revision_;
       break;
     case Mode::Guide:
       extract(*extractor_, obs_);
@@ -215,6 +269,41 @@ void Navigator::cue(const core::Cue& c) {
     last_motor_key_ = -1;
   }
   last_cue_ = c;
+}
+
+void MapKeeper::loadAtStart() {
+  if (path_.empty()) return;
+  if (!mapExists(path_)) {
+    if (!quiet_)
+      std::fprintf(stderr, "bodynav: no saved map at %s: starting empty\n", path_.c_str());
+    return;
+  }
+  auto r = nav_.loadMap(path_);
+  if (!r) {
+    std::fprintf(stderr, "bodynav: %s; starting with an empty map\n", r.message().c_str());
+    return;
+  }
+  for (const auto& note : r->notes) std::fprintf(stderr, "bodynav: %s\n", note.c_str());
+  if (!quiet_ || !r->notes.empty())
+    std::fprintf(stderr, "bodynav: map loaded from %s: %zu nodes\n", r->from.c_str(), r->nodes);
+}
+
+Status MapKeeper::saveIfChanged() {
+  if (path_.empty() || !nav_.mapDirty() || nav_.graph().size() == 0) return {};
+  std::error_code ec;
+  const auto dir = std::filesystem::path(path_).parent_path();
+  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+  auto s = nav_.saveMap(path_);
+  if (!s)
+    std::fprintf(stderr, "bodynav: the map was not saved: %s\n", s.message().c_str());
+  else if (!quiet_)
+    std::fprintf(stderr, "bodynav: map saved to %s: %zu nodes\n", path_.c_str(),
+                 nav_.graph().size());
+  return s;
+}
+
+void MapKeeper::onModeChange(Mode from, Mode to) {
+  if (from == Mode::Record || from == Mode::Guide || to == Mode::Guide) (void)saveIfChanged();
 }
 
 }  // namespace bodynav::app

@@ -7,12 +7,14 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "bodynav/common/result.h"
 #include "bodynav/hal/board.h"
 #include "core/guidance.h"
+#include "core/map_file.h"
 #include "core/place_graph.h"
 #include "core/rig_training.h"
 #include "core/tuning.h"
@@ -27,6 +29,12 @@ struct FrameResult {
   core::RecordStep record;  // Mode::Record
   core::GuideStep guide;    // Mode::Guide
   double process_ms = 0;
+};
+
+struct LoadedMapInfo {
+  std::string from;                // the file used: the map or its backup
+  std::vector<std::string> notes;  // why the backup was used
+  size_t nodes = 0;
 };
 
 class Navigator {
@@ -48,6 +56,17 @@ class Navigator {
   Status guideHome();       // to the start of the recording, from its end
   Status guideNextPlace();  // cycles through the marked places
   void stop();
+
+  // The map (graph, rig, capacities) as a file; see map_store.h for how it is kept safe. `truth`
+  // (simulation only): the true pose of each node's creation, saved in the map's TRUE section.
+  Status saveMap(const std::string& path, std::span<const core::TruePose> truth = {},
+                 const std::string& truth_world = "");
+  // Loads PATH (or its backup, which `notes` then explains) and restores the graph and its rig;
+  // the navigator goes idle. Refuses a map of another camera count than the board's.
+  Result<LoadedMapInfo> loadMap(const std::string& path);
+  Status restoreMap(core::MapData map);
+  // Whether the graph changed (recorded, marked, loaded) since it was last saved or loaded.
+  bool mapDirty() const { return map_revision_ != saved_revision_; }
 
   // Button events: record (press: start/stop recording), mark (press: mark a place), home (press:
   // guide home; long press: next marked place).
@@ -81,6 +100,25 @@ class Navigator {
   size_t frames_ = 0;
   size_t next_place_ = 0;
   int marks_ = 0;
+  uint64_t map_revision_ = 0, saved_revision_ = 0;
+};
+
+// How `bodynav run` keeps its map: loaded at start (the map, else its backup, else empty, each
+// said on stderr), saved when recording stops and when guidance starts or stops (if the graph
+// changed since the last save), and on exit. An empty path keeps nothing.
+class MapKeeper {
+ public:
+  MapKeeper(Navigator& nav, std::string path, bool quiet)
+      : nav_(nav), path_(std::move(path)), quiet_(quiet) {}
+  void loadAtStart();
+  void onModeChange(Mode from, Mode to);
+  Status saveIfChanged();
+  const std::string& path() const { return path_; }
+
+ private:
+  Navigator& nav_;
+  std::string path_;
+  bool quiet_;
 };
 
 }  // namespace bodynav::app

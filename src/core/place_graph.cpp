@@ -86,6 +86,15 @@ void PlaceGraph::mark(const std::string& name) {
   if (!nodes_.empty()) nodes_.back().mark = name;
 }
 
+void PlaceGraph::restore(std::vector<Node> nodes, uint64_t merges) {
+  nodes_ = std::move(nodes);
+  if (nodes_.capacity() < max_nodes_) nodes_.reserve(max_nodes_);
+  merges_ = merges;
+  dep_sx_ = dep_sy_ = 0;
+  last_gamma_valid_ = false;
+  ref_matches_ = -1;
+}
+
 uint32_t PlaceGraph::findMark(const std::string& name) const {
   for (const auto& n : nodes_)
     if (n.mark == name) return n.id;

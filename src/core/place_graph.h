@@ -54,6 +54,10 @@ class PlaceGraph {
     return nodes_.empty() ? kNoNode : static_cast<uint32_t>(nodes_.size() - 1);
   }
   uint32_t findMark(const std::string& name) const;
+  // Rebuilds the graph from saved nodes (ids 0..n-1, edges in range: the map loader checks) and
+  // its count of loop-closure merges; a recording continues from the last node.
+  void restore(std::vector<Node> nodes, uint64_t merges);
+  uint64_t merges() const { return merges_; }
   // Shortest path in hops (BFS); empty if unreachable.
   std::vector<uint32_t> path(uint32_t from, uint32_t to) const;
   const Edge* edge(uint32_t from, uint32_t to) const;
@@ -72,6 +76,7 @@ class PlaceGraph {
   double last_gamma_deg_ = 0;
   bool last_gamma_valid_ = false;
   int ref_matches_ = -1;  // matches of the first frame after the last node was made
+  uint64_t merges_ = 0;   // loop closures merged into this graph
 };
 
 }  // namespace bodynav::core

@@ -26,3 +26,10 @@ if problems:
     print("FAILED: " + "; ".join(problems)); sys.exit(1)
 print("scenario ok")
 PY
+# The recorded map it saved: as many nodes as the report, with the simulation's ground truth.
+"$bin" map info "$out/map.bnm" | tee "$out/map-info.txt"
+nodes=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["nodes"])' "$out/report.json")
+grep -Eq "^  nodes $nodes, edges" "$out/map-info.txt" || { echo "map.bnm does not hold $nodes nodes"; exit 1; }
+grep -q "ground truth: $nodes node poses" "$out/map-info.txt"
+"$bin" map plot "$out/map.bnm" --out "$out/map.png"
+[ -s "$out/map.png" ]
