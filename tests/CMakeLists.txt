@@ -37,7 +37,7 @@ bodynav_cli_error(compare_one_image "compare needs two images" compare ${CMAKE_C
 bodynav_cli_error(compare_bad_features "--features: 'surf' is not one of orb, sift" compare a.png b.png --features surf)
 bodynav_cli_error(compare_missing_rig "no-rig\\.yaml" compare a.png b.png --rig ${CMAKE_CURRENT_SOURCE_DIR}/no-rig.yaml)
 bodynav_cli_error(map_foreign "CMakeLists\\.txt: not a bodynav map \\(no BNMAP magic number at offset 0\\)" map info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
-bodynav_cli_error(map_truncated "truncated\\.bnm: truncated: section 2 of 4 'RIGM' at offset 57" map info ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/truncated.bnm)
+bodynav_cli_error(map_truncated "truncated\\.bnm: truncated: section 2 of 3 'RIGM' at offset 57" map info ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/truncated.bnm)
 bodynav_cli_error(map_missing "no-map\\.bnm: cannot read the map" map info ${CMAKE_CURRENT_SOURCE_DIR}/no-map.bnm)
 bodynav_cli_error(map_plot_needs_out "map plot needs --out PNG" map plot ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/truncated.bnm)
 

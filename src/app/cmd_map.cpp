@@ -12,6 +12,8 @@
 #include "commands.h"
 #include "core/map_file.h"
 #include "map_store.h"
+#include "sim/plan.h"
+#include "sim/world.h"
 #include "tuning_file.h"
 
 namespace fs = std::filesystem;
@@ -179,6 +181,38 @@ int mapPlot(const std::string& path, const std::string& out, const std::string& 
   const core::MapData& m = o->map;
   if (m.nodes.empty()) return fail(path + ": the map has no nodes to draw");
   const bool truth = !m.truth.empty();
+  if (truth) {
+    // On the world's floor plan when the simulated world is at hand.
+    auto wpath = sim::findWorld(m.truth_world);
+    auto world = wpath ? sim::loadWorld(wpath.value()) : Result<sim::World>(wpath.error());
+    if (world) {
+      std::vector<sim::PlanPath> paths;
+      for (const auto& n : m.nodes)
+        for (const auto& e : n.edges)
+          if (n.id < e.to) {
+            sim::PlanPath pp;
+            pp.points = {{m.truth[n.id].x, m.truth[n.id].y}, {m.truth[e.to].x, m.truth[e.to].y}};
+            pp.r = pp.g = pp.b = 120;
+            pp.thickness = 1;
+            paths.push_back(pp);
+          }
+      std::vector<sim::PlanMarker> markers;
+      const size_t every = std::max<size_t>(1, m.nodes.size() / 25);
+      for (const auto& n : m.nodes)
+        if (!n.mark.empty())
+          markers.push_back({{m.truth[n.id].x, m.truth[n.id].y}, n.mark, 20, 140, 40});
+        else
+          markers.push_back({{m.truth[n.id].x, m.truth[n.id].y},
+                             n.id % every == 0 ? std::to_string(n.id) : "",
+                             30,
+                             90,
+                             200});
+      if (auto s = sim::drawPlan(world.value(), paths, markers, out); !s) return fail(s.message());
+      std::printf("map plot: %zu nodes at their true positions on world '%s' -> %s\n",
+                  m.nodes.size(), m.truth_world.c_str(), out.c_str());
+      return 0;
+    }
+  }
   std::vector<cv::Point2d> p;
   if (truth)
     for (const auto& t : m.truth) p.push_back({t.x, t.y});
@@ -193,9 +227,12 @@ int mapPlot(const std::string& path, const std::string& out, const std::string& 
   const double span = std::max({hi.x - lo.x, hi.y - lo.y, 1e-6});
   const double scale = (side - 2 * margin) / span;
   cv::Mat img(side + 40, side, CV_8UC3, cv::Scalar(250, 250, 250));
+  // Centred on the canvas, north (+y) up.
+  const double pad_x = (side - 2 * margin - (hi.x - lo.x) * scale) / 2;
+  const double pad_y = (side - 2 * margin - (hi.y - lo.y) * scale) / 2;
   auto P = [&](const cv::Point2d& q) {
-    return cv::Point(static_cast<int>(margin + (q.x - lo.x) * scale),
-                     static_cast<int>(side - margin - (q.y - lo.y) * scale));
+    return cv::Point(static_cast<int>(margin + pad_x + (q.x - lo.x) * scale),
+                     static_cast<int>(side - margin - pad_y - (q.y - lo.y) * scale));
   };
   for (const auto& n : m.nodes)
     for (const auto& e : n.edges)

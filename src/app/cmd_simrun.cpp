@@ -203,7 +203,9 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   const double taught_len = route->length();
   if (graph.size() < 2) return makeError("recording made fewer than 2 nodes");
   // The recorded map, with where each node truly was (for `bodynav map plot` and checks).
-  if (auto s = nav.saveMap((fs::path(spec.out) / "map.bnm").string(), node_pose, world.name); !s)
+  if (auto s = nav.saveMap((fs::path(spec.out) / "map.bnm").string(), node_pose,
+                           spec.world.size() <= 200 ? spec.world : world.name);
+      !s)
     return s.error();
   if (!spec.quiet)
     std::fprintf(stderr, "  recorded %zu nodes over %.0f m in %.0f s; %zu places marked\n",

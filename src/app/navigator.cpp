@@ -84,7 +84,8 @@ void Navigator::stopRecording() {
 }
 
 void Navigator::mark(const std::string& name) {
-  graph_->mark(name.empty() ? "place-" + std::to_string(++marks_) : name);
+  // Names are kept short enough for the map file (core::MapLimits::max_mark_bytes).
+  graph_->mark(name.empty() ? "place-" + std::to_string(++marks_) : name.substr(0, 200));
   ++map_revision_;
 }
 
@@ -101,6 +102,8 @@ Status Navigator::saveMap(const std::string& path, std::span<const core::TruePos
   if (!truth.empty() && truth.size() != graph_->size())
     return makeError(path + ": " + std::to_string(truth.size()) + " true poses for " +
                      std::to_string(graph_->size()) + " nodes");
+  if (truth_world.size() > core::MapLimits{}.max_mark_bytes)
+    return makeError(path + ": the world name is too long for the map file");
   v.truth = truth;
   v.truth_world = truth_world;
   const auto bytes = core::encodeMap(v).encode();

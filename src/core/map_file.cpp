@@ -519,7 +519,7 @@ Result<MapData> decodeMap(const SectionFile& file, const std::string& name,
       return makeError(name + ": section 'TRUE' has version " + std::to_string(t->version) +
                        ", this bodynav reads up to " + std::to_string(kTruthVersion));
     ByteReader r = reader(*t);
-    r.str(m.truth_world, 256);
+    r.str(m.truth_world, limits.max_mark_bytes);
     const uint32_t count = r.u32();
     if (!r.failed() && count != m.nodes.size())
       r.fail(std::to_string(count) + " true poses for " + std::to_string(m.nodes.size()) +
