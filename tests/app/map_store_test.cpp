@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <bit>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -294,6 +295,33 @@ TEST(MapStore, FailedSaveAtEachStepKeepsThePreviousMap) {
             std::string::npos)
       << s.message();
   fs::remove_all(dir);
+}
+
+// A real full disk: a tiny tmpfs, where mounting one is allowed (root with CAP_SYS_ADMIN);
+// skipped elsewhere.
+TEST(MapStore, FullDiskKeepsThePreviousMap) {
+  const fs::path dir = tempDir("full");
+  const auto& old_map = maps().a;
+  const size_t size_kib = (old_map.size() * 3 / 2) / 1024 + 8;
+  const std::string mount = "mount -t tmpfs -o size=" + std::to_string(size_kib) + "k tmpfs " +
+                            dir.string() + " 2>/dev/null";
+  if (std::system(mount.c_str()) != 0) GTEST_SKIP() << "cannot mount a tmpfs here";
+  struct Unmount {
+    fs::path d;
+    ~Unmount() {
+      if (std::system(("umount " + d.string()).c_str()) == 0) fs::remove_all(d);
+    }
+  } unmount{dir};
+  const std::string p = (dir / "map.bnm").string();
+  ASSERT_TRUE(saveMapBytes(p, old_map));
+  std::vector<uint8_t> bigger(old_map.size() * 2, 0x5a);
+  auto s = saveMapBytes(p, bigger);
+  EXPECT_FALSE(s);
+  EXPECT_EQ(s.message(), p + ".tmp: write failed: No space left on device");
+  EXPECT_EQ(readAll(p), old_map);
+  EXPECT_FALSE(fs::exists(mapTempPath(p)));
+  auto r = loadMapWithBackup(p, limits());
+  EXPECT_TRUE(r) << r.message();
 }
 
 TEST(MapStore, ProcessDyingAtEachStepOfASaveLeavesALoadableMap) {
