@@ -74,6 +74,7 @@ Status Navigator::startRecording() {
   graph_ = std::make_unique<core::PlaceGraph>(tuning_, extractor_->kind());
   guide_.reset();
   marks_ = 0;
+  map_loaded_ = false;
   ++map_revision_;
   mode_ = Mode::Record;
   return {};
@@ -126,6 +127,7 @@ Status Navigator::restoreMap(core::MapData map) {
   marks_ = static_cast<int>(std::count_if(graph_->nodes().begin(), graph_->nodes().end(),
                                           [](const core::Node& n) { return !n.mark.empty(); }));
   saved_revision_ = ++map_revision_;
+  map_loaded_ = true;
   return {};
 }
 
@@ -151,7 +153,9 @@ Status Navigator::guideTo(uint32_t goal, uint32_t from) {
 
 Status Navigator::guideHome() {
   if (graph_->size() == 0) return makeError("nothing recorded yet");
-  return guideTo(0, mode_ == Mode::Record || mode_ == Mode::Idle ? graph_->last() : core::kNoNode);
+  // After a recording the user stands at its last node; after loading a saved map nobody knows.
+  const bool at_last = mode_ == Mode::Record || (mode_ == Mode::Idle && !map_loaded_);
+  return guideTo(0, at_last ? graph_->last() : core::kNoNode);
 }
 
 Status Navigator::guideNextPlace() {

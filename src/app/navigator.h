@@ -62,7 +62,8 @@ class Navigator {
   Status saveMap(const std::string& path, std::span<const core::TruePose> truth = {},
                  const std::string& truth_world = "");
   // Loads PATH (or its backup, which `notes` then explains) and restores the graph and its rig;
-  // the navigator goes idle. Refuses a map of another camera count than the board's.
+  // the navigator goes idle and, not knowing where the user is, guides home from a lost start
+  // (relocalizing). Refuses a map of another camera count than the board's.
   Result<LoadedMapInfo> loadMap(const std::string& path);
   Status restoreMap(core::MapData map);
   // Whether the graph changed (recorded, marked, loaded) since it was last saved or loaded.
@@ -101,6 +102,7 @@ class Navigator {
   size_t next_place_ = 0;
   int marks_ = 0;
   uint64_t map_revision_ = 0, saved_revision_ = 0;
+  bool map_loaded_ = false;  // the graph came from a file: where the user is, is unknown
 };
 
 // How `bodynav run` keeps its map: loaded at start (the map, else its backup, else empty, each
