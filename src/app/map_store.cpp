@@ -156,8 +156,9 @@ Result<std::vector<uint8_t>> readMapBytes(const std::string& path, const core::M
   std::error_code ec;
   const auto size = fs::file_size(path, ec);
   if (ec) return makeError(path + ": cannot read the map: " + ec.message());
+  // Each known section at its largest (unknown optional ones are allowed as large again).
   const uint64_t max = core::kMapHeaderBytes +
-                       (core::mapKnownTags().size() + 16) *
+                       2 * core::mapKnownTags().size() *
                            (core::kSectionHeaderBytes + 4 + core::mapMaxSectionBytes(limits));
   if (size > max)
     return makeError(path + ": " + std::to_string(size) + " bytes, more than a map within the " +

@@ -132,7 +132,9 @@ Status Navigator::restoreMap(core::MapData map) {
 }
 
 Result<LoadedMapInfo> Navigator::loadMap(const std::string& path) {
-  auto m = loadMapWithBackup(path, core::MapLimits::fromTuning(tuning_));
+  core::MapLimits limits = core::MapLimits::fromTuning(tuning_);
+  limits.max_cameras = board_.cameras->cameraCount();
+  auto m = loadMapWithBackup(path, limits);
   if (!m) return m.error();
   LoadedMapInfo info{m->from, m->notes, m->map.nodes.size()};
   if (auto s = restoreMap(std::move(m->map)); !s) return makeError(m->from + ": " + s.message());

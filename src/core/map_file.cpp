@@ -261,7 +261,7 @@ size_t mapMaxSectionBytes(const MapLimits& l) {
   const size_t per_node =
       kNodeFixedBytes + l.max_mark_bytes +
       l.features_per_node * l.max_cameras * (kFeatureBytes + descriptorBytes(l.kind)) +
-      l.max_nodes * kEdgeBytes;
+      l.max_edges_per_node * kEdgeBytes;
   return 1024 + l.max_nodes * per_node;
 }
 
@@ -492,9 +492,11 @@ Result<MapData> decodeMap(const SectionFile& file, const std::string& name,
         if (!r.failed()) n.features.push(feats[k], desc.data());
       }
       const uint32_t ne = r.u32();
-      if (!r.failed() && (ne > count || static_cast<uint64_t>(ne) * kEdgeBytes > r.remaining()))
-        r.fail(at + " has " + std::to_string(ne) + " edges, the graph " + std::to_string(count) +
-               " nodes");
+      if (!r.failed() && ne > limits.max_edges_per_node)
+        r.fail(at + " has " + std::to_string(ne) + " edges, more than the " +
+               std::to_string(limits.max_edges_per_node) + " allowed");
+      if (!r.failed() && static_cast<uint64_t>(ne) * kEdgeBytes > r.remaining())
+        r.fail(at + ": " + std::to_string(ne) + " edges cannot fit in the bytes left");
       for (uint32_t k = 0; k < ne && !r.failed(); ++k) {
         Edge e;
         e.to = r.u32();

@@ -145,8 +145,9 @@ struct MapData {
 struct MapLimits {
   DescriptorKind kind = DescriptorKind::Orb;
   size_t max_nodes = 0;
-  size_t features_per_node = 0;  // per camera
-  size_t max_cameras = 16;
+  size_t features_per_node = 0;     // per camera
+  size_t max_cameras = 16;          // a navigator sets its board's camera count
+  size_t max_edges_per_node = 256;  // walked paths and loop closures at one place
   size_t max_mark_bytes = 256;
   static MapLimits fromTuning(const Tuning& t);
 };

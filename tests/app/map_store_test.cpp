@@ -358,6 +358,19 @@ TEST(MapStore, ProcessDyingAtEachStepOfASaveLeavesALoadableMap) {
   fs::remove_all(dir);
 }
 
+TEST(MapStore, FileLargerThanTheCapacitiesAllowIsRefusedUnread) {
+  const fs::path dir = tempDir("huge");
+  const std::string p = (dir / "map.bnm").string();
+  { std::ofstream(p) << "x"; }
+  fs::resize_file(p, uint64_t{1} << 36);  // sparse: takes no disk space
+  auto r = loadMapFile(p, limits());
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.message().find(p + ": 68719476736 bytes, more than a map within the tuning's"),
+            std::string::npos)
+      << r.message();
+  fs::remove_all(dir);
+}
+
 TEST(MapStore, MapOfAnotherBoardIsRefused) {
   const fs::path dir = tempDir("board");
   const std::string p = (dir / "map.bnm").string();

@@ -175,9 +175,10 @@ TEST(MapFile, EveryTruncationIsRefused) {
     auto r = decodeMapBytes(t, kName, limits());
     ASSERT_FALSE(r) << "cut at " << cut << " accepted";
     EXPECT_EQ(r.message().rfind(std::string(kName) + ": ", 0), 0u) << r.message();
-    if (cut >= kMapHeaderBytes)
+    if (cut >= kMapHeaderBytes) {
       EXPECT_NE(r.message().find("truncated"), std::string::npos)
           << "cut " << cut << ": " << r.message();
+    }
   }
 }
 
@@ -343,4 +344,16 @@ TEST(PlaceGraphRestore, KeepsNodesAndMerges) {
   EXPECT_EQ(g.findMark("kitchen"), 2u);
   EXPECT_EQ(g.path(0, 4).size(), 5u);
   EXPECT_EQ(g.last(), 4u);
+}
+
+TEST(MapFile, EdgeCountBeyondTheLimitIsRefused) {
+  MapData m = sampleMap(DescriptorKind::Orb, 4, 13);
+  for (int k = 0; k < 5; ++k) m.nodes[0].edges.push_back({1, 0, 0});
+  MapLimits l = limits();
+  l.max_edges_per_node = 4;
+  auto r = decodeMapBytes(bytesOf(m), kName, l);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.message().find("node 0 has 6 edges, more than the 4 allowed"), std::string::npos)
+      << r.message();
+  EXPECT_TRUE(decodeMapBytes(bytesOf(m), kName, limits()));
 }
