@@ -84,7 +84,8 @@ Status writeAll(int fd, std::span<const uint8_t> bytes, const std::string& name,
 
 }  // namespace
 
-Status saveMapBytes(const std::string& path, std::span<const uint8_t> bytes, const SaveHook& hook) {
+Status saveMapBytes(const std::string& path, std::span<const uint8_t> bytes, const SaveHook& hook,
+                    bool keep_backup) {
   const std::string tmp = mapTempPath(path), bak = mapBackupPath(path);
   fs::path parent = fs::path(path).parent_path();
   const std::string dir = parent.empty() ? "." : parent.string();
@@ -110,7 +111,7 @@ Status saveMapBytes(const std::string& path, std::span<const uint8_t> bytes, con
   // 2. The current PATH becomes the backup. A hard link keeps PATH in place throughout; without
   // hard links the old map moves to PATH.bak and is moved back if the rename below fails.
   struct stat st {};
-  const bool had_map = ::stat(path.c_str(), &st) == 0;
+  const bool had_map = !keep_backup && ::stat(path.c_str(), &st) == 0;
   bool moved_old = false;
   if (had_map) {
     if (injected(hook, SaveStep::Backup) || (::unlink(bak.c_str()) != 0 && errno != ENOENT)) {

@@ -33,8 +33,10 @@ inline std::string mapTempPath(const std::string& path) {
 // the old PATH (where the file system has no hard links, the old PATH is renamed to PATH.bak
 // first and the loader falls back to it). On an error PATH is as it was and PATH.tmp is removed;
 // the message names the file and the cause (e.g. "No space left on device").
+// `keep_backup`: leave PATH.bak as it is and let the new map replace PATH (for when PATH is
+// known to be corrupt, so that it must not become the backup).
 Status saveMapBytes(const std::string& path, std::span<const uint8_t> bytes,
-                    const SaveHook& hook = {});
+                    const SaveHook& hook = {}, bool keep_backup = false);
 
 // The bytes of a map file, refused unread when larger than a map within the limits can be.
 Result<std::vector<uint8_t>> readMapBytes(const std::string& path, const core::MapLimits& limits);

@@ -8,6 +8,8 @@
 
 #include "map_store.h"
 
+namespace fs = std::filesystem;
+
 namespace bodynav::app {
 
 const char* modeName(Mode m) {
@@ -108,8 +110,11 @@ Status Navigator::saveMap(const std::string& path, std::span<const core::TruePos
   v.truth = truth;
   v.truth_world = truth_world;
   const auto bytes = core::encodeMap(v).encode();
-  if (auto s = saveMapBytes(path, bytes); !s) return s;
+  // When the map on disk was refused at load, it must not replace the good backup.
+  const bool keep_backup = path == refused_map_;
+  if (auto s = saveMapBytes(path, bytes, {}, keep_backup); !s) return s;
   saved_revision_ = map_revision_;
+  refused_map_.clear();
   return {};
 }
 
@@ -137,6 +142,7 @@ Result<LoadedMapInfo> Navigator::loadMap(const std::string& path) {
   auto m = loadMapWithBackup(path, limits);
   if (!m) return m.error();
   LoadedMapInfo info{m->from, m->notes, m->map.nodes.size()};
+  if (m->from != path && fs::exists(path)) refused_map_ = path;
   if (auto s = restoreMap(std::move(m->map)); !s) return makeError(m->from + ": " + s.message());
   return info;
 }

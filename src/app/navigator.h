@@ -102,6 +102,7 @@ class Navigator {
   size_t next_place_ = 0;
   int marks_ = 0;
   uint64_t map_revision_ = 0, saved_revision_ = 0;
+  std::string refused_map_;  // a map file refused at load (its backup was used)
   bool map_loaded_ = false;  // the graph came from a file: where the user is, is unknown
 };
 

@@ -358,6 +358,31 @@ TEST(MapStore, ProcessDyingAtEachStepOfASaveLeavesALoadableMap) {
   fs::remove_all(dir);
 }
 
+TEST(MapStore, SavingAfterABackupWasUsedKeepsTheGoodBackup) {
+  const fs::path dir = tempDir("keepbak");
+  const std::string p = (dir / "map.bnm").string();
+  writeAll(mapBackupPath(p), maps().a);
+  writeAll(p, {maps().b.begin(), maps().b.begin() + 100});  // corrupt
+  Sim s;
+  auto r = s.nav->loadMap(p);
+  ASSERT_TRUE(r) << r.message();
+  EXPECT_EQ(r->from, mapBackupPath(p));
+  s.nav->mark("after-reboot");
+  ASSERT_TRUE(s.nav->mapDirty());
+  ASSERT_TRUE(s.nav->saveMap(p));
+  EXPECT_EQ(readAll(mapBackupPath(p)), maps().a);  // not the corrupt file
+  auto again = loadMapFile(p, limits());
+  ASSERT_TRUE(again) << again.message();
+  EXPECT_EQ(again->nodes.back().mark, "after-reboot");
+  // The next save rotates as usual.
+  s.nav->mark("later");
+  ASSERT_TRUE(s.nav->saveMap(p));
+  auto bak = loadMapFile(mapBackupPath(p), limits());
+  ASSERT_TRUE(bak) << bak.message();
+  EXPECT_EQ(bak->nodes.back().mark, "after-reboot");
+  fs::remove_all(dir);
+}
+
 TEST(MapStore, FileLargerThanTheCapacitiesAllowIsRefusedUnread) {
   const fs::path dir = tempDir("huge");
   const std::string p = (dir / "map.bnm").string();
