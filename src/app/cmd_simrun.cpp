@@ -49,9 +49,7 @@ struct Stats {
   }
 };
 
-struct TruePose {
-  double x, y, yaw_deg;
-};
+using core::TruePose;  // where each node was made (x, y, yaw_deg), also saved in the map
 
 const char* kHelp =
     "usage: bodynav sim run --world NAME --scenario homing|replay|point-to-point --seed N --out "
@@ -59,10 +57,10 @@ const char* kHelp =
     "                       [--route NAME] [--starts N] [--board FILE] [--config FILE] [--quiet]\n"
     "Runs the closed loop on the simulated board: rig training (turning in place twice), a\n"
     "recording walk along the world's first route (or --route), then a guided walk by a simulated\n"
-    "person who follows only the belt. Writes DIR/report.json and DIR/run.png (plan, taught "
-    "route,\n"
-    "guided path, nodes, cue arrows). Scenario relocalize: --starts N kidnapped starts (default\n"
-    "20) on the recorded map; reports the seconds until the estimated node is right.\n";
+    "person who follows only the belt. Writes DIR/report.json, DIR/run.png (plan, taught route,\n"
+    "guided path, nodes, cue arrows) and DIR/map.bnm (the recorded map with the nodes' true\n"
+    "poses). Scenario relocalize: --starts N kidnapped starts (default 20) on the recorded map;\n"
+    "reports the seconds until the estimated node is right.\n";
 
 }  // namespace
 
@@ -256,6 +254,11 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   };
   const double taught_len = route->length();
   if (graph.size() < 2) return makeError("recording made fewer than 2 nodes");
+  // The recorded map, with where each node truly was (for `bodynav map plot` and checks).
+  if (auto s = nav.saveMap((fs::path(spec.out) / "map.bnm").string(), node_pose,
+                           spec.world.size() <= 200 ? spec.world : world.name);
+      !s)
+    return s.error();
   if (!spec.quiet)
     std::fprintf(stderr,
                  "  recorded %zu nodes over %.0f m in %.0f s; %zu places marked; loop closure %s\n",

@@ -1,7 +1,14 @@
 #include "navigator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "map_store.h"
+
+namespace fs = std::filesystem;
 
 namespace bodynav::app {
 
@@ -72,16 +79,88 @@ Status Navigator::startRecording() {
     closer_ = std::make_unique<core::LoopCloser>(tuning_, extractor_->kind());
   guide_.reset();
   marks_ = 0;
+  map_loaded_ = false;
+  ++map_revision_;
   mode_ = Mode::Record;
   return {};
 }
 
 void Navigator::stopRecording() {
-  if (mode_ == Mode::Record) mode_ = Mode::Idle;
+  if (mode_ != Mode::Record) return;
+  mode_ = Mode::Idle;
+  rebuildVocabulary();
+}
+
+void Navigator::rebuildVocabulary() {
+  // The vocabulary guidance relocalizes with is a function of the nodes' features alone (built in
+  // id order), so a map loaded from a file finds the same candidates as the one just recorded.
+  closer_.reset();
+  if (!tuning_.closure.enabled) return;
+  closer_ = std::make_unique<core::LoopCloser>(tuning_, extractor_->kind());
+  for (const auto& n : graph_->nodes())
+    if (n.active()) closer_->index(*graph_, n.id);
 }
 
 void Navigator::mark(const std::string& name) {
-  graph_->mark(name.empty() ? "place-" + std::to_string(++marks_) : name);
+  // Names are kept short enough for the map file (core::MapLimits::max_mark_bytes).
+  graph_->mark(name.empty() ? "place-" + std::to_string(++marks_) : name.substr(0, 200));
+  ++map_revision_;
+}
+
+Status Navigator::saveMap(const std::string& path, std::span<const core::TruePose> truth,
+                          const std::string& truth_world) {
+  core::MapView v;
+  v.kind = extractor_->kind();
+  v.cameras = static_cast<uint32_t>(board_.cameras->cameraCount());
+  v.features_per_node = static_cast<uint32_t>(tuning_.graph.features_per_node);
+  v.max_nodes = static_cast<uint32_t>(tuning_.graph.max_nodes);
+  v.rig = &rig_;
+  v.nodes = graph_->nodes();
+  v.merges = graph_->merges();
+  if (!truth.empty() && truth.size() != graph_->size())
+    return makeError(path + ": " + std::to_string(truth.size()) + " true poses for " +
+                     std::to_string(graph_->size()) + " nodes");
+  if (truth_world.size() > core::MapLimits{}.max_mark_bytes)
+    return makeError(path + ": the world name is too long for the map file");
+  v.truth = truth;
+  v.truth_world = truth_world;
+  const auto bytes = core::encodeMap(v).encode();
+  // When the map on disk was refused at load, it must not replace the good backup.
+  const bool keep_backup = path == refused_map_;
+  if (auto s = saveMapBytes(path, bytes, {}, keep_backup); !s) return s;
+  saved_revision_ = map_revision_;
+  refused_map_.clear();
+  return {};
+}
+
+Status Navigator::restoreMap(core::MapData map) {
+  const size_t ncam = board_.cameras->cameraCount();
+  if (map.cameras != ncam)
+    return makeError("the map was made with " + std::to_string(map.cameras) +
+                     " cameras, the board has " + std::to_string(ncam));
+  if (map.kind != extractor_->kind()) return makeError("the map holds other descriptors");
+  stop();
+  guide_.reset();
+  if (map.rig.valid()) rig_ = std::move(map.rig);
+  graph_ = std::make_unique<core::PlaceGraph>(tuning_, extractor_->kind());
+  graph_->restore(std::move(map.nodes));
+  rebuildVocabulary();
+  marks_ = static_cast<int>(std::count_if(graph_->nodes().begin(), graph_->nodes().end(),
+                                          [](const core::Node& n) { return !n.mark.empty(); }));
+  saved_revision_ = ++map_revision_;
+  map_loaded_ = true;
+  return {};
+}
+
+Result<LoadedMapInfo> Navigator::loadMap(const std::string& path) {
+  core::MapLimits limits = core::MapLimits::fromTuning(tuning_);
+  limits.max_cameras = board_.cameras->cameraCount();
+  auto m = loadMapWithBackup(path, limits);
+  if (!m) return m.error();
+  LoadedMapInfo info{m->from, m->notes, m->map.nodes.size()};
+  if (m->from != path && fs::exists(path)) refused_map_ = path;
+  if (auto s = restoreMap(std::move(m->map)); !s) return makeError(m->from + ": " + s.message());
+  return info;
 }
 
 Status Navigator::guideTo(uint32_t goal, uint32_t from) {
@@ -101,7 +180,9 @@ Status Navigator::guideTo(uint32_t goal, uint32_t from) {
 
 Status Navigator::guideHome() {
   if (graph_->size() == 0) return makeError("nothing recorded yet");
-  return guideTo(0, mode_ == Mode::Record || mode_ == Mode::Idle ? graph_->last() : core::kNoNode);
+  // After a recording the user stands at its last node; after loading a saved map nobody knows.
+  const bool at_last = mode_ == Mode::Record || (mode_ == Mode::Idle && !map_loaded_);
+  return guideTo(0, at_last ? graph_->last() : core::kNoNode);
 }
 
 Status Navigator::guideNextPlace() {
@@ -172,6 +253,7 @@ Result<FrameResult> Navigator::step(double t_s, double dt_s) {
         r.merges = closer_->onNewNode(*graph_, r.record.node, t_s, rig_);
         r.record.node = graph_->last();
       }
+      ++map_revision_;
       break;
     case Mode::Guide:
       extract(*extractor_, obs_);
@@ -225,6 +307,41 @@ void Navigator::cue(const core::Cue& c) {
     last_motor_key_ = -1;
   }
   last_cue_ = c;
+}
+
+void MapKeeper::loadAtStart() {
+  if (path_.empty()) return;
+  if (!mapExists(path_)) {
+    if (!quiet_)
+      std::fprintf(stderr, "bodynav: no saved map at %s: starting empty\n", path_.c_str());
+    return;
+  }
+  auto r = nav_.loadMap(path_);
+  if (!r) {
+    std::fprintf(stderr, "bodynav: %s; starting with an empty map\n", r.message().c_str());
+    return;
+  }
+  for (const auto& note : r->notes) std::fprintf(stderr, "bodynav: %s\n", note.c_str());
+  if (!quiet_ || !r->notes.empty())
+    std::fprintf(stderr, "bodynav: map loaded from %s: %zu nodes\n", r->from.c_str(), r->nodes);
+}
+
+Status MapKeeper::saveIfChanged() {
+  if (path_.empty() || !nav_.mapDirty() || nav_.graph().size() == 0) return {};
+  std::error_code ec;
+  const auto dir = std::filesystem::path(path_).parent_path();
+  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+  auto s = nav_.saveMap(path_);
+  if (!s)
+    std::fprintf(stderr, "bodynav: the map was not saved: %s\n", s.message().c_str());
+  else if (!quiet_)
+    std::fprintf(stderr, "bodynav: map saved to %s: %zu nodes\n", path_.c_str(),
+                 nav_.graph().size());
+  return s;
+}
+
+void MapKeeper::onModeChange(Mode from, Mode to) {
+  if (from == Mode::Record || from == Mode::Guide || to == Mode::Guide) (void)saveIfChanged();
 }
 
 }  // namespace bodynav::app

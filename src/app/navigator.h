@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "bodynav/hal/board.h"
 #include "core/guidance.h"
 #include "core/loop_closure.h"
+#include "core/map_file.h"
 #include "core/place_graph.h"
 #include "core/rig_training.h"
 #include "core/tuning.h"
@@ -29,6 +31,12 @@ struct FrameResult {
   std::vector<core::MergeEvent> merges;  // loop-closure merges this frame (Mode::Record)
   core::GuideStep guide;                 // Mode::Guide
   double process_ms = 0;
+};
+
+struct LoadedMapInfo {
+  std::string from;                // the file used: the map or its backup
+  std::vector<std::string> notes;  // why the backup was used
+  size_t nodes = 0;
 };
 
 class Navigator {
@@ -51,6 +59,18 @@ class Navigator {
   Status guideNextPlace();  // cycles through the marked places
   void stop();
 
+  // The map (graph, rig, capacities) as a file; see map_store.h for how it is kept safe. `truth`
+  // (simulation only): the true pose of each node's creation, saved in the map's TRUE section.
+  Status saveMap(const std::string& path, std::span<const core::TruePose> truth = {},
+                 const std::string& truth_world = "");
+  // Loads PATH (or its backup, which `notes` then explains) and restores the graph and its rig;
+  // the navigator goes idle and, not knowing where the user is, guides home from a lost start
+  // (relocalizing). Refuses a map of another camera count than the board's.
+  Result<LoadedMapInfo> loadMap(const std::string& path);
+  Status restoreMap(core::MapData map);
+  // Whether the graph changed (recorded, marked, loaded) since it was last saved or loaded.
+  bool mapDirty() const { return map_revision_ != saved_revision_; }
+
   // Button events: record (press: start/stop recording), mark (press: mark a place), home (press:
   // guide home; long press: next marked place).
   void handleButtons();
@@ -66,6 +86,7 @@ class Navigator {
 
  private:
   void cue(const core::Cue& c);
+  void rebuildVocabulary();
   hal::Board& board_;
   core::Tuning tuning_;
   std::unique_ptr<core::FeatureExtractor> extractor_, train_extractor_;
@@ -85,6 +106,27 @@ class Navigator {
   size_t frames_ = 0;
   size_t next_place_ = 0;
   int marks_ = 0;
+  uint64_t map_revision_ = 0, saved_revision_ = 0;
+  std::string refused_map_;  // a map file refused at load (its backup was used)
+  bool map_loaded_ = false;  // the graph came from a file: where the user is, is unknown
+};
+
+// How `bodynav run` keeps its map: loaded at start (the map, else its backup, else empty, each
+// said on stderr), saved when recording stops and when guidance starts or stops (if the graph
+// changed since the last save), and on exit. An empty path keeps nothing.
+class MapKeeper {
+ public:
+  MapKeeper(Navigator& nav, std::string path, bool quiet)
+      : nav_(nav), path_(std::move(path)), quiet_(quiet) {}
+  void loadAtStart();
+  void onModeChange(Mode from, Mode to);
+  Status saveIfChanged();
+  const std::string& path() const { return path_; }
+
+ private:
+  Navigator& nav_;
+  std::string path_;
+  bool quiet_;
 };
 
 }  // namespace bodynav::app

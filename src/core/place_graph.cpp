@@ -176,6 +176,17 @@ void PlaceGraph::merge(uint32_t from, uint32_t into, double gamma_deg,
   }
 }
 
+void PlaceGraph::restore(std::vector<Node> nodes) {
+  nodes_ = std::move(nodes);
+  if (nodes_.capacity() < max_nodes_) nodes_.reserve(max_nodes_);
+  merged_ = static_cast<size_t>(
+      std::count_if(nodes_.begin(), nodes_.end(), [](const Node& n) { return !n.active(); }));
+  last_ = nodes_.empty() ? kNoNode : static_cast<uint32_t>(nodes_.size() - 1);
+  dep_sx_ = dep_sy_ = 0;
+  last_gamma_valid_ = false;
+  ref_matches_ = -1;
+}
+
 uint32_t PlaceGraph::findMark(const std::string& name) const {
   for (const auto& n : nodes_)
     if (n.active() && n.mark == name) return n.id;

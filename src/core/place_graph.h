@@ -68,6 +68,9 @@ class PlaceGraph {
   void merge(uint32_t from, uint32_t into, double gamma_deg, const std::vector<Match>& matches,
              const RigModel& rig);
   uint32_t findMark(const std::string& name) const;
+  // Rebuilds the graph from saved nodes (ids 0..n-1, edges in range, merges into older nodes:
+  // the map loader checks); a recording continues from the last node.
+  void restore(std::vector<Node> nodes);
   // Shortest path in hops (BFS); empty if unreachable.
   std::vector<uint32_t> path(uint32_t from, uint32_t to) const;
   const Edge* edge(uint32_t from, uint32_t to) const;
