@@ -8,6 +8,9 @@ packages=(
   libopencv-dev libyaml-cpp-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   opencv-doc   # real photographs used as textures by the simulated worlds
+  libsystemd-dev systemd   # sd_notify for the service; systemd-analyze checks the unit
+  crossbuild-essential-arm64 crossbuild-essential-armhf qemu-user-static mmdebstrap   # ARM targets
+  file dpkg-dev python3   # package checks (file, dpkg-shlibdeps); python3 for the socket tests
 )
 
 missing=()

@@ -1,13 +1,29 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# How tests start the bodynav executable: directly, or when cross-compiled through the emulator
+# (qemu-user) by a small wrapper script, so the shell-script tests and the tests that spawn bodynav
+# run the same way on an x86 host as on the board.
+if(CMAKE_CROSSCOMPILING)
+  if(NOT CMAKE_CROSSCOMPILING_EMULATOR)
+    message(WARNING "cross-compiling without CMAKE_CROSSCOMPILING_EMULATOR: tests will not run here")
+  endif()
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "\" \"" _emu)
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/bodynav-emulated
+       CONTENT "#!/bin/sh\nexec \"${_emu}\" \"$<TARGET_FILE:bodynav>\" \"$@\"\n"
+       FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  set(BODYNAV_TEST_BINARY ${CMAKE_CURRENT_BINARY_DIR}/bodynav-emulated)
+else()
+  set(BODYNAV_TEST_BINARY $<TARGET_FILE:bodynav>)
+endif()
+
 # One test binary per area, mirroring the tree.
 function(bodynav_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE bodynav_app GTest::gtest GTest::gtest_main opencv_core opencv_imgproc opencv_imgcodecs)
   target_compile_definitions(${name} PRIVATE
     BODYNAV_SOURCE_DIR="${BODYNAV_SOURCE_DIR}" BODYNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    BODYNAV_BINARY="$<TARGET_FILE:bodynav>")
+    BODYNAV_BINARY="${BODYNAV_TEST_BINARY}")
   add_dependencies(${name} bodynav)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -20,7 +36,7 @@ bodynav_test(core_algo_tests core/rig_training_test.cpp core/guidance_test.cpp c
 
 # Command-line errors: one clear line and a non-zero exit.
 function(bodynav_cli_error name regex)
-  add_test(NAME cli.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/expect_error.sh "${regex}" $<TARGET_FILE:bodynav> ${ARGN})
+  add_test(NAME cli.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/expect_error.sh "${regex}" ${BODYNAV_TEST_BINARY} ${ARGN})
 endfunction()
 bodynav_cli_error(unknown_world "unknown world 'atlantis'" sim walk --world atlantis --seed 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
 bodynav_cli_error(bad_seed "--seed: 'x1' is not an integer" sim walk --world home --seed x1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
@@ -48,13 +64,38 @@ endif()
 # End to end on the simulated board: rig training, a recorded walk and a guided homing walk in a
 # short corridor world, checked through its report (label: scenario).
 add_test(NAME scenario.corridor_homing
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/check_report.sh $<TARGET_FILE:bodynav>
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/check_report.sh ${BODYNAV_TEST_BINARY}
           ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/corridor.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-320.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/scenario-corridor)
 set_tests_properties(scenario.corridor_homing PROPERTIES LABELS scenario TIMEOUT 900)
 
 # The device loop (`bodynav run`) on a scripted simulated board.
 add_test(NAME scenario.run_loop
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/run_loop.sh $<TARGET_FILE:bodynav>
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/run_loop.sh ${BODYNAV_TEST_BINARY}
           ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-run.yaml ${CMAKE_CURRENT_BINARY_DIR}/scenario-run)
 set_tests_properties(scenario.run_loop PROPERTIES LABELS scenario TIMEOUT 600)
+
+# The systemd unit: `systemd-analyze verify` without a single warning line, and the hardening
+# exposure of `systemd-analyze security --offline=yes` at most 2.5; two broken units show that the
+# checks catch warnings and missing hardening.
+set(_unit_check ${CMAKE_CURRENT_SOURCE_DIR}/systemd/check_unit.sh)
+add_test(NAME systemd.unit COMMAND ${_unit_check} ${PROJECT_SOURCE_DIR}/systemd/bodynav.service $<TARGET_FILE:bodynav> 2.5)
+add_test(NAME systemd.unit_rejects_warnings COMMAND ${_unit_check} ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/bodynav.service
+         $<TARGET_FILE:bodynav> 2.5 "Unknown key 'WatchdogSeconds'")
+add_test(NAME systemd.unit_rejects_unhardened COMMAND ${_unit_check} ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/bodynav-unhardened.service
+         $<TARGET_FILE:bodynav> 2.5 "exposure above 2.5")
+set_tests_properties(systemd.unit systemd.unit_rejects_warnings systemd.unit_rejects_unhardened PROPERTIES
+                     LABELS systemd SKIP_RETURN_CODE 77)
+
+# `bodynav run` as the service: sd_notify readiness, watchdog pings that stop when the loop stalls,
+# journal priorities; and the control socket (bad requests answered, valid ones served).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME service.watchdog
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/app/watchdog_test.py ${BODYNAV_TEST_BINARY}
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-ctl.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/rig-ctl.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/service-watchdog)
+add_test(NAME service.control_socket
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/app/control_test.py ${BODYNAV_TEST_BINARY}
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-ctl.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/rig-ctl.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/service-control)
+set_tests_properties(service.watchdog service.control_socket PROPERTIES LABELS service TIMEOUT 600)

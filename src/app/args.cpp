@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "service.h"
+
 namespace bodynav::app {
 
 Result<Args> Args::parse(int argc, char** argv, int first, const std::set<std::string>& keys,
@@ -48,7 +50,7 @@ std::string Args::get(const std::string& k, const std::string& fallback) const {
 int fail(const std::string& message) {
   // One line, whatever the message holds (library messages can carry newlines).
   const std::string line = message.substr(0, message.find('\n'));
-  std::fprintf(stderr, "bodynav: %s\n", line.c_str());
+  logLine(LogPriority::Err, "%s", line.c_str());
   return 1;
 }
 

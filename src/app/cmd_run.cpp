@@ -3,11 +3,15 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <thread>
 
 #include "args.h"
 #include "commands.h"
+#include "control.h"
 #include "navigator.h"
 #include "rig_file.h"
+#include "service.h"
 #include "tuning_file.h"
 
 namespace fs = std::filesystem;
@@ -23,6 +27,7 @@ void onSignal(int) {
 
 const char* kRunHelp =
     "usage: bodynav run --board FILE [--config FILE] [--rig RIG.yaml] [--seconds N] [--quiet]\n"
+    "                   [--control SOCKET] [--stall-after-s N]\n"
     "Runs the navigator at the tuning's frame rate (default 10 Hz): capture → features → record "
     "or\n"
     "guide → belt and audio cues. Frames that come while it is busy are dropped, never queued, "
@@ -33,13 +38,19 @@ const char* kRunHelp =
     "comes\n"
     "from --rig, or STORAGE/rig.yaml of the board's map_dir. Stops on SIGINT/SIGTERM, at the end "
     "of a\n"
-    "recorded dataset, or after --seconds of the board's clock.\n";
+    "recorded dataset, or after --seconds of the board's clock.\n"
+    "--control SOCKET (or $BODYNAV_CONTROL): listen for `bodynav ctl` requests there (mode 0660).\n"
+    "Under systemd (Type=notify): READY=1 once the board is open, WATCHDOG=1 from the frame loop\n"
+    "while frames keep being processed, STATUS= lines; log lines carry journal priorities.\n"
+    "--stall-after-s N (test hook): stop processing frames after N s of the board's clock, as a\n"
+    "hung loop would, so the watchdog pings stop; SIGTERM still ends it.\n";
 
 }  // namespace
 
 int cmdRun(int argc, char** argv, int first) {
-  auto args =
-      Args::parse(argc, argv, first, {"board", "config", "rig", "seconds"}, {"help", "quiet"});
+  auto args = Args::parse(argc, argv, first,
+                          {"board", "config", "rig", "seconds", "control", "stall-after-s"},
+                          {"help", "quiet"});
   if (!args) return fail(args.message());
   const Args& a = args.value();
   if (a.has("help")) {
@@ -52,6 +63,12 @@ int cmdRun(int argc, char** argv, int first) {
     auto s = parseNumber("--seconds", a.get("seconds"), 0.1, 1e9);
     if (!s) return fail(s.message());
     seconds = s.value();
+  }
+  double stall_after_s = -1;
+  if (a.has("stall-after-s")) {
+    auto s = parseNumber("--stall-after-s", a.get("stall-after-s"), 0, 1e9);
+    if (!s) return fail(s.message());
+    stall_after_s = s.value();
   }
   auto cfg = findShipped("config", a.get("config", "default"));
   if (!cfg) return fail(cfg.message());
@@ -77,6 +94,18 @@ int cmdRun(int argc, char** argv, int first) {
                   " cameras, the board " + std::to_string(board.cameras->cameraCount()));
     nav.setRig(rig.value());
   }
+  std::string control_path = a.get("control");
+  if (control_path.empty())
+    if (const char* env = std::getenv("BODYNAV_CONTROL")) control_path = env;
+  std::unique_ptr<ControlServer> control;
+  if (!control_path.empty()) {
+    auto c = ControlServer::listen(control_path);
+    if (!c) {
+      board.closeAll();
+      return fail(c.message());
+    }
+    control = std::move(c).value();
+  }
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
 
@@ -88,14 +117,35 @@ int cmdRun(int argc, char** argv, int first) {
   Mode last_mode = nav.mode();
   int64_t last_status = t_start;
   const bool quiet = a.has("quiet");
+  // The service side: ready once the board is open; watchdog pings only while frames keep coming.
+  ServiceNotifier notifier;
+  LoopHealth health(notifier.watchdogUs() * 1000, 3 * period_ns + 500'000'000LL, monotonicNs());
+  notifier.ready("running on board " + bpath.value() + ", mode " + modeName(nav.mode()));
+  if (!quiet && notifier.active())
+    logLine(LogPriority::Info, "notifying the service manager (%s), watchdog %s",
+            ServiceNotifier::backend(),
+            notifier.watchdogUs() > 0
+                ? (std::to_string(notifier.watchdogUs() / 1000) + " ms").c_str()
+                : "off");
+  bool stalled = false;
   while (!g_stop) {
     const int64_t now = clock.nowNs();
     if (static_cast<double>(now - t_start) * 1e-9 >= seconds) break;
     if (board.cameras->endOfStream()) break;
+    if (stall_after_s >= 0 && static_cast<double>(now - t_start) * 1e-9 >= stall_after_s) {
+      if (!stalled) logLine(LogPriority::Warning, "test hook: frame loop stalled");
+      stalled = true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      continue;
+    }
+    if (control)
+      control->poll(
+          [&](const ControlRequest& req) { return answerControl(nav, req, frames, misses); },
+          monotonicNs());
     nav.handleButtons();
     if (nav.mode() != last_mode && !quiet) {
-      std::fprintf(stderr, "bodynav: mode %s -> %s at %.1f s\n", modeName(last_mode),
-                   modeName(nav.mode()), static_cast<double>(now - t_start) * 1e-9);
+      logLine(LogPriority::Notice, "mode %s -> %s at %.1f s", modeName(last_mode),
+              modeName(nav.mode()), static_cast<double>(now - t_start) * 1e-9);
       last_mode = nav.mode();
     }
     auto r =
@@ -106,6 +156,9 @@ int cmdRun(int argc, char** argv, int first) {
       return fail(r.message());
     }
     ++frames;
+    const int64_t real_now = monotonicNs();
+    health.frameDone(real_now);
+    if (health.pingDue(real_now)) notifier.watchdog();
     next += period_ns;
     // Busy past the next slot: those frames are dropped (not queued) and counted.
     const int64_t after = clock.nowNs();
@@ -116,14 +169,18 @@ int cmdRun(int argc, char** argv, int first) {
     }
     if (!quiet && after - last_status >= 5'000'000'000LL) {
       last_status = after;
-      std::fprintf(
-          stderr, "bodynav: %.0f s, mode %s, %zu nodes, cue %d %.0f deg, %zu deadline misses\n",
-          static_cast<double>(after - t_start) * 1e-9, modeName(nav.mode()), nav.graph().size(),
-          static_cast<int>(nav.lastCue().kind), nav.lastCue().direction_body_deg, misses);
+      logLine(LogPriority::Info, "%.0f s, mode %s, %zu nodes, cue %d %.0f deg, %zu deadline misses",
+              static_cast<double>(after - t_start) * 1e-9, modeName(nav.mode()), nav.graph().size(),
+              static_cast<int>(nav.lastCue().kind), nav.lastCue().direction_body_deg, misses);
+      notifier.status("mode " + std::string(modeName(nav.mode())) + ", " +
+                      std::to_string(nav.graph().size()) + " nodes, " + std::to_string(misses) +
+                      " deadline misses");
     }
     clock.sleepUntilNs(next);
   }
   const Mode final_mode = nav.mode();
+  notifier.stopping(g_stop ? "stopping on a signal" : "stopping");
+  control.reset();
   nav.stop();  // motors off
   board.closeAll();
   std::printf(

@@ -12,5 +12,6 @@ int cmdSimRun(int argc, char** argv, int first);
 int cmdSimBatch(int argc, char** argv, int first);
 int cmdRun(int argc, char** argv, int first);
 int cmdCompare(int argc, char** argv, int first);
+int cmdCtl(int argc, char** argv, int first);
 
 }  // namespace bodynav::app

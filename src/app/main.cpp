@@ -18,6 +18,7 @@ const char* kHelp =
     "Navigation:\n"
     "  run          the navigator loop on a board (the device service's job)\n"
     "  train        learn the rig model from a turn-in-place recording\n"
+    "  ctl          send a request to a running `bodynav run` (its control socket)\n"
     "Tools:\n"
     "  check        validate a board file or tuning file\n"
     "  compare      similarity and horizontal shift (rotation with --rig) between two images\n";
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   if (cmd == "check") return cmdCheck(argc, argv, 2);
   if (cmd == "train") return cmdTrain(argc, argv, 2);
   if (cmd == "run") return cmdRun(argc, argv, 2);
+  if (cmd == "ctl") return cmdCtl(argc, argv, 2);
   if (cmd == "compare") return cmdCompare(argc, argv, 2);
   std::fprintf(stderr, "bodynav: unknown command '%s' (see bodynav --help)\n", cmd.c_str());
   return 1;
