@@ -38,6 +38,8 @@ add_subdirectory(src/sim)
 add_subdirectory(hal)
 add_subdirectory(src/app)
 
+include(cmake/packaging.cmake)
+
 if(BODYNAV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -31,7 +31,7 @@ endfunction()
 bodynav_test(common_tests common/config_reader_test.cpp)
 bodynav_test(hal_tests hal/registry_test.cpp hal/replay_test.cpp)
 bodynav_test(sim_tests sim/world_test.cpp sim/renderer_test.cpp sim/walker_test.cpp)
-bodynav_test(app_tests app/sim_walk_test.cpp app/tuning_test.cpp)
+bodynav_test(app_tests app/sim_walk_test.cpp app/tuning_test.cpp app/service_test.cpp)
 bodynav_test(core_algo_tests core/rig_training_test.cpp core/guidance_test.cpp core/shift_test.cpp)
 
 # Command-line errors: one clear line and a non-zero exit.
@@ -99,3 +99,13 @@ add_test(NAME service.control_socket
           ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-ctl.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/rig-ctl.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/service-control)
 set_tests_properties(service.watchdog service.control_socket PROPERTIES LABELS service TIMEOUT 600)
+
+# The Debian package of this build: built with CPack, listed, unpacked into a scratch root and
+# checked (architecture, dependencies, unit, config, user and folders).
+if(CMAKE_CROSSCOMPILING)
+  set(_deb_arch ${BODYNAV_CROSS_ARCH})
+else()
+  execute_process(COMMAND dpkg --print-architecture OUTPUT_VARIABLE _deb_arch OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+add_test(NAME package.deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_deb.sh ${CMAKE_BINARY_DIR} ${_deb_arch})
+set_tests_properties(package.deb PROPERTIES LABELS package SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -18,26 +18,21 @@
 
 namespace bodynav::app {
 
-namespace {
-
-// The sd_notify protocol: one datagram to the AF_UNIX socket named by NOTIFY_SOCKET (a path, or an
-// abstract name when it starts with '@'). Errors are ignored, as sd_notify() callers do: the
-// service keeps running whether or not the manager hears it.
-[[maybe_unused]] void sendBuiltin(const std::string& path, const std::string& message) {
+bool notifyBuiltin(const std::string& path, const std::string& message) {
   sockaddr_un addr{};
   addr.sun_family = AF_UNIX;
-  if (path.size() >= sizeof(addr.sun_path) || (path[0] != '/' && path[0] != '@')) return;
+  if (path.empty() || path.size() >= sizeof(addr.sun_path) || (path[0] != '/' && path[0] != '@'))
+    return false;
   std::memcpy(addr.sun_path, path.data(), path.size());
   if (path[0] == '@') addr.sun_path[0] = '\0';
   const socklen_t len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + path.size());
   const int fd = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-  if (fd < 0) return;
-  (void)::sendto(fd, message.data(), message.size(), MSG_NOSIGNAL,
-                 reinterpret_cast<const sockaddr*>(&addr), len);
+  if (fd < 0) return false;
+  const ssize_t n = ::sendto(fd, message.data(), message.size(), MSG_NOSIGNAL,
+                             reinterpret_cast<const sockaddr*>(&addr), len);
   ::close(fd);
+  return n == static_cast<ssize_t>(message.size());
 }
-
-}  // namespace
 
 ServiceNotifier::ServiceNotifier() {
   if (const char* s = std::getenv("NOTIFY_SOCKET"); s && *s) socket_ = s;
@@ -69,7 +64,8 @@ void ServiceNotifier::send(const std::string& message) {
 #ifdef BODYNAV_HAVE_LIBSYSTEMD
   (void)sd_notify(0, message.c_str());
 #else
-  sendBuiltin(socket_, message);
+  // Errors are ignored, as sd_notify() callers do: the service runs whether or not it is heard.
+  (void)notifyBuiltin(socket_, message);
 #endif
 }
 

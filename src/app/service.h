@@ -61,6 +61,10 @@ class LoopHealth {
   bool frames_since_ping_ = false;
 };
 
+// The protocol without libsystemd: MESSAGE as one datagram to the AF_UNIX socket PATH (a file
+// path, or an abstract name when it starts with '@'). False when it could not be sent.
+bool notifyBuiltin(const std::string& path, const std::string& message);
+
 // Real monotonic time in nanoseconds (for the watchdog, not the board's clock).
 int64_t monotonicNs();
 
