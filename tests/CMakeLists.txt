@@ -91,11 +91,11 @@ set_tests_properties(systemd.unit systemd.unit_rejects_warnings systemd.unit_rej
 # journal priorities; and the control socket (bad requests answered, valid ones served).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME service.watchdog
-  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/app/watchdog_test.py ${BODYNAV_TEST_BINARY}
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/watchdog_test.py ${BODYNAV_TEST_BINARY}
           ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-ctl.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/rig-ctl.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/service-watchdog)
 add_test(NAME service.control_socket
-  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/app/control_test.py ${BODYNAV_TEST_BINARY}
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/control_test.py ${BODYNAV_TEST_BINARY}
           ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-ctl.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/rig-ctl.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/service-control)
 set_tests_properties(service.watchdog service.control_socket PROPERTIES LABELS service TIMEOUT 600)
