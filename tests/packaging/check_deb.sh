@@ -52,6 +52,7 @@ echo "--- file: $(file -b "$bin")"
 file -b "$bin" | grep -q "$filetype" || problem "/usr/bin/bodynav is not a $filetype executable"
 readelf -h "$bin" | grep -q "Machine: *$machine" || problem "readelf: machine is not $machine"
 [ -x "$bin" ] || problem "/usr/bin/bodynav is not executable"
+file -b "$bin" | grep -q ", stripped" || problem "/usr/bin/bodynav is not stripped"
 
 # Every NEEDED library must come from a package that Depends names. The package that owns a
 # soname has the same name on every Debian architecture, so the host's native copy tells which.
