@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
 #include "bodynav/common/config_reader.h"
 
@@ -14,7 +15,8 @@ Result<core::RigModel> loadRigFile(const std::string& path) {
     r.choice("format", {"bodynav-rig-1"});
     rig.antisymmetry_error_deg = r.number("antisymmetry_error_deg", -1, 360, 0);
     rig.circular_error_deg = r.number("circular_error_deg", -1, 360, 0);
-    rig.matches_used = static_cast<size_t>(r.integer("matches_used", 0, 1L << 40, 0));
+    rig.matches_used =
+        static_cast<size_t>(r.integer("matches_used", 0, std::numeric_limits<long>::max(), 0));
     for (auto& c : r.sequence("cameras")) {
       core::CameraBearing b;
       b.theta_deg = c.number("theta_deg", -360, 360);
