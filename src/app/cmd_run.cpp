@@ -1,7 +1,9 @@
 // bodynav run: the navigator's bounded-rate loop on a board — the device's main job.
 #include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <thread>
@@ -167,11 +169,13 @@ int cmdRun(int argc, char** argv, int first) {
       misses += static_cast<size_t>(late);
       next += late * period_ns;
     }
-    if (!quiet && after - last_status >= 5'000'000'000LL) {
+    if (after - last_status >= 5'000'000'000LL) {
       last_status = after;
-      logLine(LogPriority::Info, "%.0f s, mode %s, %zu nodes, cue %d %.0f deg, %zu deadline misses",
-              static_cast<double>(after - t_start) * 1e-9, modeName(nav.mode()), nav.graph().size(),
-              static_cast<int>(nav.lastCue().kind), nav.lastCue().direction_body_deg, misses);
+      if (!quiet)
+        logLine(
+            LogPriority::Info, "%.0f s, mode %s, %zu nodes, cue %d %.0f deg, %zu deadline misses",
+            static_cast<double>(after - t_start) * 1e-9, modeName(nav.mode()), nav.graph().size(),
+            static_cast<int>(nav.lastCue().kind), nav.lastCue().direction_body_deg, misses);
       notifier.status("mode " + std::string(modeName(nav.mode())) + ", " +
                       std::to_string(nav.graph().size()) + " nodes, " + std::to_string(misses) +
                       " deadline misses");

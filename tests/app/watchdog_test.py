@@ -21,7 +21,7 @@ WATCHDOG_S = 0.4  # pings due every 0.2 s
 env = dict(os.environ, NOTIFY_SOCKET=sock_path, WATCHDOG_USEC=str(int(WATCHDOG_S * 1e6)),
            JOURNAL_STREAM="8:12345")
 env.pop("WATCHDOG_PID", None)
-stall_after_s = 5.0  # of the board's clock: 50 frames at 10 Hz
+stall_after_s = 6.0  # of the board's clock: 60 frames at 10 Hz, a periodic STATUS= at 5 s
 proc = subprocess.Popen(bodynav.split() + ["run", "--board", board, "--rig", rig,
                         "--stall-after-s", str(stall_after_s)],
                         env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -67,8 +67,8 @@ if len(before) < 3:
     fail(f"only {len(before)} watchdog pings before the stall")
 if after:
     fail(f"{len(after)} watchdog pings after the loop stalled at {stall_t:.2f} s")
-if not any(m.startswith("STATUS=") or "\nSTATUS=" in m for _, m in messages):
-    fail("no STATUS= line")
+if not any(m.startswith("STATUS=mode ") for _, m in messages):
+    fail("no periodic STATUS= message")
 gaps = [b - a for a, b in zip(before, before[1:])]
 
 proc.send_signal(signal.SIGTERM)
