@@ -21,3 +21,8 @@ if(BODYNAV_BACKEND_SIM)
   target_compile_definitions(bodynav_hal PRIVATE BODYNAV_HAVE_SIM)
   target_link_libraries(bodynav_hal PUBLIC bodynav_hal_sim)
 endif()
+
+# The backends and bodynav_hal call each other (registry <-> backends <-> shared section readers):
+# a cycle of static libraries, which the linker resolves only if the cycle is repeated often enough
+# on the command line. Twice (CMake's default) left readCameraMounts unresolved on armhf.
+set_property(TARGET bodynav_hal PROPERTY LINK_INTERFACE_MULTIPLICITY 3)
