@@ -13,5 +13,6 @@ int cmdSimBatch(int argc, char** argv, int first);
 int cmdRun(int argc, char** argv, int first);
 int cmdCompare(int argc, char** argv, int first);
 int cmdMap(int argc, char** argv, int first);
+int cmdCtl(int argc, char** argv, int first);
 
 }  // namespace bodynav::app
