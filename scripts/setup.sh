@@ -8,6 +8,10 @@ packages=(
   libopencv-dev libyaml-cpp-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   opencv-doc   # real photographs used as textures by the simulated worlds
+  libgpiod-dev gpiod libasound2-dev v4l-utils   # hardware backends (GPIO, ALSA) and their tools
+  # Emulated-hardware suite (tests/hil): a VM, its initramfs, and what builds the extra kernel
+  # modules (the kernel, its headers and source are unpacked from Debian packages into a cache)
+  qemu-system-x86 busybox-static kmod cpio xz-utils dpkg-dev bc flex bison libelf-dev
 )
 
 missing=()

@@ -58,3 +58,25 @@ add_test(NAME scenario.run_loop
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/run_loop.sh $<TARGET_FILE:bodynav>
           ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-run.yaml ${CMAKE_CURRENT_BINARY_DIR}/scenario-run)
 set_tests_properties(scenario.run_loop PROPERTIES LABELS scenario TIMEOUT 600)
+
+# Hardware backends against the kernel's test drivers (vivid, gpio-sim) in an emulated machine
+# (label: hil). tests/hil/run-vm.sh builds its cache once (kernel and modules from Debian packages),
+# boots the VM and runs bodynav_hil inside; each hil.<test> then reports that test's outcome.
+if(BODYNAV_BACKEND_GPIOD AND BODYNAV_BACKEND_V4L2)
+  add_executable(bodynav_hil hil/hil_main.cpp)
+  target_link_libraries(bodynav_hil PRIVATE bodynav_hal bodynav_core)
+  target_include_directories(bodynav_hil PRIVATE ${PROJECT_SOURCE_DIR}/hal ${PROJECT_SOURCE_DIR}/src)
+  set(hil_work ${CMAKE_CURRENT_BINARY_DIR}/hil-vm)
+  add_test(NAME hil.vm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil/run-vm.sh ${hil_work}
+           $<TARGET_FILE:bodynav_hil> $<TARGET_FILE:bodynav>)
+  set_tests_properties(hil.vm PROPERTIES LABELS hil TIMEOUT 1500 FIXTURES_SETUP hil_vm
+                       SKIP_RETURN_CODE 77)
+  foreach(t v4l2-format v4l2-stream v4l2-rig v4l2-removal belt belt-watchdog belt-sigterm buttons run)
+    add_test(NAME hil.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil/result.sh ${hil_work} ${t})
+    set_tests_properties(hil.${t} PROPERTIES LABELS hil FIXTURES_REQUIRED hil_vm SKIP_RETURN_CODE 77)
+  endforeach()
+  # On this machine (no vivid, no gpio-sim) the hardware tests skip rather than pass.
+  add_test(NAME hil.outside_vm_skips COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil/expect_skip.sh
+           $<TARGET_FILE:bodynav_hil>)
+  set_tests_properties(hil.outside_vm_skips PROPERTIES LABELS hil)
+endif()

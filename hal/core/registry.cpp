@@ -34,6 +34,15 @@ Registry::Registry() {
 #ifdef BODYNAV_HAVE_SIM
   registerSimBackends(*this);
 #endif
+#ifdef BODYNAV_HAVE_GPIOD
+  registerGpiodBackends(*this);
+#endif
+#ifdef BODYNAV_HAVE_V4L2
+  registerV4l2Backends(*this);
+#endif
+#ifdef BODYNAV_HAVE_ALSA
+  registerAlsaBackends(*this);
+#endif
 }
 
 Registry& Registry::instance() {

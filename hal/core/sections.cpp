@@ -7,6 +7,12 @@
 namespace bodynav::hal::internal {
 
 std::vector<CameraMount> readCameraMounts(config::Reader& section) {
+  return readCameraMounts(section, nullptr);
+}
+
+std::vector<CameraMount> readCameraMounts(
+    config::Reader& section,
+    const std::function<void(config::Reader& device, size_t index)>& extra) {
   std::vector<CameraMount> out;
   auto devices = section.sequence("devices");
   if (devices.empty() || devices.size() > 16)
@@ -22,6 +28,7 @@ std::vector<CameraMount> readCameraMounts(config::Reader& section) {
     m.pitch_deg = d.number("pitch_deg", -60, 60, 0);
     m.roll_deg = d.number("roll_deg", -45, 45, 0);
     m.height_m = d.number("height_m", 0.3, 2.5, 1.4);
+    if (extra) extra(d, i);
     out.push_back(m);
   }
   return out;

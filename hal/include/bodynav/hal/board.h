@@ -82,5 +82,8 @@ class Registry {
 void registerNullBackends(Registry& r);
 void registerReplayBackends(Registry& r);
 void registerSimBackends(Registry& r);
+void registerGpiodBackends(Registry& r);
+void registerV4l2Backends(Registry& r);
+void registerAlsaBackends(Registry& r);
 
 }  // namespace bodynav::hal

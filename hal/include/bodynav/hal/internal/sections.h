@@ -1,6 +1,7 @@
 // Board-file sections common to several backends (camera lists, motor azimuths, button names).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,10 @@ struct CameraMount {
 
 // cameras.devices: [{name, width, height, yaw_deg, hfov_deg, pitch_deg, roll_deg, height_m}, ...]
 std::vector<CameraMount> readCameraMounts(config::Reader& section);
+// The same, handing each device's reader to `extra` for the backend's own keys (device path, ...).
+std::vector<CameraMount> readCameraMounts(
+    config::Reader& section,
+    const std::function<void(config::Reader& device, size_t index)>& extra);
 // belt.motors (count, evenly spaced from 0°) or belt.azimuths_deg (list).
 std::vector<double> readMotorAzimuths(config::Reader& section);
 // buttons.names: [record, mark, home]

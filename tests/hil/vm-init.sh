@@ -1,0 +1,91 @@
+#!/bin/sh
+# /init of the emulated machine (tests/hil/run-vm.sh): loads the test drivers, makes the simulated
+# GPIO chips, runs each test and prints its output between HIL-BEGIN and HIL-RESULT lines.
+export PATH=/bin:/sbin:/hil
+mount -t proc proc /proc
+mount -t sysfs sys /sys
+mount -t devtmpfs dev /dev
+mount -t tmpfs tmp /tmp
+echo "HIL-BOOT $(uname -r) after $(cut -d' ' -f1 /proc/uptime) s"
+
+modprobe configfs && mount -t configfs none /sys/kernel/config
+# Two capture-only vivid instances (webcam input): /dev/video0 and /dev/video1.
+modprobe vivid n_devs=2 node_types=0x1,0x1 multiplanar=1,1
+modprobe gpio-sim
+
+# gpio-sim: an 8-line chip for the belt, a 3-line chip for the buttons.
+mkchip() {
+  d=/sys/kernel/config/gpio-sim/$1
+  mkdir -p "$d/bank0"
+  echo "$2" > "$d/bank0/num_lines"
+  echo 1 > "$d/live"
+}
+mkchip belt 8
+mkchip buttons 3
+belt_chip=$(cat /sys/kernel/config/gpio-sim/belt/bank0/chip_name)
+belt_sim=/sys/devices/platform/$(cat /sys/kernel/config/gpio-sim/belt/dev_name)/$belt_chip
+btn_chip=$(cat /sys/kernel/config/gpio-sim/buttons/bank0/chip_name)
+btn_sim=/sys/devices/platform/$(cat /sys/kernel/config/gpio-sim/buttons/dev_name)/$btn_chip
+echo "HIL-SETUP belt $belt_chip ($belt_sim), buttons $btn_chip, video: $(ls /dev/video* | tr '\n' ' ')"
+
+run() {
+  name=$1
+  shift
+  echo "HIL-BEGIN $name"
+  "$@" 2>&1
+  rc=$?
+  echo "HIL-RESULT $name $rc"
+}
+
+# `bodynav run` on a board of two vivid cameras, the gpio-sim belt and buttons.
+cat > /tmp/board.yaml <<BOARD
+name: vm
+description: two vivid cameras, a gpio-sim belt and buttons
+cameras:
+  backend: v4l2
+  fps: 30
+  sync_tolerance_ms: 20
+  devices:
+    - {name: front, device: /dev/video0, format: yuyv, width: 640, height: 480, yaw_deg: 0, hfov_deg: 90}
+    - {name: back, device: /dev/video1, format: grey, width: 640, height: 480, yaw_deg: 180, hfov_deg: 90}
+belt:
+  backend: gpiod
+  chip: $belt_chip
+  motors: 8
+  lines: [0, 1, 2, 3, 4, 5, 6, 7]
+buttons:
+  backend: gpiod
+  chip: $btn_chip
+  lines: [0, 1, 2]
+  names: [record, mark, home]
+  active_low: false
+audio:
+  backend: null
+storage:
+  map_dir: /tmp/maps
+BOARD
+run_loop() {
+  timeout 60 bodynav run --board /tmp/board.yaml --config /hil/default.yaml --seconds 6 > /tmp/run.out 2>&1
+  rc=$?
+  cat /tmp/run.out
+  [ $rc -eq 0 ] || { echo "bodynav run exited $rc"; return 1; }
+  frames=$(sed -n 's/^run: \([0-9]*\) frames.*/\1/p' /tmp/run.out)
+  [ -n "$frames" ] && [ "$frames" -ge 10 ] || { echo "bodynav run: too few frames (${frames:-none})"; return 1; }
+  for i in 0 1 2 3 4 5 6 7; do
+    v=$(cat "$belt_sim/sim_gpio$i/value")
+    [ "$v" = 0 ] || { echo "belt line $i is $v after bodynav run"; return 1; }
+  done
+  echo "bodynav run: $frames frames, belt lines all low afterwards"
+}
+
+run v4l2-format timeout 180 bodynav_hil v4l2-format /dev/video0
+run v4l2-stream timeout 180 bodynav_hil v4l2-stream /dev/video0
+run v4l2-rig timeout 180 bodynav_hil v4l2-rig /dev/video0 /dev/video1
+run run run_loop
+run v4l2-removal timeout 180 bodynav_hil v4l2-removal /dev/video0 vivid.0
+run belt timeout 180 bodynav_hil belt "$belt_chip" "$belt_sim"
+run belt-watchdog timeout 180 bodynav_hil belt-watchdog "$belt_chip" "$belt_sim"
+run belt-sigterm timeout 180 bodynav_hil belt-sigterm "$belt_chip" "$belt_sim"
+run buttons timeout 180 bodynav_hil buttons "$btn_chip" "$btn_sim"
+echo "HIL-DONE after $(cut -d' ' -f1 /proc/uptime) s"
+poweroff -f
