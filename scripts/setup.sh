@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   opencv-doc   # real photographs used as textures by the simulated worlds
   libgpiod-dev gpiod libasound2-dev v4l-utils   # hardware backends (GPIO, ALSA) and their tools
+  espeak-ng    # spoken cue words (optional at run time: without it words are short melodies)
   # Emulated-hardware suite (tests/hil): a VM, its initramfs, and what builds the extra kernel
   # modules (the kernel, its headers and source are unpacked from Debian packages into a cache)
   qemu-system-x86 busybox-static kmod cpio xz-utils dpkg-dev bc flex bison libelf-dev

@@ -13,7 +13,7 @@ function(bodynav_test name)
 endfunction()
 
 bodynav_test(common_tests common/config_reader_test.cpp)
-bodynav_test(hal_tests hal/registry_test.cpp hal/replay_test.cpp)
+bodynav_test(hal_tests hal/registry_test.cpp hal/replay_test.cpp hal/alsa_test.cpp)
 bodynav_test(sim_tests sim/world_test.cpp sim/renderer_test.cpp sim/walker_test.cpp)
 bodynav_test(app_tests app/sim_walk_test.cpp app/tuning_test.cpp)
 bodynav_test(core_algo_tests core/rig_training_test.cpp core/guidance_test.cpp core/shift_test.cpp)

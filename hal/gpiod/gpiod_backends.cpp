@@ -429,7 +429,7 @@ Result<std::unique_ptr<HapticBelt>> makeBelt(config::Reader& s, BuildContext&) {
   b.azimuths_deg = internal::readMotorAzimuths(s);
   b.lines = readLines(s, b.azimuths_deg.size(), "motor");
   b.pwm_hz = s.number("pwm_hz", 20, 2000, 200);
-  b.watchdog_ms = static_cast<int>(s.integer("watchdog_ms", 0, 60000, 3000));
+  b.watchdog_ms = static_cast<int>(s.integer("watchdog_ms", 0, 60000, 0));
   b.active_low = s.boolean("active_low", false);
   b.realtime = s.boolean("realtime", true);
   return std::unique_ptr<HapticBelt>(std::make_unique<GpiodBelt>(std::move(b)));

@@ -37,7 +37,9 @@ struct BeltSettings {
   std::vector<LineRef> lines;
   std::vector<double> azimuths_deg;
   double pwm_hz = 200;
-  int watchdog_ms = 3000;  // all off when set() has not been called for this long (0 = never)
+  // All off when neither set() nor allOff() came for this long (0 = off). Only for a caller that
+  // repeats its commands: the navigator sends one on each change of cue.
+  int watchdog_ms = 0;
   bool active_low = false;
   bool realtime = true;  // try SCHED_FIFO for the PWM thread (needs CAP_SYS_NICE; else normal)
 };

@@ -49,7 +49,11 @@ TEST(Registry, UnknownBackendIsNamed) {
   auto b = Registry::instance().loadBoardFromString(
       "name: x\ncameras:\n  backend: usb3000\n  devices: []\n", "x.yaml");
   ASSERT_FALSE(b.ok());
-  EXPECT_EQ(b.message(), "x.yaml:3: cameras.backend: 'usb3000' is not one of: null, replay, sim");
+  // (followed by the hardware backends this build has)
+  EXPECT_EQ(
+      b.message().rfind("x.yaml:3: cameras.backend: 'usb3000' is not one of: null, replay, sim", 0),
+      0u)
+      << b.message();
 }
 
 TEST(Registry, UnknownKeyInBackendSection) {
@@ -146,4 +150,86 @@ sim: {world: home, script: [{t_s: 1, button: mrak}]}
   auto s = b->buttons->open();
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("unknown button 'mrak'"), std::string::npos);
+}
+
+// Board files for real units: they build (devices are not opened: the hardware is not here).
+TEST(Registry, ShippedRpi4BoardValidates) {
+  auto b =
+      Registry::instance().loadBoard(std::string(BODYNAV_SOURCE_DIR) + "/board/rpi4-usb4.yaml");
+  ASSERT_TRUE(b.ok()) << b.message();
+  EXPECT_EQ(b->cameras->cameraCount(), 4u);
+  EXPECT_EQ(b->cameras->info(3).name, "right");
+  EXPECT_DOUBLE_EQ(b->cameras->info(3).nominal_yaw_deg, -90.0);
+  ASSERT_TRUE(b->belt);
+  EXPECT_EQ(b->belt->motorCount(), 8u);
+  EXPECT_DOUBLE_EQ(b->belt->motorAzimuthDeg(2), 90.0);
+  ASSERT_TRUE(b->buttons);
+  EXPECT_EQ(b->buttons->buttonCount(), 3u);
+  EXPECT_EQ(b->buttons->name(2), "home");
+  EXPECT_TRUE(b->audio);
+}
+
+TEST(Registry, GpiodBeltNeedsOneLinePerMotor) {
+  auto b = Registry::instance().loadBoardFromString(
+      "name: x\ncameras: {backend: null, devices: [{width: 64, height: 48}]}\n"
+      "belt:\n  backend: gpiod\n  chip: gpiochip0\n  motors: 4\n  lines: [1, 2, 3]\n",
+      "x.yaml");
+  ASSERT_FALSE(b.ok());
+  EXPECT_NE(b.message().find("x.yaml:7: belt.lines: needs one line per motor (4), found 3"),
+            std::string::npos)
+      << b.message();
+}
+
+TEST(Registry, GpiodButtonsLongPressAfterDebounce) {
+  auto b = Registry::instance().loadBoardFromString(
+      "name: x\ncameras: {backend: null, devices: [{width: 64, height: 48}]}\n"
+      "buttons: {backend: gpiod, chip: gpiochip0, lines: [5], names: [a], debounce_ms: 300,\n"
+      "  long_press_ms: 200}\n",
+      "x.yaml");
+  ASSERT_FALSE(b.ok());
+  EXPECT_NE(b.message().find("buttons.long_press_ms: must be longer than debounce_ms"),
+            std::string::npos)
+      << b.message();
+}
+
+TEST(Registry, V4l2CameraNeedsDeviceAndKnownFormat) {
+  auto b = Registry::instance().loadBoardFromString(
+      "name: x\ncameras:\n  backend: v4l2\n  devices:\n    - {width: 640, height: 480, device: "
+      "/dev/video0, "
+      "format: rgb24}\n",
+      "x.yaml");
+  ASSERT_FALSE(b.ok());
+  EXPECT_NE(b.message().find("x.yaml:5: cameras.devices[0].format"), std::string::npos)
+      << b.message();
+  b = Registry::instance().loadBoardFromString(
+      "name: x\ncameras:\n  backend: v4l2\n  devices:\n    - {width: 640, height: 480}\n",
+      "x.yaml");
+  ASSERT_FALSE(b.ok());
+  EXPECT_NE(b.message().find("cameras.devices[0].device"), std::string::npos) << b.message();
+}
+
+TEST(Registry, V4l2MissingCameraIsNamedAtOpen) {
+  auto b = Registry::instance().loadBoardFromString(
+      "name: x\ncameras:\n  backend: v4l2\n  devices:\n    - {name: front, width: 640, height: "
+      "480, "
+      "device: /dev/v4l/by-id/no-such-camera}\n",
+      "x.yaml");
+  ASSERT_TRUE(b.ok()) << b.message();
+  auto st = b->cameras->open();
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("camera 'front' (/dev/v4l/by-id/no-such-camera): not present"),
+            std::string::npos)
+      << st.message();
+}
+
+TEST(Registry, GpiodMissingChipIsNamedAtOpen) {
+  auto b = Registry::instance().loadBoardFromString(
+      "name: x\ncameras: {backend: null, devices: [{width: 64, height: 48}]}\n"
+      "belt: {backend: gpiod, chip: gpiochip-none, motors: 2, lines: [0, 1]}\n",
+      "x.yaml");
+  ASSERT_TRUE(b.ok()) << b.message();
+  auto st = b->belt->open();
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("cannot open GPIO chip 'gpiochip-none'"), std::string::npos)
+      << st.message();
 }
