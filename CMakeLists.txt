@@ -21,6 +21,7 @@ option(BODYNAV_BACKEND_SIM "sim backend (rendered world)" ON)
 option(BODYNAV_BACKEND_GPIOD "gpiod backend (belt and buttons on GPIO lines, libgpiod)" ON)
 option(BODYNAV_BACKEND_V4L2 "v4l2 backend (Video4Linux cameras)" ON)
 option(BODYNAV_BACKEND_ALSA "alsa backend (audio cues through libasound)" ON)
+option(BODYNAV_BACKEND_LIBCAMERA "libcamera backend (CSI cameras)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 if(BODYNAV_SANITIZE)

@@ -10,9 +10,11 @@ packages=(
   opencv-doc   # real photographs used as textures by the simulated worlds
   libgpiod-dev gpiod libasound2-dev v4l-utils   # hardware backends (GPIO, ALSA) and their tools
   espeak-ng    # spoken cue words (optional at run time: without it words are short melodies)
+  libcamera-dev libcamera-ipa   # CSI cameras (libcamera backend; the IPA modules serve vimc in tests/hil)
   # Emulated-hardware suite (tests/hil): a VM, its initramfs, and what builds the extra kernel
   # modules (the kernel, its headers and source are unpacked from Debian packages into a cache)
   qemu-system-x86 busybox-static kmod cpio xz-utils dpkg-dev bc flex bison libelf-dev
+  libsystemd-shared   # udevadm (unpacked from the udev package into the cache) runs on it
 )
 
 missing=()

@@ -43,6 +43,9 @@ Registry::Registry() {
 #ifdef BODYNAV_HAVE_ALSA
   registerAlsaBackends(*this);
 #endif
+#ifdef BODYNAV_HAVE_LIBCAMERA
+  registerLibcameraBackends(*this);
+#endif
 }
 
 Registry& Registry::instance() {

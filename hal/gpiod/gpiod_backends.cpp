@@ -118,6 +118,7 @@ void GpiodBelt::close() {
     {
       std::lock_guard lk(mu_);
       stop_ = true;
+      ++commands_;
     }
     cv_.notify_all();
     thread_.join();
@@ -143,6 +144,7 @@ Status GpiodBelt::set(size_t motor, const MotorPattern& p) {
   tripped_ = false;
   // The same pattern again keeps its phase: callers may repeat a command to keep the watchdog fed.
   if (!(motors_[motor].pattern == p)) motors_[motor] = Motor{p, now};
+  ++commands_;
   cv_.notify_all();
   return {};
 }
@@ -151,6 +153,7 @@ Status GpiodBelt::allOff() {
   std::lock_guard lk(mu_);
   last_command_ns_ = monoNs();
   for (auto& m : motors_) m = Motor{};
+  ++commands_;
   cv_.notify_all();
   if (!error_.empty()) return makeError("gpiod belt: " + error_);
   return {};
@@ -258,10 +261,20 @@ void GpiodBelt::run() {
           shown = values;
           lk.lock();
         }
-        // Nothing on: wake on a command, at the next pattern edge, or to check the watchdog.
+        // Nothing on: wake on a command, at the next pattern edge, or to check the watchdog. The
+        // wait ends a little early and the edge itself is met with clock_nanosleep, which keeps
+        // to the deadline better than a timed condition wait.
         const int64_t wake = std::min(next_edge, now + 100'000'000);
-        if (!stop_)
-          cv_.wait_until(lk, std::chrono::steady_clock::time_point(std::chrono::nanoseconds(wake)));
+        const uint64_t seen = commands_;
+        const auto until =
+            std::chrono::steady_clock::time_point(std::chrono::nanoseconds(wake - 2'000'000));
+        const bool commanded =
+            cv_.wait_until(lk, until, [&] { return stop_ || commands_ != seen; });
+        if (!commanded && wake == next_edge) {
+          lk.unlock();
+          sleepUntil(next_edge);
+          lk.lock();
+        }
         const int64_t woke = monoNs();
         period_start = next_edge <= woke ? next_edge : woke;
         continue;

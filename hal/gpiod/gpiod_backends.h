@@ -81,6 +81,7 @@ class GpiodBelt final : public HapticBelt {
   std::condition_variable cv_;
   std::vector<Motor> motors_;
   int64_t last_command_ns_ = 0;
+  uint64_t commands_ = 0;  // counts set()/allOff()/close(), so a wake-up is never missed
   bool stop_ = false;
   bool tripped_ = false;
   std::string error_;

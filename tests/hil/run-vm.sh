@@ -22,7 +22,7 @@ skip() {
   echo "$*" > "$work/skipped"
   exit 77
 }
-for tool in qemu-system-x86_64 depmod cpio apt-get dpkg-deb make gcc xz ldd; do
+for tool in qemu-system-x86_64 flock depmod cpio apt-get dpkg-deb make gcc xz ldd; do
   command -v "$tool" >/dev/null || skip "$tool is missing (run scripts/setup.sh)"
 done
 [ -x /bin/busybox ] || skip "/bin/busybox is missing (busybox-static; run scripts/setup.sh)"
@@ -40,8 +40,8 @@ build_cache() {
   rm -rf "$cache.tmp"
   mkdir -p "$cache.tmp/debs" "$cache.tmp/root"
   (cd "$cache.tmp/debs" && apt-get download -q "linux-image-$kver" "linux-headers-$kver" \
-      "linux-headers-${kver%-amd64}-common" linux-kbuild-6.1 linux-source-6.1 2>&1 | grep -v '^W: Download is performed unsandboxed' || true)
-  for p in "linux-image-$kver" "linux-headers-$kver" "linux-headers-${kver%-amd64}-common" linux-kbuild-6.1 linux-source-6.1; do
+      "linux-headers-${kver%-amd64}-common" linux-kbuild-6.1 linux-source-6.1 udev 2>&1 | grep -v '^W: Download is performed unsandboxed' || true)
+  for p in "linux-image-$kver" "linux-headers-$kver" "linux-headers-${kver%-amd64}-common" linux-kbuild-6.1 linux-source-6.1 udev; do
     ls "$cache.tmp/debs/${p}_"*.deb >/dev/null 2>&1 || { echo "hil: could not download $p"; exit 1; }
   done
   local ver_img ver_kb
@@ -53,13 +53,14 @@ build_cache() {
     dpkg-deb -x "$d" "$root"
   done
   # The headers' Makefile includes the common headers by absolute path: point it into the cache.
-  sed -i "s#/usr/src/#$root/usr/src/#" "$root/usr/src/linux-headers-$kver/Makefile"
+  sed -i "s#^include /usr/src/#include $root/usr/src/#" "$root/usr/src/linux-headers-$kver/Makefile"
   local ks="$cache.tmp/linux-source"
   mkdir -p "$ks"
   dpkg-deb --fsys-tarfile "$cache.tmp/debs/linux-source-6.1_"*.deb |
     tar -xO ./usr/src/linux-source-6.1.tar.xz |
     tar -xJ -C "$ks" --strip-components=1 linux-source-6.1/drivers/gpio/gpio-sim.c \
-      linux-source-6.1/drivers/gpio/gpiolib.h linux-source-6.1/kernel/irq/irq_sim.c
+      linux-source-6.1/drivers/gpio/gpiolib.h linux-source-6.1/kernel/irq/irq_sim.c \
+      linux-source-6.1/drivers/media/test-drivers/vimc
   # gpio-sim with the interrupt simulator compiled in (CONFIG_IRQ_SIM is off in Debian's kernel);
   # irq_to_desc() is not exported, generic_handle_irq() does the same for a simple irq.
   local m="$cache.tmp/gpio-sim"
@@ -71,17 +72,32 @@ build_cache() {
   printf 'obj-m += gpio-sim.o\ngpio-sim-y := gpio-sim-main.o irq_sim.o\n' > "$m/Kbuild"
   make -s -C "$root/usr/src/linux-headers-$kver" M="$m" modules 2>&1 | grep -v 'Skipping BTF' || true
   [ -f "$m/gpio-sim.ko" ] || { echo "hil: gpio-sim.ko did not build"; exit 1; }
+  # vimc (the media-controller test driver libcamera has a pipeline for): as shipped, built as a module.
+  local v="$cache.tmp/vimc"
+  cp -r "$ks/drivers/media/test-drivers/vimc" "$v"
+  sed -i 's/obj-$(CONFIG_VIDEO_VIMC)/obj-m/' "$v/Makefile"
+  make -s -C "$root/usr/src/linux-headers-$kver" M="$v" modules 2>&1 | grep -v 'Skipping BTF' || true
+  [ -f "$v/vimc.ko" ] || { echo "hil: vimc.ko did not build"; exit 1; }
   mkdir -p "$root/lib/modules/$kver/extra"
-  cp "$m/gpio-sim.ko" "$root/lib/modules/$kver/extra/"
+  cp "$m/gpio-sim.ko" "$v/vimc.ko" "$root/lib/modules/$kver/extra/"
+  # udevd and udevadm for libcamera inside the VM (unpacked, not installed on this machine).
+  dpkg-deb -x "$cache.tmp/debs/udev_"*.deb "$cache.tmp/udev"
   depmod -b "$root" "$kver"
   rm -rf "$cache.tmp/debs/linux-source-6.1_"*.deb "$ks"  # 140 MB no longer needed
   echo "$kver" > "$cache.tmp/kver"
+  echo "$cache_format" > "$cache.tmp/format"
   rm -rf "$cache"
   mv "$cache.tmp" "$cache"
   sed -i "s#$cache.tmp/#$cache/#" "$cache/root/usr/src/linux-headers-$kver/Makefile"
   echo "hil: cache built in $((SECONDS - t0)) s"
 }
-[ -f "$cache/kver" ] || build_cache
+# One cache builder at a time (two build trees may share $BODYNAV_CACHE).
+mkdir -p "$(dirname "$cache")"
+exec 9>"$cache.lock"
+flock 9
+cache_format=2  # raise when build_cache changes what it makes
+[ -f "$cache/kver" ] && [ "$(cat "$cache/format" 2>/dev/null)" = "$cache_format" ] || build_cache
+flock -u 9
 [ "$hil_bin" = "--cache-only" ] && exit 0
 kver="$(cat "$cache/kver")"
 kroot="$cache/root"
@@ -112,13 +128,31 @@ add_mod() {
   local f
   for f in ${path//:/ }; do want["$f"]=1; done
 }
-for mod in configfs vivid gpio-sim; do add_mod "$mod"; done
+for mod in configfs vivid gpio-sim vimc; do add_mod "$mod"; done
 for f in "${!want[@]}"; do
   mkdir -p "$ir/lib/modules/$kver/$(dirname "$f")"
   cp "$kroot/lib/modules/$kver/$f" "$ir/lib/modules/$kver/$f"
 done
 cp "$kroot/lib/modules/$kver"/modules.{order,builtin,builtin.modinfo} "$ir/lib/modules/$kver/" 2>/dev/null || true
 depmod -b "$ir" "$kver"
+# libcamera (when the test binary links it): its vimc IPA module and data, and udev, which libcamera
+# needs to see devices at all.
+lcdir=/usr/lib/x86_64-linux-gnu/libcamera
+if ldd "$hil_bin" | grep -q libcamera && [ -f "$lcdir/ipa_vimc.so" ]; then
+  mkdir -p "$ir$lcdir" "$ir/usr/share/libcamera/ipa" "$ir/lib/systemd" "$ir/lib/udev" "$ir/run" "$ir/etc/udev"
+  cp "$lcdir"/ipa_vimc.so "$lcdir"/ipa_vimc.so.sign "$lcdir"/vimc_ipa_proxy "$ir$lcdir/"
+  cp -r /usr/share/libcamera/ipa/vimc "$ir/usr/share/libcamera/ipa/"
+  udev="$cache/udev"
+  cp "$udev/bin/udevadm" "$ir/bin/udevadm"
+  ln -sf /bin/udevadm "$ir/lib/systemd/systemd-udevd"
+  cp -r "$udev/lib/udev/rules.d" "$ir/lib/udev/"
+  for lib in $(ldd "$udev/bin/udevadm" "$lcdir/ipa_vimc.so" "$lcdir/vimc_ipa_proxy" | awk '/=> \//{print $3} /^\t\/lib/{print $1}' | sort -u); do
+    [ -e "$ir$lib" ] && continue
+    mkdir -p "$ir$(dirname "$lib")"
+    cp -L "$lib" "$ir$lib"
+  done
+  touch "$ir/hil/with-libcamera"
+fi
 cp "$src/tests/hil/vm-init.sh" "$ir/init"
 chmod +x "$ir/init"
 (cd "$ir" && find . | cpio -o -H newc --quiet) > "$work/initramfs.cpio"

@@ -87,5 +87,18 @@ run belt timeout 180 bodynav_hil belt "$belt_chip" "$belt_sim"
 run belt-watchdog timeout 180 bodynav_hil belt-watchdog "$belt_chip" "$belt_sim"
 run belt-sigterm timeout 180 bodynav_hil belt-sigterm "$belt_chip" "$belt_sim"
 run buttons timeout 180 bodynav_hil buttons "$btn_chip" "$btn_sim"
+
+# libcamera lists only devices that udev has processed: run udevd, then vimc.
+libcamera_vimc() {
+  modprobe vimc || return 1
+  mkdir -p /run/udev
+  /lib/systemd/systemd-udevd --daemon
+  udevadm trigger --action=add
+  udevadm settle --timeout=60
+  timeout 240 bodynav_hil libcamera-vimc
+}
+if [ -f /hil/with-libcamera ]; then
+  run libcamera-vimc libcamera_vimc
+fi
 echo "HIL-DONE after $(cut -d' ' -f1 /proc/uptime) s"
 poweroff -f

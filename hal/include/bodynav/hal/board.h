@@ -85,5 +85,6 @@ void registerSimBackends(Registry& r);
 void registerGpiodBackends(Registry& r);
 void registerV4l2Backends(Registry& r);
 void registerAlsaBackends(Registry& r);
+void registerLibcameraBackends(Registry& r);
 
 }  // namespace bodynav::hal
