@@ -49,11 +49,11 @@ TEST(Registry, UnknownBackendIsNamed) {
   auto b = Registry::instance().loadBoardFromString(
       "name: x\ncameras:\n  backend: usb3000\n  devices: []\n", "x.yaml");
   ASSERT_FALSE(b.ok());
-  // (followed by the hardware backends this build has)
-  EXPECT_EQ(
-      b.message().rfind("x.yaml:3: cameras.backend: 'usb3000' is not one of: null, replay, sim", 0),
-      0u)
+  // The list holds every compiled backend (the hardware ones depend on the build's options).
+  EXPECT_EQ(b.message().rfind("x.yaml:3: cameras.backend: 'usb3000' is not one of: ", 0), 0u)
       << b.message();
+  for (const char* name : {"null", "replay", "sim"})
+    EXPECT_NE(b.message().find(name), std::string::npos) << b.message();
 }
 
 TEST(Registry, UnknownKeyInBackendSection) {
@@ -232,4 +232,15 @@ TEST(Registry, GpiodMissingChipIsNamedAtOpen) {
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.message().find("cannot open GPIO chip 'gpiochip-none'"), std::string::npos)
       << st.message();
+}
+
+TEST(Registry, ShippedRpi5BoardValidates) {
+  auto b = Registry::instance().loadBoard(std::string(BODYNAV_SOURCE_DIR) + "/board/rpi5-csi.yaml");
+  ASSERT_TRUE(b.ok()) << b.message();
+  EXPECT_EQ(b->cameras->cameraCount(), 2u);
+  EXPECT_DOUBLE_EQ(b->cameras->info(1).nominal_yaw_deg, 180.0);
+  ASSERT_TRUE(b->belt);
+  EXPECT_EQ(b->belt->motorCount(), 8u);
+  ASSERT_TRUE(b->buttons);
+  EXPECT_EQ(b->buttons->buttonCount(), 3u);
 }

@@ -90,11 +90,14 @@ run buttons timeout 180 bodynav_hil buttons "$btn_chip" "$btn_sim"
 
 # libcamera lists only devices that udev has processed: run udevd, then vimc.
 libcamera_vimc() {
-  modprobe vimc || return 1
+  modprobe -r vivid  # done with it; libcamera should see vimc alone
   mkdir -p /run/udev
   /lib/systemd/systemd-udevd --daemon
   udevadm trigger --action=add
   udevadm settle --timeout=60
+  modprobe vimc || return 1
+  udevadm settle --timeout=60
+  sleep 1
   timeout 240 bodynav_hil libcamera-vimc
 }
 if [ -f /hil/with-libcamera ]; then
