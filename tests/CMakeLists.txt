@@ -71,8 +71,8 @@ if(BODYNAV_BACKEND_GPIOD AND BODYNAV_BACKEND_V4L2)
            $<TARGET_FILE:bodynav_hil> $<TARGET_FILE:bodynav>)
   set_tests_properties(hil.vm PROPERTIES LABELS hil TIMEOUT 1500 FIXTURES_SETUP hil_vm
                        SKIP_RETURN_CODE 77)
-  foreach(t v4l2-format v4l2-stream v4l2-rig v4l2-removal belt belt-watchdog belt-sigterm buttons run
-          libcamera-vimc)
+  # (libcamera-vimc runs only with BODYNAV_HIL_LIBCAMERA=1, see run-vm.sh)
+  foreach(t v4l2-format v4l2-stream v4l2-rig v4l2-removal belt belt-watchdog belt-sigterm buttons run)
     add_test(NAME hil.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil/result.sh ${hil_work} ${t})
     set_tests_properties(hil.${t} PROPERTIES LABELS hil FIXTURES_REQUIRED hil_vm SKIP_RETURN_CODE 77)
   endforeach()

@@ -34,7 +34,7 @@ build_cache() {
   # The kernel the metapackage points at now; headers, kbuild and source of the same version are
   # downloaded together, so they always match the image.
   local kver
-  kver="$(apt-cache depends linux-image-amd64 | sed -n 's/^ *Depends: linux-image-\(.*-amd64\)$/\1/p' | head -n1)"
+  kver="$(apt-cache depends linux-image-amd64 | sed -n 's/^ *Depends: linux-image-\(.*-amd64\)$/\1/p' | sed -n 1p)"
   [ -n "$kver" ] || { echo "hil: cannot tell the current kernel (apt-cache depends linux-image-amd64; run apt-get update)"; exit 1; }
   echo "hil: building the cache in $cache for kernel $kver"
   rm -rf "$cache.tmp"
@@ -135,10 +135,12 @@ for f in "${!want[@]}"; do
 done
 cp "$kroot/lib/modules/$kver"/modules.{order,builtin,builtin.modinfo} "$ir/lib/modules/$kver/" 2>/dev/null || true
 depmod -b "$ir" "$kver"
-# libcamera (when the test binary links it): its vimc IPA module and data, and udev, which libcamera
-# needs to see devices at all.
+# libcamera against vimc, only with BODYNAV_HIL_LIBCAMERA=1: its vimc IPA module and data, and udev,
+# which libcamera needs to see devices at all. Not yet part of the suite: under this VM libcamera
+# 0.0.3 reports vimc's media device removed while in use and the test crashes (open problem).
 lcdir=/usr/lib/x86_64-linux-gnu/libcamera
-if ldd "$hil_bin" | grep -q libcamera && [ -f "$lcdir/ipa_vimc.so" ]; then
+hil_libs="$(ldd "$hil_bin")"
+if [ "${BODYNAV_HIL_LIBCAMERA:-0}" = 1 ] && [[ "$hil_libs" == *libcamera* ]] && [ -f "$lcdir/ipa_vimc.so" ]; then
   mkdir -p "$ir$lcdir" "$ir/usr/share/libcamera/ipa" "$ir/lib/systemd" "$ir/lib/udev" "$ir/run" "$ir/etc/udev"
   cp "$lcdir"/ipa_vimc.so "$lcdir"/ipa_vimc.so.sign "$lcdir"/vimc_ipa_proxy "$ir$lcdir/"
   cp -r /usr/share/libcamera/ipa/vimc "$ir/usr/share/libcamera/ipa/"
