@@ -231,29 +231,11 @@ class LibcameraRig final : public CameraRig {
       manager_.reset();
       return makeError("libcamera: camera manager does not start");
     }
-    const auto all = manager_->cameras();
-    for (size_t i = 0; i < s_.mounts.size(); ++i) {
-      std::shared_ptr<lc::Camera> cam;
-      if (!s_.ids[i].empty())
-        cam = manager_->get(s_.ids[i]);
-      else if (i < all.size())
-        cam = all[i];
-      if (!cam) {
-        std::string listed;
-        for (const auto& c : all) listed += (listed.empty() ? "" : ", ") + ("'" + c->id() + "'");
-        const std::string what =
-            "camera '" + s_.mounts[i].info.name + "': libcamera has no camera " +
-            (s_.ids[i].empty() ? "number " + std::to_string(i) : "'" + s_.ids[i] + "'") +
-            " (it lists " + (listed.empty() ? "none" : listed) + ")";
-        close();
-        return makeError(what);
-      }
-      cams_.push_back(std::make_unique<LcCamera>(cam, s_.mounts[i]));
-      if (auto st = cams_.back()->open(s_.buffers); !st) {
-        close();
-        return st;
-      }
-    }
+    // The camera list is let go before any close(): a camera still referenced when the manager
+    // stops outlives its pipeline.
+    Status st = openCameras();
+    if (!st) close();
+    if (!st) return st;
     index_ = 0;
     return {};
   }
@@ -301,6 +283,28 @@ class LibcameraRig final : public CameraRig {
     }
     out.t_ns = cams_[0]->tNs();
     out.index = index_++;
+    return {};
+  }
+
+  Status openCameras() {
+    const auto all = manager_->cameras();
+    for (size_t i = 0; i < s_.mounts.size(); ++i) {
+      std::shared_ptr<lc::Camera> cam;
+      if (!s_.ids[i].empty())
+        cam = manager_->get(s_.ids[i]);
+      else if (i < all.size())
+        cam = all[i];
+      if (!cam) {
+        std::string listed;
+        for (const auto& c : all) listed += (listed.empty() ? "" : ", ") + ("'" + c->id() + "'");
+        return makeError(
+            "camera '" + s_.mounts[i].info.name + "': libcamera has no camera " +
+            (s_.ids[i].empty() ? "number " + std::to_string(i) : "'" + s_.ids[i] + "'") +
+            " (it lists " + (listed.empty() ? "none" : listed) + ")");
+      }
+      cams_.push_back(std::make_unique<LcCamera>(cam, s_.mounts[i]));
+      if (auto st = cams_.back()->open(s_.buffers); !st) return st;
+    }
     return {};
   }
 

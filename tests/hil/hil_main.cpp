@@ -284,7 +284,7 @@ int libcameraVimc() {
   if (!exists("/sys/bus/platform/drivers/vimc")) return kSkip;
   auto board = loadBoard(
       "name: hil\ncameras:\n  backend: libcamera\n  timeout_ms: 5000\n  devices:\n"
-      "    - {name: vimc, width: 640, height: 480}\n");
+      "    - {name: vimc, width: 1920, height: 1080}\n");  // vimc's sensor size
   auto st = board.cameras->open();
   CHECK(st, "open: %s", st.message().c_str());
   if (!st) return done("libcamera-vimc");
@@ -296,14 +296,14 @@ int libcameraVimc() {
     st = board.cameras->capture(fs);
     CHECK(st, "capture %d: %s", i, st.message().c_str());
     if (!st) break;
-    CHECK(fs.frames[0].width == 640 && fs.frames[0].height == 480, "size");
+    CHECK(fs.frames[0].width == 1920 && fs.frames[0].height == 1080, "size");
     if (i > 0) CHECK(fs.frames[0].t_ns > prev, "timestamps not increasing");
     prev = fs.frames[0].t_ns;
     ++got;
   }
   if (got > 0) {
-    std::printf("libcamera/vimc: %d frames 640x480 in %.1f s, mean grey %.1f, spread %.0f\n", got,
-                (monoNs() - t0) * 1e-9, meanOf(fs.frames[0]), spreadOf(fs.frames[0]));
+    std::printf("libcamera/vimc: %d frames 1920x1080 (%s) in %.1f s, mean grey %.1f, spread %.0f\n",
+                got, (monoNs() - t0) * 1e-9, meanOf(fs.frames[0]), spreadOf(fs.frames[0]));
     // vimc's test pattern (colour bars through a debayer): not a flat image.
     CHECK(spreadOf(fs.frames[0]) > 50, "spread %.0f", spreadOf(fs.frames[0]));
   }

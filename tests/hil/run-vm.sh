@@ -135,12 +135,11 @@ for f in "${!want[@]}"; do
 done
 cp "$kroot/lib/modules/$kver"/modules.{order,builtin,builtin.modinfo} "$ir/lib/modules/$kver/" 2>/dev/null || true
 depmod -b "$ir" "$kver"
-# libcamera against vimc, only with BODYNAV_HIL_LIBCAMERA=1: its vimc IPA module and data, and udev,
-# which libcamera needs to see devices at all. Not yet part of the suite: under this VM libcamera
-# 0.0.3 reports vimc's media device removed while in use and the test crashes (open problem).
+# libcamera (when the test binary links it): its vimc IPA module and data, and udev, which libcamera
+# needs to see devices at all.
 lcdir=/usr/lib/x86_64-linux-gnu/libcamera
 hil_libs="$(ldd "$hil_bin")"
-if [ "${BODYNAV_HIL_LIBCAMERA:-0}" = 1 ] && [[ "$hil_libs" == *libcamera* ]] && [ -f "$lcdir/ipa_vimc.so" ]; then
+if [[ "$hil_libs" == *libcamera* ]] && [ -f "$lcdir/ipa_vimc.so" ]; then
   mkdir -p "$ir$lcdir" "$ir/usr/share/libcamera/ipa" "$ir/lib/systemd" "$ir/lib/udev" "$ir/run" "$ir/etc/udev"
   cp "$lcdir"/ipa_vimc.so "$lcdir"/ipa_vimc.so.sign "$lcdir"/vimc_ipa_proxy "$ir$lcdir/"
   cp -r /usr/share/libcamera/ipa/vimc "$ir/usr/share/libcamera/ipa/"

@@ -90,7 +90,6 @@ run buttons timeout 180 bodynav_hil buttons "$btn_chip" "$btn_sim"
 
 # libcamera lists only devices that udev has processed: run udevd, then vimc.
 libcamera_vimc() {
-  modprobe -r vivid  # done with it; libcamera should see vimc alone
   mkdir -p /run/udev
   /lib/systemd/systemd-udevd --daemon
   udevadm trigger --action=add
@@ -102,6 +101,8 @@ libcamera_vimc() {
 }
 if [ -f /hil/with-libcamera ]; then
   run libcamera-vimc libcamera_vimc
+else
+  printf 'HIL-BEGIN libcamera-vimc\nnot built with the libcamera backend\nHIL-RESULT libcamera-vimc 77\n'
 fi
 echo "HIL-DONE after $(cut -d' ' -f1 /proc/uptime) s"
 poweroff -f
