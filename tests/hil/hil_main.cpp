@@ -302,8 +302,8 @@ int libcameraVimc() {
     ++got;
   }
   if (got > 0) {
-    std::printf("libcamera/vimc: %d frames 1920x1080 (%s) in %.1f s, mean grey %.1f, spread %.0f\n",
-                got, (monoNs() - t0) * 1e-9, meanOf(fs.frames[0]), spreadOf(fs.frames[0]));
+    std::printf("libcamera/vimc: %d frames 1920x1080 in %.1f s, mean grey %.1f, spread %.0f\n", got,
+                (monoNs() - t0) * 1e-9, meanOf(fs.frames[0]), spreadOf(fs.frames[0]));
     // vimc's test pattern (colour bars through a debayer): not a flat image.
     CHECK(spreadOf(fs.frames[0]) > 50, "spread %.0f", spreadOf(fs.frames[0]));
   }
