@@ -504,7 +504,8 @@ int beltSigterm(const std::string& self, const std::string& chip, const std::str
   }
   const int64_t t = monoNs();
   int on = 0;
-  while (monoNs() - t < 5'000'000'000LL) {
+  // (The child loads a large binary under an emulated CPU: allow it time to start.)
+  while (monoNs() - t < 30'000'000'000LL) {
     on = 0;
     for (int i = 0; i < 8; ++i) on += lines.value(i) == 1;
     if (on == 8) break;
