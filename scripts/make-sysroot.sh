@@ -25,7 +25,7 @@ packages=(
   libc6-dev libstdc++-12-dev
   libopencv-dev          # the full one: only it ships OpenCVConfig.cmake
   libyaml-cpp-dev libeigen3-dev libgtest-dev libgmock-dev
-  libsystemd-dev libgpiod-dev
+  libsystemd-dev libgpiod-dev libasound2-dev libcamera-dev
 )
 want="bookworm ${packages[*]}"
 stamp="$sysroot/.bodynav-sysroot"
