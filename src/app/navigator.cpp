@@ -43,6 +43,8 @@ Navigator::Navigator(hal::Board& board, const core::Tuning& tuning)
   if (board.belt)
     for (size_t m = 0; m < board.belt->motorCount(); ++m)
       belt_az_.push_back(board.belt->motorAzimuthDeg(m));
+  key_scratch_.reserve(belt_az_.size() + 1);
+  shown_key_.reserve(belt_az_.size() + 1);
 }
 
 void Navigator::startTraining(double turns) {
@@ -198,7 +200,7 @@ void Navigator::stop() {
   mode_ = Mode::Idle;
   if (board_.belt) (void)board_.belt->allOff();
   last_cue_ = {};
-  last_motor_key_ = -1;
+  shown_key_.clear();
 }
 
 void Navigator::handleButtons() {
@@ -270,9 +272,11 @@ void Navigator::cue(const core::Cue& c) {
   const bool directional = c.kind == core::CueKind::Go || c.kind == core::CueKind::TurnAround;
   if (directional && board_.belt) {
     core::directionToMotors(c.direction_body_deg, belt_az_, c.strength, intensity_);
-    int key = static_cast<int>(c.kind);
-    for (float v : intensity_) key = key * 31 + static_cast<int>(v * 10);
-    if (key != last_motor_key_) {
+    // What the belt shows: the cue kind and each motor's level in tenths; rewritten only when it
+    // changes (so a steady cue does not restart its rhythm every frame).
+    key_scratch_.assign(1, static_cast<int>(c.kind));
+    for (float v : intensity_) key_scratch_.push_back(static_cast<int>(v * 10));
+    if (key_scratch_ != shown_key_) {
       (void)board_.belt->allOff();
       // Two pulses a second for "go"; three for "turn around".
       const uint16_t pulses = c.kind == core::CueKind::TurnAround ? 3 : 2;
@@ -286,7 +290,7 @@ void Navigator::cue(const core::Cue& c) {
         ac.frequency_hz = std::fabs(c.direction_body_deg) < 90 ? 880.0f : 440.0f;
         (void)board_.audio->play(ac);
       }
-      last_motor_key_ = key;
+      shown_key_ = key_scratch_;
     }
   } else if (c.kind != last_cue_.kind && board_.belt) {
     (void)board_.belt->allOff();
@@ -304,7 +308,7 @@ void Navigator::cue(const core::Cue& c) {
         (void)board_.audio->play(ac);
       }
     }
-    last_motor_key_ = -1;
+    shown_key_.clear();
   }
   last_cue_ = c;
 }

@@ -102,7 +102,7 @@ class Navigator {
   core::Cue last_cue_;
   std::vector<double> belt_az_;
   std::vector<float> intensity_;
-  int last_motor_key_ = -1;
+  std::vector<int> key_scratch_, shown_key_;  // belt pattern now / last written (empty: none)
   size_t frames_ = 0;
   size_t next_place_ = 0;
   int marks_ = 0;
