@@ -40,9 +40,23 @@ endif()
 # target (the sysroot is extracted, not installed), so there the list below is used; it names the
 # same Debian 12 runtime packages for every architecture, and tests/packaging/check_deb.sh checks
 # it against the executable's NEEDED libraries.
-set(BODYNAV_DEB_DEPENDS
-    "libc6 (>= 2.34), libstdc++6 (>= 12), libgcc-s1 (>= 3.0), libopencv-core406, libopencv-imgproc406, libopencv-imgcodecs406, libopencv-features2d406, libyaml-cpp0.7, libsystemd0"
-    CACHE STRING "Depends: of the .deb when dpkg-shlibdeps cannot run (cross builds)")
+set(_deb_depends
+    "libc6 (>= 2.34), libstdc++6 (>= 12), libgcc-s1 (>= 3.0), libopencv-core406, libopencv-imgproc406, libopencv-imgcodecs406, libopencv-features2d406, libyaml-cpp0.7, libsystemd0")
+# The hardware backends' libraries, as far as they are built in.
+if(BODYNAV_BACKEND_GPIOD)
+  string(APPEND _deb_depends ", libgpiod2")
+endif()
+if(BODYNAV_BACKEND_ALSA)
+  string(APPEND _deb_depends ", libasound2")
+endif()
+if(BODYNAV_BACKEND_LIBCAMERA)
+  string(APPEND _deb_depends ", libcamera0.0.3")
+endif()
+set(BODYNAV_DEB_DEPENDS "" CACHE STRING
+    "Depends: of the .deb when dpkg-shlibdeps cannot run (cross builds); empty: the list above")
+if(BODYNAV_DEB_DEPENDS STREQUAL "")
+  set(BODYNAV_DEB_DEPENDS "${_deb_depends}")
+endif()
 if(CMAKE_CROSSCOMPILING)
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "${BODYNAV_DEB_DEPENDS}")
 else()
