@@ -21,6 +21,7 @@ VocabularyOptions vocabOptions(const Tuning& t) {
 LoopCloser::LoopCloser(const Tuning& t, DescriptorKind kind)
     : t_(t), vocab_(kind, vocabOptions(t)) {
   scratch_.reserve(t.features.per_camera * 16);
+  best_pair_matches_.reserve(t.features.per_camera * 16);
 }
 
 void LoopCloser::index(const PlaceGraph& g, uint32_t id) {
@@ -93,8 +94,10 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
     if (v != id && g.node(v).created_s < t_new - t_.closure.exclude_s) {
       double gamma = 0;
       int m = 0;
-      if (verify(g, id, v, rig, gamma, m) && m > best_matches)
+      if (verify(g, id, v, rig, gamma, m) && m > best_matches) {
         best = v, best_matches = m, best_gamma = gamma;
+        best_pair_matches_ = scratch_;  // the merge below needs exactly these
+      }
     }
     if (d >= 3) continue;
     for (const auto& e : g.node(v).edges)
@@ -104,9 +107,7 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
       }
   }
   if (best == kNoNode) return false;
-  matchFeatures(g.node(id).features, g.node(best).features, static_cast<float>(t_.features.ratio),
-                scratch_);
-  g.merge(id, best, best_gamma, scratch_, rig);
+  g.merge(id, best, best_gamma, best_pair_matches_, rig);
   vocab_.mergeNodes(id, best);
   events_.push_back({id, best, best_gamma, best_matches});
   follow_ = best;

@@ -56,7 +56,7 @@ class LoopCloser {
   };
   std::deque<Recent> recent_;
   std::vector<MergeEvent> events_;
-  std::vector<Match> scratch_;
+  std::vector<Match> scratch_, best_pair_matches_;
   uint32_t follow_ = kNoNode;  // map node of the last merge, while following
   int follow_misses_ = 0;
   size_t closures_ = 0;
