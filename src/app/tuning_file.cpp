@@ -39,6 +39,8 @@ core::Tuning read(config::Reader& r) {
     t.filter.transition_sigma_hops =
         s->number("transition_sigma_hops", 0.1, 20, t.filter.transition_sigma_hops);
     t.filter.epsilon = s->number("epsilon", 1e-6, 1000, t.filter.epsilon);
+    t.filter.likelihood_exponent =
+        s->number("likelihood_exponent", 0.01, 1, t.filter.likelihood_exponent);
     t.filter.lost_confidence = s->number("lost_confidence", 0, 1, t.filter.lost_confidence);
   }
   if (auto s = r.optionalChild("guide")) {
@@ -47,6 +49,11 @@ core::Tuning read(config::Reader& r) {
     t.guide.arrive_confidence = s->number("arrive_confidence", 0, 1, t.guide.arrive_confidence);
     t.guide.gamma_gate_deg = s->number("gamma_gate_deg", 1, 180, t.guide.gamma_gate_deg);
     t.guide.gamma_gain = s->number("gamma_gain", 0, 1, t.guide.gamma_gain);
+    t.guide.homing_weight = s->number("homing_weight", 0, 100, t.guide.homing_weight);
+    t.guide.homing_min_consistency =
+        s->number("homing_min_consistency", 0, 1, t.guide.homing_min_consistency);
+    t.guide.homing_min_matches =
+        static_cast<int>(s->integer("homing_min_matches", 4, 2000, t.guide.homing_min_matches));
   }
   if (auto s = r.optionalChild("closure")) {
     auto& c = t.closure;

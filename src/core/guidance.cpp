@@ -10,6 +10,8 @@ NodeFilter::NodeFilter(const PlaceGraph& g, const Tuning& t) : g_(g), t_(t) {
   prior_.assign(t.graph.max_nodes, 0.0);
   lik_.assign(t.graph.max_nodes, 0.0);
   window_.reserve(t.graph.max_nodes);
+  in_window_.assign(t.graph.max_nodes, 0);
+  near_.reserve(64);
   scratch_.reserve(t.features.per_camera * 16);
   scores_.reserve(t.graph.max_nodes);
   map_matches_.reserve(t.features.per_camera * 16);
@@ -33,7 +35,8 @@ void NodeFilter::score(uint32_t node, const FeatureSet& obs, double& lik) {
   matchFeatures(obs, g_.node(node).features, static_cast<float>(t_.features.ratio), scratch_);
   const Similarity s = similarity(scratch_, t_.features.min_matches);
   const double m = std::isfinite(s.psi) ? s.matches : 0.0;
-  lik = (1.0 + m * m) / (t_.filter.epsilon + (std::isfinite(s.psi) ? s.psi : 100.0));
+  lik = std::pow((1.0 + m * m) / (t_.filter.epsilon + (std::isfinite(s.psi) ? s.psi : 100.0)),
+                 t_.filter.likelihood_exponent);
   scores_.push_back({node, s.matches, s.psi, lik});
   if (node == map_) map_matches_ = scratch_;
 }
@@ -63,11 +66,12 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
         if (g_.node(i).active()) window_.push_back(i);
     est.relocalized = true;
   } else {
-    // Nodes within the neighbourhood of the current estimate.
-    for (uint32_t i = 0; i < n; ++i)
-      if (g_.hops(map_, i, t_.filter.neighbourhood_hops) <= t_.filter.neighbourhood_hops)
-        window_.push_back(i);
+    // Nodes within the neighbourhood of the current estimate (one bounded BFS).
+    g_.neighbours(map_, t_.filter.neighbourhood_hops, near_);
+    for (const auto& [i, h] : near_) window_.push_back(i);
   }
+  if (++stamp_ == 0) std::fill(in_window_.begin(), in_window_.end(), 0), stamp_ = 1;
+  for (uint32_t i : window_) in_window_[i] = stamp_;
   // Prediction: Gaussian over hops from every node with belief.
   const double s2 = 2 * t_.filter.transition_sigma_hops * t_.filter.transition_sigma_hops;
   for (uint32_t i : window_) prior_[i] = 0;
@@ -76,11 +80,9 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
   } else {
     for (uint32_t j : window_) {
       if (belief_[j] < 1e-9) continue;
-      for (uint32_t i : window_) {
-        const int h = g_.hops(j, i, 3);
-        if (h > 3) continue;
-        prior_[i] += belief_[j] * std::exp(-h * h / s2);
-      }
+      g_.neighbours(j, 3, near_);
+      for (const auto& [i, h] : near_)
+        if (in_window_[i] == stamp_) prior_[i] += belief_[j] * std::exp(-h * h / s2);
     }
   }
   // Update.
@@ -113,6 +115,7 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
 Guide::Guide(const PlaceGraph& g, const RigModel& rig, const Tuning& t)
     : g_(g), rig_(rig), t_(t), filter_(g, t) {
   vo_matches_.reserve(t.features.per_camera * 16);
+  homing_matches_.reserve(t.features.per_camera * 16);
 }
 
 void Guide::start(uint32_t from, uint32_t goal) {
@@ -230,7 +233,22 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     out.cue.strength = 0.5;
     return out;
   }
-  const double raw = wrapDeg(dep - rot.gamma_deg);
+  double raw = wrapDeg(dep - rot.gamma_deg);
+  if (t_.guide.homing_weight > 0 && out.next != kNoNode) {
+    // Toward where the next via point's view was taken, while it is in sight.
+    const FeatureSet& tf = g_.node(out.next).features;
+    matchFeatures(obs, tf, static_cast<float>(t_.features.ratio), homing_matches_);
+    if (static_cast<int>(homing_matches_.size()) >= t_.guide.homing_min_matches) {
+      const Homing hm = homingDirection(rig_, obs, tf, homing_matches_);
+      if (hm.valid && hm.consistency >= t_.guide.homing_min_consistency) {
+        const double w = t_.guide.homing_weight;
+        const double x = std::cos(raw * M_PI / 180) + w * std::cos(hm.direction_deg * M_PI / 180);
+        const double y = std::sin(raw * M_PI / 180) + w * std::sin(hm.direction_deg * M_PI / 180);
+        if (std::hypot(x, y) > 1e-6) raw = std::atan2(y, x) * 180 / M_PI;
+        out.homing_used = true;
+      }
+    }
+  }
   out.raw_direction_deg = raw;
   // Exponential smoothing on the unit circle, then hysteresis on what is shown.
   const double a = t_.guide.smoothing_s > 0 ? std::min(1.0, dt_s / t_.guide.smoothing_s) : 1.0;
@@ -249,6 +267,50 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   out.cue.kind = std::fabs(shown_deg_) > 135.0 ? CueKind::TurnAround : CueKind::Go;
   out.cue.strength = std::clamp(est.confidence, 0.3, 1.0);
   return out;
+}
+
+Homing homingDirection(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
+                       const std::vector<Match>& matches, double inlier_deg, size_t max_landmarks) {
+  Homing h;
+  const Rotation rot = relativeRotation(rig, now, target, matches);
+  if (!rot.valid) return h;
+  // Unit vectors of the inlier landmarks, now and in the target view (bounded scratch).
+  thread_local std::vector<double> cx, cy, tx, ty;
+  cx.clear(), cy.clear(), tx.clear(), ty.clear();
+  const size_t step = std::max<size_t>(1, (matches.size() + max_landmarks - 1) / max_landmarks);
+  for (size_t k = 0; k < matches.size(); k += step) {
+    const Feature& fn = now.feature(matches[k].a);
+    const Feature& ft = target.feature(matches[k].b);
+    if (fn.camera >= rig.cameras.size() || ft.camera >= rig.cameras.size()) continue;
+    const double bc = rig.cameras[fn.camera].bearingDeg(fn.x);
+    const double bt = rig.cameras[ft.camera].bearingDeg(ft.x);
+    if (std::fabs(wrapDeg(bt - bc - rot.gamma_deg)) > inlier_deg) continue;
+    cx.push_back(std::cos(bc * M_PI / 180)), cy.push_back(std::sin(bc * M_PI / 180));
+    tx.push_back(std::cos(bt * M_PI / 180)), ty.push_back(std::sin(bt * M_PI / 180));
+  }
+  const size_t n = cx.size();
+  h.landmarks = static_cast<int>(n);
+  if (n < 4) return h;
+  double hx = 0, hy = 0;
+  size_t pairs = 0;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j) {
+      const double dc = cx[i] * cx[j] + cy[i] * cy[j], dt = tx[i] * tx[j] + ty[i] * ty[j];
+      const double Cc = cx[i] * cy[j] - cy[i] * cx[j], Ct = tx[i] * ty[j] - ty[i] * tx[j];
+      const double bx = cx[i] + cx[j], by = cy[i] + cy[j];
+      const double bn = std::hypot(bx, by);
+      if (bn < 1e-6 || dc == dt) continue;  // opposite landmarks, or no change
+      const double A = dc > dt ? 1.0 : -1.0;
+      const double B = Cc * Ct > 0 ? 1.0 : 0.0;
+      const double f = 1.0 + B * (A - 1.0);
+      hx += f * bx / bn, hy += f * by / bn;
+      ++pairs;
+    }
+  if (pairs == 0) return h;
+  h.consistency = std::hypot(hx, hy) / static_cast<double>(pairs);
+  h.direction_deg = std::atan2(hy, hx) * 180 / M_PI;
+  h.valid = true;
+  return h;
 }
 
 void directionToMotors(double dir, const std::vector<double>& az, double strength,

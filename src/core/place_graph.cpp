@@ -58,14 +58,17 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
   const bool moved_on = r.sim.matches < t_.graph.new_node_overlap * ref_matches_;
   if ((r.sim.psi > t_.graph.new_node_similarity || unrelated || moved_on) && !full()) {
     // Departure bearing of last → new: the mean heading walked since `last` (relative to its
-    // frame); the way back leaves the new node at 180° + the arrival rotation.
+    // frame: the direction of the way walked when the pace is even).
     double dep = std::atan2(dep_sy_, dep_sx_) * 180.0 / M_PI;
     if (dep_sx_ == 0 && dep_sy_ == 0) dep = last_gamma_valid_ ? last_gamma_deg_ : 0;
     const uint32_t prev = last.id;
     const uint32_t id = addNode(obs, t_s);
     const double frame_rot = rot.valid ? rot.gamma_deg : std::numeric_limits<double>::quiet_NaN();
     nodes_[prev].edges.push_back({id, wrapDeg(dep), frame_rot});
-    nodes_[id].edges.push_back({prev, wrapDeg(180.0), rot.valid ? -frame_rot : frame_rot});
+    // The way back, in the new node's frame: opposite to the way walked, turned by how the body
+    // turned since `last` (at a corner the way back is not straight behind).
+    const double back = rot.valid ? dep + 180.0 - frame_rot : 180.0;
+    nodes_[id].edges.push_back({prev, wrapDeg(back), rot.valid ? -frame_rot : frame_rot});
     dep_sx_ = dep_sy_ = 0;
     last_gamma_valid_ = false;
     ref_matches_ = -1;
@@ -239,6 +242,22 @@ int PlaceGraph::hops(uint32_t a, uint32_t b, int limit) const {
     }
   }
   return limit + 1;
+}
+
+void PlaceGraph::neighbours(uint32_t a, int limit,
+                            std::vector<std::pair<uint32_t, int>>& out) const {
+  out.clear();
+  if (a >= nodes_.size()) return;
+  out.push_back({a, 0});
+  for (size_t i = 0; i < out.size(); ++i) {
+    const auto [v, d] = out[i];
+    if (d >= limit) continue;
+    for (const auto& e : nodes_[v].edges) {
+      bool seen = false;
+      for (const auto& o : out) seen = seen || o.first == e.to;
+      if (!seen) out.push_back({e.to, d + 1});
+    }
+  }
 }
 
 }  // namespace bodynav::core

@@ -75,6 +75,9 @@ class PlaceGraph {
   std::vector<uint32_t> path(uint32_t from, uint32_t to) const;
   const Edge* edge(uint32_t from, uint32_t to) const;
   int hops(uint32_t a, uint32_t b, int limit) const;
+  // Every node within `limit` hops of `a` (a itself at 0), with its hop count, by one bounded
+  // BFS into `out` (cleared; no allocation once it has grown to the neighbourhood's size).
+  void neighbours(uint32_t a, int limit, std::vector<std::pair<uint32_t, int>>& out) const;
 
  private:
   uint32_t addNode(const FeatureSet& obs, double t_s);

@@ -28,6 +28,9 @@ struct Tuning {
     int neighbourhood_hops = 4;
     double transition_sigma_hops = 1.0;
     double epsilon = 1.0;  // likelihood ∝ 1 / (ε + Ψ)
+    // Frames 0.1 s apart are far from independent views: each frame's likelihood is raised to
+    // this power so that one frame cannot outvote the evidence of the last second.
+    double likelihood_exponent = 1.0;
     double lost_confidence = 0.25;
   } filter;
   struct Guide {
@@ -36,6 +39,12 @@ struct Tuning {
     double arrive_confidence = 0.5;
     double gamma_gate_deg = 15;  // node measurement accepted within this of the tracked γ
     double gamma_gain = 0.15;    // share of the disagreement corrected per frame
+    // Reactive heading (Şahin) toward the next via point's view, blended with departure − γ:
+    // its weight relative to the departure bearing (0: off), and the least consistency
+    // (|Σ u_ij| / pairs) and matches it needs to count.
+    double homing_weight = 0;
+    double homing_min_consistency = 0.1;
+    int homing_min_matches = 20;
   } guide;
   struct Closure {
     bool enabled = true;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "core/guidance.h"
 
@@ -84,6 +85,55 @@ TEST(BeltMapping, SixteenMotors) {
   EXPECT_NEAR(sum, 1.0f, 1e-6);
 }
 
+// Landmarks around the target (0, 0) seen from a pose: features on the flat rig's cameras.
+FeatureSet viewFrom(const std::vector<std::pair<double, double>>& lm, double px, double py,
+                    double yaw_deg) {
+  FeatureSet f(DescriptorKind::Orb, lm.size());
+  const RigModel rig = flatRig();
+  for (const auto& [lx, ly] : lm) {
+    const double b = wrapDeg(std::atan2(ly - py, lx - px) * 180 / M_PI - yaw_deg);
+    size_t cam = 0;
+    for (size_t c = 1; c < rig.cameras.size(); ++c)
+      if (std::fabs(wrapDeg(b - rig.cameras[c].theta_deg)) <
+          std::fabs(wrapDeg(b - rig.cameras[cam].theta_deg)))
+        cam = c;
+    Feature ft;
+    ft.camera = static_cast<uint8_t>(cam);
+    ft.x = static_cast<float>(rig.cameras[cam].cx_px + wrapDeg(b - rig.cameras[cam].theta_deg) /
+                                                           rig.cameras[cam].k_deg_per_px);
+    ft.y = 240;
+    uint8_t d[32] = {0};
+    f.push(ft, d);
+  }
+  return f;
+}
+
+TEST(ReactiveHeading, PointsTowardWhereTheTargetViewWasTaken) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> R(3, 8), A(-M_PI, M_PI);
+  std::vector<std::pair<double, double>> lm;
+  for (int i = 0; i < 80; ++i) {
+    const double r = R(rng), a = A(rng);
+    lm.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  const RigModel rig = flatRig();
+  const FeatureSet target = viewFrom(lm, 0, 0, 0);
+  std::vector<Match> matches;
+  for (uint32_t i = 0; i < lm.size(); ++i) matches.push_back({i, i, 0});
+  // From several places and headings, the heading leads (roughly) to the target.
+  for (const auto& [px, py, yaw] : std::vector<std::tuple<double, double, double>>{
+           {-2, 1, 30}, {1.5, -1.5, -120}, {0.5, 2, 90}, {-1, -1, 180}}) {
+    const FeatureSet now = viewFrom(lm, px, py, yaw);
+    const Homing h = homingDirection(rig, now, target, matches, 180.0);
+    ASSERT_TRUE(h.valid);
+    const double want = wrapDeg(std::atan2(-py, -px) * 180 / M_PI - yaw);
+    EXPECT_LT(std::fabs(wrapDeg(h.direction_deg - want)), 25.0)
+        << "from (" << px << ", " << py << ") facing " << yaw << ": " << h.direction_deg
+        << " instead of " << want;
+    EXPECT_GT(h.consistency, 0.2);
+  }
+}
+
 class ChainGraph : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -114,6 +164,38 @@ TEST_F(ChainGraph, OneNodePerPlaceWithDepartureBearings) {
     EXPECT_NEAR(fwd->departure_bearing_deg, 0.0, 1.0);  // the views did not rotate
     EXPECT_NEAR(std::fabs(back->departure_bearing_deg), 180.0, 1e-9);
   }
+}
+
+// A turn on the spot between two nodes: the way back from the new node is not straight behind but
+// turned by the rotation between the two nodes' frames.
+TEST(PlaceGraphEdges, WayBackAfterACornerIsTurned) {
+  Tuning tuning;
+  tuning.graph.max_nodes = 16;
+  tuning.features.per_camera = 50;
+  std::mt19937 rng(11);
+  const FeatureSet p = place(rng);
+  const RigModel rig = flatRig();
+  PlaceGraph graph(tuning, DescriptorKind::Orb);
+  for (int k = 0; k < 4; ++k) graph.observe(revisit(p, rng, 0.95), k * 0.1, rig);
+  ASSERT_EQ(graph.size(), 1u);
+  // The body turned left by 90°: what camera c saw is now seen by the camera 90° to its right.
+  FeatureSet turned = revisit(p, rng, 0.3);
+  FeatureSet view(DescriptorKind::Orb, turned.size());
+  for (size_t i = 0; i < turned.size(); ++i) {
+    Feature f = turned.feature(i);
+    f.camera = static_cast<uint8_t>((f.camera + 3) % 4);  // 0 → -90°, 90° → 0, ...
+    view.push(f, turned.descriptor(i));
+  }
+  graph.observe(view, 0.5, rig);
+  ASSERT_EQ(graph.size(), 2u) << "the turned, thinner view makes a new node";
+  const Edge* fwd = graph.edge(0, 1);
+  const Edge* back = graph.edge(1, 0);
+  ASSERT_TRUE(fwd && back);
+  ASSERT_TRUE(std::isfinite(fwd->frame_rotation_deg));
+  EXPECT_NEAR(fwd->frame_rotation_deg, 90.0, 3.0);
+  EXPECT_NEAR(fwd->departure_bearing_deg, 0.0, 3.0);  // walked straight on before turning
+  // Back is behind where the body faced at node 0: after turning left, that is on the left now.
+  EXPECT_NEAR(back->departure_bearing_deg, 90.0, 3.0);
 }
 
 TEST_F(ChainGraph, PlannerFindsShortestPaths) {

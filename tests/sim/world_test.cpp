@@ -66,15 +66,19 @@ INSTANTIATE_TEST_SUITE_P(Worlds, ShippedWorld,
                          ::testing::Values("home", "office-loop", "atrium", "mezzanine"));
 
 TEST(World, RouteLengthsMatchTheirBriefs) {
-  auto length = [](const std::string& name) {
+  auto length = [](const std::string& name, const std::string& route) {
     auto w = loadWorld(findWorld(name).value());
     EXPECT_TRUE(w.ok()) << w.message();
-    return w.ok() ? w->routes.front().length() : 0.0;
+    if (!w.ok()) return 0.0;
+    for (const auto& r : w->routes)
+      if (r.name == route) return r.length();
+    ADD_FAILURE() << name << " has no route " << route;
+    return 0.0;
   };
-  const double loop = length("office-loop");
+  const double loop = length("office-loop", "loop");
   EXPECT_GT(loop, 120);
   EXPECT_LT(loop, 190);
-  const double mezz = length("mezzanine");
+  const double mezz = length("mezzanine", "walk");
   EXPECT_GT(mezz, 350);
   EXPECT_LT(mezz, 450);
 }

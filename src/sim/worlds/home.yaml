@@ -97,8 +97,16 @@ walls:
   - {box: [10.55, 6.4, 10.95, 8.4], texture: [books], height_m: 2}  # bookcase
   - {box: [0.05, 4.3, 0.45, 5.5], texture: [wood], height_m: 1}  # shoe cabinet
 routes:
-  # from the front door through kitchen, living room, bedroom and bathroom, back to the front door
+  # from the front door through kitchen, living room and bedroom to the bathroom (an open route:
+  # homing and replay then have somewhere to go)
   - name: tour
+    points: [
+      [10.5, 4.9], [9.05, 4.9], [9.05, 3.4], [9.6, 2.7], [9.6, 1.45], [6, 1.45],
+      [5, 1.45], [3.1, 1.2], [3.1, 3.2], [4.45, 3.5], [4.45, 4.9], [2.45, 4.9],
+      [2.45, 6.4], [3.6, 7.5], [2.75, 8.3], [2.45, 6.4], [2.45, 4.9], [6.05, 4.9],
+      [6.05, 6.5], [6.15, 7.6]]
+  # the same tour back to the front door: it ends where it began
+  - name: tour-closed
     points: [
       [10.5, 4.9], [9.05, 4.9], [9.05, 3.4], [9.6, 2.7], [9.6, 1.45], [6, 1.45],
       [5, 1.45], [3.1, 1.2], [3.1, 3.2], [4.45, 3.5], [4.45, 4.9], [2.45, 4.9],

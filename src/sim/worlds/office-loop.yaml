@@ -257,6 +257,8 @@ walls:
   - {box: [-5.4, 30.5, -4.6, 32.5], texture: [desk], height_m: 0.75}
   - {box: [-5.4, 33.5, -4.6, 35.5], texture: [desk], height_m: 0.75}
 routes:
+  # from outside the lobby round three sides of the block to the west corridor (open)
+  - {name: three-sides, points: [[17.5, 1.5], [33, 1.5], [33, 43.5], [1, 43.5], [1, 24]]}
   # once round the corridor centre line, starting and ending outside the lobby
   - {name: loop, points: [[17.5, 1.5], [33, 1.5], [33, 43.5], [1, 43.5], [1, 1.5], [17.5, 1.5]]}
   # round the loop, on along its first side, then back the other way: revisits in both walking
