@@ -6,6 +6,13 @@
 //   bodynav_hil v4l2-removal DEV PLATFORM_DEVICE   (e.g. vivid.0: unbound and bound again)
 //   bodynav_hil belt CHIP SIM_DIR | belt-sigterm CHIP SIM_DIR | belt-watchdog CHIP SIM_DIR
 //   bodynav_hil buttons CHIP SIM_DIR               (SIM_DIR: gpio-sim's sysfs folder of the bank)
+//   bodynav_hil gpio-trace-start CHIP | gpio-trace-check CHIP [went-on]
+//                                       (around another program: were its lines left low?)
+//
+// After a program releases a line, gpio-sim shows the line's pull, not what was driven; the checks
+// after an exit or a close read the kernel's gpio trace events instead (tracefs, mounted by
+// vm-init.sh), which keep the last level each line was set to.
+#include <dirent.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -13,6 +20,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -20,6 +28,7 @@
 #include <ctime>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <string>
 #include <thread>
@@ -335,6 +344,218 @@ struct SimLines {
   }
 };
 
+// What a program last drove on each line, from the kernel's gpio trace events. gpio-sim's sysfs
+// `value` shows what a holder drives only while the line is held: once a process releases a line
+// (on exit, or by closing it) gpio-sim reports the line's pull (pull-down: 0), so a belt left on
+// and released would read 0 as well. The trace (tracefs events/gpio/gpio_value, "GPIO set VALUE"
+// with the global GPIO number, and gpio_direction) keeps every level set through gpiolib in
+// order, and outlives the process: the last level set on a line is the level it was left at.
+struct GpioRange {
+  unsigned base = 0, count = 0;
+  std::string how;  // where the base came from, for the log
+};
+
+std::string readText(const std::string& p) {
+  std::ifstream f(p);
+  std::string s((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  return s;
+}
+
+// The chip's global GPIO numbers: from debugfs's gpio summary ("gpiochip0: GPIOs 1016-1023, ..."),
+// checked against the sysfs class device of the chip's parent (.../gpio/gpiochipBASE/base) where
+// that is unambiguous. Both must agree where both are there.
+bool gpioRange(const std::string& chip, GpioRange& r, std::string& why) {
+  bool from_debugfs = false;
+  {
+    std::ifstream f("/sys/kernel/debug/gpio");
+    std::string line;
+    while (std::getline(f, line)) {
+      unsigned a = 0, b = 0;
+      if (line.rfind(chip + ": ", 0) == 0 &&
+          std::sscanf(line.c_str() + chip.size(), ": GPIOs %u-%u", &a, &b) == 2 && b >= a) {
+        r = {a, b - a + 1, "debugfs"};
+        from_debugfs = true;
+        break;
+      }
+    }
+  }
+  // /sys/bus/gpio/devices/CHIP -> /sys/devices/.../PARENT/CHIP; the old sysfs interface names its
+  // device after the base: PARENT/gpio/gpiochipBASE.
+  char real[PATH_MAX];
+  int candidates = 0;
+  GpioRange s;
+  if (::realpath(("/sys/bus/gpio/devices/" + chip).c_str(), real)) {
+    const std::string parent = std::string(real).substr(0, std::string(real).rfind('/'));
+    if (DIR* d = ::opendir((parent + "/gpio").c_str())) {
+      while (dirent* e = ::readdir(d)) {
+        if (std::strncmp(e->d_name, "gpiochip", 8) != 0) continue;
+        const std::string dir = parent + "/gpio/" + e->d_name;
+        s = {static_cast<unsigned>(std::atoi(readText(dir + "/base").c_str())),
+             static_cast<unsigned>(std::atoi(readText(dir + "/ngpio").c_str())), "sysfs"};
+        ++candidates;
+      }
+      ::closedir(d);
+    }
+  }
+  if (candidates == 1 && from_debugfs && (s.base != r.base || s.count != r.count)) {
+    why = chip + ": debugfs says GPIOs " + std::to_string(r.base) + "+" + std::to_string(r.count) +
+          ", sysfs " + std::to_string(s.base) + "+" + std::to_string(s.count);
+    return false;
+  }
+  if (candidates == 1 && from_debugfs) r.how = "debugfs and sysfs agree";
+  if (candidates == 1 && !from_debugfs) r = s;
+  if (candidates != 1 && !from_debugfs) {
+    why = "cannot tell the GPIO numbers of " + chip +
+          " (no /sys/kernel/debug/gpio entry: is debugfs mounted? no unique sysfs gpiochip)";
+    return false;
+  }
+  return true;
+}
+
+std::string traceDir() {
+  for (const char* d : {"/sys/kernel/tracing", "/sys/kernel/debug/tracing"})
+    if (exists(std::string(d) + "/events/gpio/gpio_value/enable")) return d;
+  return "";
+}
+
+// Clears the trace and records the gpio events of the range's lines from now on.
+bool gpioTraceStart(const GpioRange& r, std::string& why) {
+  const std::string t = traceDir();
+  if (t.empty()) {
+    why = "no gpio trace events (tracefs not mounted at /sys/kernel/tracing?)";
+    return false;
+  }
+  const std::string in_range =
+      "gpio >= " + std::to_string(r.base) + " && gpio < " + std::to_string(r.base + r.count);
+  const bool ok = writeFile(t + "/tracing_on", "0") && writeFile(t + "/trace_clock", "global") &&
+                  writeFile(t + "/buffer_size_kb", "4096") &&
+                  writeFile(t + "/events/gpio/gpio_value/filter", "get == 0 && " + in_range) &&
+                  writeFile(t + "/events/gpio/gpio_direction/filter", in_range) &&
+                  writeFile(t + "/events/gpio/gpio_value/enable", "1") &&
+                  writeFile(t + "/events/gpio/gpio_direction/enable", "1") &&
+                  writeFile(t + "/trace", "") && writeFile(t + "/tracing_on", "1");
+  if (!ok) why = "cannot set up the gpio trace in " + t;
+  return ok;
+}
+
+// One line's record in the trace.
+struct LineTrace {
+  int sets = 0, highs = 0;
+  int last = -1;             // last level set, -1: none recorded
+  bool input_after = false;  // turned into an input after its last set (not driven at all)
+  std::string by;            // task and time of the last set
+};
+
+// Stops the trace and reads what was set on each line of the range since gpioTraceStart.
+bool gpioTraceRead(const GpioRange& r, std::vector<LineTrace>& lines, std::string& note,
+                   std::string& why) {
+  const std::string t = traceDir();
+  lines.assign(r.count, LineTrace{});
+  if (t.empty() || !writeFile(t + "/tracing_on", "0")) {
+    why = "no gpio trace to read";
+    return false;
+  }
+  std::ifstream f(t + "/trace");
+  std::string line;
+  long events = 0, lost = 0;
+  while (std::getline(f, line)) {
+    if (line.find("LOST") != std::string::npos && line.find("EVENTS") != std::string::npos) ++lost;
+    const size_t v = line.find(" gpio_value: "), d = line.find(" gpio_direction: ");
+    if (v == std::string::npos && d == std::string::npos) continue;
+    unsigned gpio = 0;
+    char what[8] = {};
+    int value = 0;
+    const bool is_value = v != std::string::npos;
+    const char* rest = line.c_str() + (is_value ? v + 13 : d + 17);
+    if (std::sscanf(rest, "%u %7s %d", &gpio, what, &value) < 2) continue;
+    if (gpio < r.base || gpio >= r.base + r.count) continue;
+    LineTrace& lt = lines[gpio - r.base];
+    ++events;
+    if (is_value && std::strcmp(what, "set") == 0) {
+      ++lt.sets;
+      lt.highs += value != 0;
+      lt.last = value != 0;
+      lt.input_after = false;
+      // "   TASK-PID   [CPU] FLAGS   TIMESTAMP: gpio_value: ..."
+      std::string head = line.substr(0, v);
+      head.erase(0, head.find_first_not_of(' '));
+      std::string ts = head.substr(head.find_last_of(' ') + 1);
+      if (!ts.empty() && ts.back() == ':') ts.pop_back();
+      lt.by = head.substr(0, head.find(' ')) + " at " + ts + " s";
+    } else if (!is_value && std::strcmp(what, "in") == 0) {
+      lt.input_after = true;
+    }
+  }
+  writeFile(t + "/events/gpio/gpio_value/enable", "0");
+  writeFile(t + "/events/gpio/gpio_direction/enable", "0");
+  note = std::to_string(events) + " trace events" +
+         (lost ? ", " + std::to_string(lost) + " gaps (events lost)" : "");
+  return true;
+}
+
+// What is wrong with each line at the end of a trace ("" where it was left low): lines that were
+// never set are unknown (the check must see the program drive them), a line whose last set was
+// high was released with its motor on, a line turned into an input was left undriven. With
+// went_on, a line must also have been set high at some time (a test that turned every motor on).
+std::vector<std::string> linesNotLeftLow(const GpioRange& r, const std::vector<LineTrace>& lines,
+                                         bool went_on) {
+  std::vector<std::string> out;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const LineTrace& l = lines[i];
+    const std::string name =
+        "line " + std::to_string(i) + " (gpio " + std::to_string(r.base + i) + ")";
+    if (l.sets == 0)
+      out.push_back(name + ": no level set in the trace");
+    else if (l.last != 0)
+      out.push_back(name + ": last set to " + std::to_string(l.last) + " by " + l.by +
+                    ", released while on");
+    else if (l.input_after)
+      out.push_back(name + ": made an input after its last set, left undriven");
+    else if (went_on && l.highs == 0)
+      out.push_back(name + ": never set high, so the trace proves nothing about it");
+    else
+      out.push_back("");
+  }
+  return out;
+}
+
+// Reads the trace, prints each line's record and returns how many lines were not left low.
+int checkLeftLow(const GpioRange& r, bool went_on, const char* when,
+                 std::vector<LineTrace>* record = nullptr) {
+  std::vector<LineTrace> lines;
+  std::string note, why;
+  if (!gpioTraceRead(r, lines, note, why)) {
+    std::printf("FAIL gpio trace: %s\n", why.c_str());
+    return static_cast<int>(r.count);
+  }
+  const auto bad = linesNotLeftLow(r, lines, went_on);
+  int n = 0;
+  for (size_t i = 0; i < bad.size(); ++i) {
+    if (bad[i].empty()) {
+      std::printf("trace %s: line %zu (gpio %zu): %d sets, %d high, last set 0 by %s\n", when, i,
+                  r.base + i, lines[i].sets, lines[i].highs, lines[i].by.c_str());
+    } else {
+      std::printf("trace %s: NOT LOW: %s\n", when, bad[i].c_str());
+      ++n;
+    }
+  }
+  std::printf("trace %s: %d of %u lines left low (%s)\n", when, static_cast<int>(r.count) - n,
+              r.count, note.c_str());
+  if (record) *record = lines;
+  return n;
+}
+
+// Starts the trace for a test, or counts a failed check and says why.
+bool startTrace(const std::string& chip, GpioRange& r) {
+  std::string why;
+  const bool ok = gpioRange(chip, r, why) && gpioTraceStart(r, why);
+  CHECK(ok, "gpio trace: %s", why.c_str());
+  if (ok)
+    std::printf("gpio trace of %s: GPIOs %u-%u (%s)\n", chip.c_str(), r.base, r.base + r.count - 1,
+                r.how.c_str());
+  return ok;
+}
+
 std::string beltYaml(const std::string& chip, const std::string& extra = "") {
   return "name: hil\ncameras: {backend: null, devices: [{width: 64, height: 48}]}\n"
          "belt:\n  backend: gpiod\n  chip: " +
@@ -358,6 +579,8 @@ constexpr double kTolMs = 20;
 
 int beltOnce(const std::string& chip, const std::string& sim) {
   SimLines lines(sim, 8);
+  GpioRange tr;
+  const bool traced = startTrace(chip, tr);
   auto board = loadBoard(beltYaml(chip));
   auto* b = dynamic_cast<hal::gpio::GpiodBelt*>(board.belt.get());
   auto st = b->open();
@@ -436,7 +659,9 @@ int beltOnce(const std::string& chip, const std::string& sim) {
   sleepMs(30);
   CHECK(lines.value(1) == 1, "line 1 not on before stop");
   b->close();
+  // (Released lines read their pull-down here, whatever was driven: the trace says what was.)
   for (int i = 0; i < 8; ++i) CHECK(lines.value(i) == 0, "line %d high after close", i);
+  if (traced) CHECK(checkLeftLow(tr, false, "after close") == 0, "lines not left low");
   return g_failures;
 }
 
@@ -460,6 +685,8 @@ int beltWatchdog(const std::string& chip, const std::string& sim) {
   SimLines lines(sim, 8);
   auto board = loadBoard(beltYaml(chip, "  watchdog_ms: 300\n"));
   auto* b = dynamic_cast<hal::gpio::GpiodBelt*>(board.belt.get());
+  GpioRange tr;
+  const bool traced = startTrace(chip, tr);
   CHECK(b->open(), "open");
   const hal::MotorPattern on{1.0f, 0, 0, 0, 0};
   CHECK(b->set(3, on), "set");
@@ -477,6 +704,7 @@ int beltWatchdog(const std::string& chip, const std::string& sim) {
   CHECK(off_ms > 250 && off_ms < 400, "off after %.0f ms", off_ms);
   CHECK(b->stats().watchdog_trips == 1, "%lld trips", (long long)b->stats().watchdog_trips);
   b->close();
+  if (traced) CHECK(checkLeftLow(tr, false, "after close") == 0, "lines not left low");
   return done("belt-watchdog");
 }
 
@@ -494,9 +722,14 @@ int beltHold(const std::string& chip) {
   return 0;
 }
 
-int beltSigterm(const std::string& self, const std::string& chip, const std::string& sim) {
-  if (!exists(sim + "/sim_gpio0")) return kSkip;
+// Starts the belt-hold child with the trace on, waits until it holds every line high, sends
+// SIGTERM and waits for it to exit. Returns the number of belt lines the trace shows not left low
+// (-1 when the trace could not be read), and prints each line's record.
+int sigtermChild(const std::string& self, const std::string& chip, const std::string& sim,
+                 int& sysfs_high) {
   SimLines lines(sim, 8);
+  GpioRange tr;
+  if (!startTrace(chip, tr)) return -1;
   const pid_t pid = fork();
   if (pid == 0) {
     execl("/proc/self/exe", self.c_str(), "belt-hold", chip.c_str(), nullptr);
@@ -516,7 +749,22 @@ int beltSigterm(const std::string& self, const std::string& chip, const std::str
   int status = 0;
   waitpid(pid, &status, 0);
   CHECK(WIFEXITED(status) && WEXITSTATUS(status) == 0, "child status %d", status);
-  for (int i = 0; i < 8; ++i) CHECK(lines.value(i) == 0, "line %d high after SIGTERM", i);
+  sysfs_high = 0;
+  std::string shown;
+  for (int i = 0; i < 8; ++i) {
+    sysfs_high += lines.value(i) != 0;
+    shown += " " + std::to_string(lines.value(i));
+  }
+  std::printf("gpio-sim sysfs values after the child exited:%s\n", shown.c_str());
+  return checkLeftLow(tr, true, "after SIGTERM");
+}
+
+int beltSigterm(const std::string& self, const std::string& chip, const std::string& sim) {
+  if (!exists(sim + "/sim_gpio0")) return kSkip;
+  int sysfs_high = 0;
+  const int bad = sigtermChild(self, chip, sim, sysfs_high);
+  CHECK(sysfs_high == 0, "%d lines read high in sysfs after SIGTERM", sysfs_high);
+  CHECK(bad == 0, "%d belt lines not left low after SIGTERM (trace)", bad);
   return done("belt-sigterm");
 }
 
@@ -607,6 +855,25 @@ int buttons(const std::string& chip, const std::string& sim) {
   return done("buttons");
 }
 
+// For vm-init.sh around `bodynav run`: start the trace of a chip's lines, then check that every
+// line was last set low.
+int gpioTraceStartCmd(const std::string& chip) {
+  if (!exists("/sys/bus/gpio/devices/" + chip)) return kSkip;
+  GpioRange r;
+  return startTrace(chip, r) ? 0 : 1;
+}
+
+int gpioTraceCheckCmd(const std::string& chip, bool went_on) {
+  if (!exists("/sys/bus/gpio/devices/" + chip)) return kSkip;
+  GpioRange r;
+  std::string why;
+  if (!gpioRange(chip, r, why)) {
+    std::printf("FAIL gpio trace: %s\n", why.c_str());
+    return 1;
+  }
+  return checkLeftLow(r, went_on, ("of " + chip).c_str()) == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -634,6 +901,9 @@ int main(int argc, char** argv) {
   if (cmd == "belt-sigterm") return need(2), beltSigterm(argv[0], a[1], a[2]);
   if (cmd == "belt-hold") return need(1), beltHold(a[1]);
   if (cmd == "buttons") return need(2), buttons(a[1], a[2]);
+  if (cmd == "gpio-trace-start") return need(1), gpioTraceStartCmd(a[1]);
+  if (cmd == "gpio-trace-check")
+    return need(1), gpioTraceCheckCmd(a[1], a.size() > 2 && a[2] == "went-on");
   std::fprintf(stderr, "bodynav_hil: unknown test '%s'\n", cmd.c_str());
   return 2;
 }

@@ -6,6 +6,10 @@ mount -t proc proc /proc
 mount -t sysfs sys /sys
 mount -t devtmpfs dev /dev
 mount -t tmpfs tmp /tmp
+# The gpio trace events (what a program last drove on a line, after it has gone) and debugfs's
+# GPIO summary (each chip's global GPIO numbers, which the trace events carry).
+mount -t tracefs nodev /sys/kernel/tracing
+mount -t debugfs nodev /sys/kernel/debug
 echo "HIL-BOOT $(uname -r) after $(cut -d' ' -f1 /proc/uptime) s"
 
 modprobe configfs && mount -t configfs none /sys/kernel/config
@@ -65,17 +69,20 @@ storage:
   map_dir: /tmp/maps
 BOARD
 run_loop() {
+  bodynav_hil gpio-trace-start "$belt_chip" || return 1
   timeout 60 bodynav run --board /tmp/board.yaml --config /hil/default.yaml --seconds 6 > /tmp/run.out 2>&1
   rc=$?
   cat /tmp/run.out
   [ $rc -eq 0 ] || { echo "bodynav run exited $rc"; return 1; }
   frames=$(sed -n 's/^run: \([0-9]*\) frames.*/\1/p' /tmp/run.out)
   [ -n "$frames" ] && [ "$frames" -ge 10 ] || { echo "bodynav run: too few frames (${frames:-none})"; return 1; }
+  # (A released line reads its pull-down in sysfs whatever was driven; the trace tells.)
   for i in 0 1 2 3 4 5 6 7; do
     v=$(cat "$belt_sim/sim_gpio$i/value")
     [ "$v" = 0 ] || { echo "belt line $i is $v after bodynav run"; return 1; }
   done
-  echo "bodynav run: $frames frames, belt lines all low afterwards"
+  bodynav_hil gpio-trace-check "$belt_chip" || { echo "bodynav run left belt lines on"; return 1; }
+  echo "bodynav run: $frames frames, belt lines all last driven low (gpio trace)"
 }
 
 run v4l2-format timeout 180 bodynav_hil v4l2-format /dev/video0
