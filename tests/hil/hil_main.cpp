@@ -5,6 +5,7 @@
 //   bodynav_hil v4l2-format DEV | v4l2-stream DEV | v4l2-rig DEV0 DEV1
 //   bodynav_hil v4l2-removal DEV PLATFORM_DEVICE   (e.g. vivid.0: unbound and bound again)
 //   bodynav_hil belt CHIP SIM_DIR | belt-sigterm CHIP SIM_DIR | belt-watchdog CHIP SIM_DIR
+//   bodynav_hil belt-stuck CHIP SIM_DIR            (negative control of the trace check)
 //   bodynav_hil buttons CHIP SIM_DIR               (SIM_DIR: gpio-sim's sysfs folder of the bank)
 //   bodynav_hil gpio-trace-start CHIP | gpio-trace-check CHIP [went-on]
 //                                       (around another program: were its lines left low?)
@@ -711,13 +712,15 @@ int beltWatchdog(const std::string& chip, const std::string& sim) {
 volatile sig_atomic_t g_stop = 0;
 
 // The child for belt-sigterm: every motor on until SIGTERM, then the same shutdown as `bodynav
-// run`.
-int beltHold(const std::string& chip) {
+// run`. With leave-on (the negative control, belt-stuck) it exits at SIGTERM without turning the
+// motors off: the kernel releases the lines while they are driven high.
+int beltHold(const std::string& chip, bool leave_on) {
   std::signal(SIGTERM, [](int) { g_stop = 1; });
   auto board = loadBoard(beltYaml(chip, "  watchdog_ms: 0\n"));
   if (!board.openAll()) return 2;
   for (size_t m = 0; m < 8; ++m) (void)board.belt->set(m, hal::MotorPattern{1.0f, 0, 0, 0, 0});
   while (!g_stop) usleep(1000);
+  if (leave_on) _exit(0);
   board.closeAll();
   return 0;
 }
@@ -726,13 +729,14 @@ int beltHold(const std::string& chip) {
 // SIGTERM and waits for it to exit. Returns the number of belt lines the trace shows not left low
 // (-1 when the trace could not be read), and prints each line's record.
 int sigtermChild(const std::string& self, const std::string& chip, const std::string& sim,
-                 int& sysfs_high) {
+                 bool leave_on, int& sysfs_high, std::vector<LineTrace>* record = nullptr) {
   SimLines lines(sim, 8);
   GpioRange tr;
   if (!startTrace(chip, tr)) return -1;
   const pid_t pid = fork();
   if (pid == 0) {
-    execl("/proc/self/exe", self.c_str(), "belt-hold", chip.c_str(), nullptr);
+    execl("/proc/self/exe", self.c_str(), "belt-hold", chip.c_str(),
+          leave_on ? "leave-on" : nullptr, nullptr);
     _exit(127);
   }
   const int64_t t = monoNs();
@@ -756,16 +760,39 @@ int sigtermChild(const std::string& self, const std::string& chip, const std::st
     shown += " " + std::to_string(lines.value(i));
   }
   std::printf("gpio-sim sysfs values after the child exited:%s\n", shown.c_str());
-  return checkLeftLow(tr, true, "after SIGTERM");
+  return checkLeftLow(tr, true, "after SIGTERM", record);
 }
 
 int beltSigterm(const std::string& self, const std::string& chip, const std::string& sim) {
   if (!exists(sim + "/sim_gpio0")) return kSkip;
   int sysfs_high = 0;
-  const int bad = sigtermChild(self, chip, sim, sysfs_high);
+  const int bad = sigtermChild(self, chip, sim, false, sysfs_high);
   CHECK(sysfs_high == 0, "%d lines read high in sysfs after SIGTERM", sysfs_high);
   CHECK(bad == 0, "%d belt lines not left low after SIGTERM (trace)", bad);
   return done("belt-sigterm");
+}
+
+// Negative control of the trace check: a child that releases its lines with every motor on. The
+// sysfs values read 0 (the pull of a released line) and cannot tell; the trace check must name
+// all 8 lines as left on, or it could not catch the fault it is there for.
+int beltStuck(const std::string& self, const std::string& chip, const std::string& sim) {
+  if (!exists(sim + "/sim_gpio0")) return kSkip;
+  int sysfs_high = 0;
+  std::vector<LineTrace> record;
+  const int bad = sigtermChild(self, chip, sim, true, sysfs_high, &record);
+  // Each line must be named for the right reason: released while set high (not, say, missing
+  // from an empty trace).
+  const auto left_on = std::count_if(record.begin(), record.end(),
+                                     [](const LineTrace& l) { return l.sets > 0 && l.last == 1; });
+  std::printf(
+      "negative control: sysfs shows %d of 8 lines high after the exit, the trace check names %d "
+      "of 8 as not left low, %d of them released while set high\n",
+      sysfs_high, bad, static_cast<int>(left_on));
+  CHECK(bad == 8 && left_on == 8, "the trace check found %d of 8 lines left on, wants 8",
+        static_cast<int>(left_on));
+  if (bad == 8 && left_on == 8)
+    std::printf("negative control: the trace check detects every motor left on\n");
+  return done("belt-stuck");
 }
 
 int buttons(const std::string& chip, const std::string& sim) {
@@ -899,7 +926,8 @@ int main(int argc, char** argv) {
   if (cmd == "belt") return need(2), belt(a[1], a[2]);
   if (cmd == "belt-watchdog") return need(2), beltWatchdog(a[1], a[2]);
   if (cmd == "belt-sigterm") return need(2), beltSigterm(argv[0], a[1], a[2]);
-  if (cmd == "belt-hold") return need(1), beltHold(a[1]);
+  if (cmd == "belt-stuck") return need(2), beltStuck(argv[0], a[1], a[2]);
+  if (cmd == "belt-hold") return need(1), beltHold(a[1], a.size() > 2 && a[2] == "leave-on");
   if (cmd == "buttons") return need(2), buttons(a[1], a[2]);
   if (cmd == "gpio-trace-start") return need(1), gpioTraceStartCmd(a[1]);
   if (cmd == "gpio-trace-check")

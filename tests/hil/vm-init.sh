@@ -93,6 +93,7 @@ run v4l2-removal timeout 180 bodynav_hil v4l2-removal /dev/video0 vivid.0
 run belt timeout 180 bodynav_hil belt "$belt_chip" "$belt_sim"
 run belt-watchdog timeout 180 bodynav_hil belt-watchdog "$belt_chip" "$belt_sim"
 run belt-sigterm timeout 180 bodynav_hil belt-sigterm "$belt_chip" "$belt_sim"
+run belt-stuck timeout 180 bodynav_hil belt-stuck "$belt_chip" "$belt_sim"
 run buttons timeout 180 bodynav_hil buttons "$btn_chip" "$btn_sim"
 
 # libcamera lists only devices that udev has processed: run udevd, then vimc.
