@@ -85,10 +85,72 @@ run_loop() {
   echo "bodynav run: $frames frames, belt lines all last driven low (gpio trace)"
 }
 
+# `bodynav run` killed with SIGTERM while guiding, with belt motors on: record a few places
+# (button `record`), ask for the way home (button `home`), and once the belt shows a cue send
+# SIGTERM. Every belt line must have been set low before the process let go of it.
+cat > /tmp/rig.yaml <<RIG
+format: bodynav-rig-1
+cameras:
+  - {theta_deg: 0, k_deg_per_px: -0.140625, cx_px: 320, width: 640, height: 480}
+  - {theta_deg: 180, k_deg_per_px: -0.140625, cx_px: 320, width: 640, height: 480}
+H_deg:
+  - [0, 180]
+  - [-180, 0]
+RIG
+press() {  # the buttons are active high on this board: pressed for 200 ms
+  echo pull-up > "$btn_sim/sim_gpio$1/pull"
+  sleep 0.2
+  echo pull-down > "$btn_sim/sim_gpio$1/pull"
+}
+run_sigterm() {
+  rm -rf /tmp/maps
+  bodynav_hil gpio-trace-start "$belt_chip" || return 1
+  # (busybox's timeout execs the program itself: $pid is bodynav's.)
+  timeout 90 bodynav run --board /tmp/board.yaml --config /hil/default.yaml --rig /tmp/rig.yaml \
+    > /tmp/run-sigterm.out 2>&1 &
+  pid=$!
+  # The board is open once the button lines are requested (debugfs names their consumer).
+  i=0
+  until sed -n "/^$btn_chip:/,/^\$/p" /sys/kernel/debug/gpio | grep -q bodynav; do
+    i=$((i + 1))
+    if [ $i -ge 600 ] || ! kill -0 $pid 2>/dev/null; then
+      kill -TERM $pid 2>/dev/null
+      wait $pid
+      cat /tmp/run-sigterm.out
+      echo "bodynav run did not open the board"
+      return 1
+    fi
+    sleep 0.1
+  done
+  sleep 1
+  press 0  # record
+  sleep 3
+  press 2  # home: guide back to the first place
+  # Wait for a cue on the belt (gpio-sim's values are what is driven while the lines are held).
+  on=""
+  i=0
+  while [ -z "$on" ] && [ $i -lt 200 ]; do
+    for l in 0 1 2 3 4 5 6 7; do
+      [ "$(cat "$belt_sim/sim_gpio$l/value")" = 1 ] && on="$on $l"
+    done
+    i=$((i + 1))
+    [ -n "$on" ] || sleep 0.05
+  done
+  kill -TERM $pid
+  wait $pid
+  rc=$?
+  cat /tmp/run-sigterm.out
+  [ -n "$on" ] || { echo "no belt motor came on within 10 s of asking for the way home"; return 1; }
+  echo "belt lines on at SIGTERM:$on"
+  [ $rc -eq 0 ] || { echo "bodynav run exited $rc after SIGTERM"; return 1; }
+  bodynav_hil gpio-trace-check "$belt_chip" || { echo "bodynav run left belt lines on"; return 1; }
+  echo "bodynav run: SIGTERM while guiding, belt lines all last driven low (gpio trace)"
+}
 run v4l2-format timeout 180 bodynav_hil v4l2-format /dev/video0
 run v4l2-stream timeout 180 bodynav_hil v4l2-stream /dev/video0
 run v4l2-rig timeout 180 bodynav_hil v4l2-rig /dev/video0 /dev/video1
 run run run_loop
+run run-sigterm run_sigterm
 run v4l2-removal timeout 180 bodynav_hil v4l2-removal /dev/video0 vivid.0
 run belt timeout 180 bodynav_hil belt "$belt_chip" "$belt_sim"
 run belt-watchdog timeout 180 bodynav_hil belt-watchdog "$belt_chip" "$belt_sim"
