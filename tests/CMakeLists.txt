@@ -144,7 +144,7 @@ if(BODYNAV_BACKEND_GPIOD AND BODYNAV_BACKEND_V4L2)
   set_tests_properties(hil.vm PROPERTIES LABELS hil TIMEOUT 1500 FIXTURES_SETUP hil_vm
                        SKIP_RETURN_CODE 77)
   set(hil_tests v4l2-format v4l2-stream v4l2-rig v4l2-removal belt belt-watchdog belt-sigterm belt-stuck buttons run
-      run-sigterm)
+      run-sigterm v4l2-by-path)
   if(BODYNAV_BACKEND_LIBCAMERA)
     list(APPEND hil_tests libcamera-vimc)
   endif()

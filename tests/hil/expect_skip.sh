@@ -5,6 +5,7 @@ hil="$1"
 status=0
 for t in "v4l2-format /dev/bodynav-no-video" "v4l2-stream /dev/bodynav-no-video" \
          "v4l2-rig /dev/bodynav-no-video /dev/bodynav-no-video1" "v4l2-removal /dev/bodynav-no-video vivid.0" \
+         "v4l2-by-path /dev/bodynav-no-video vivid.99" \
          "belt gpiochip99 /sys/bodynav-no-sim" "belt-watchdog gpiochip99 /sys/bodynav-no-sim" \
          "belt-sigterm gpiochip99 /sys/bodynav-no-sim" "belt-stuck gpiochip99 /sys/bodynav-no-sim" \
          "buttons gpiochip99 /sys/bodynav-no-sim" "gpio-trace-start gpiochip99" \

@@ -4,6 +4,7 @@
 //
 //   bodynav_hil v4l2-format DEV | v4l2-stream DEV | v4l2-rig DEV0 DEV1
 //   bodynav_hil v4l2-removal DEV PLATFORM_DEVICE   (e.g. vivid.0: unbound and bound again)
+//   bodynav_hil v4l2-by-path LINK PLATFORM_DEVICE  (a /dev/v4l/by-path link to the device's node)
 //   bodynav_hil belt CHIP SIM_DIR | belt-sigterm CHIP SIM_DIR | belt-watchdog CHIP SIM_DIR
 //   bodynav_hil belt-stuck CHIP SIM_DIR            (negative control of the trace check)
 //   bodynav_hil buttons CHIP SIM_DIR               (SIM_DIR: gpio-sim's sysfs folder of the bank)
@@ -285,6 +286,51 @@ int v4l2Removal(const std::string& dev, const std::string& pdev) {
   }
   rig->close();
   return done("v4l2-removal");
+}
+
+// A camera named in the board file by its stable link, as a real unit names its USB cameras by
+// port: /dev/v4l/by-path/... made by udev's 60-persistent-v4l.rules. (Both vivid instances hang
+// off the one platform device vivid.0 with index 0, so the link names one of their nodes.)
+int v4l2ByPath(const std::string& link, const std::string& pdev) {
+  if (!exists("/sys/bus/platform/drivers/vivid/" + pdev)) return kSkip;
+  struct stat st {};
+  const bool is_link = ::lstat(link.c_str(), &st) == 0 && S_ISLNK(st.st_mode);
+  CHECK(is_link, "%s is not a link (did udev make /dev/v4l/by-path?)", link.c_str());
+  if (!is_link) return done("v4l2-by-path");
+  char real[PATH_MAX];
+  const std::string node = ::realpath(link.c_str(), real) ? real : "";
+  // The node the link names must be the platform device's: /sys/class/video4linux/videoN/device.
+  char dev[PATH_MAX];
+  const std::string name = node.substr(node.rfind('/') + 1);
+  const std::string owner =
+      ::realpath(("/sys/class/video4linux/" + name + "/device").c_str(), dev) ? dev : "";
+  std::printf("%s -> %s (device %s)\n", link.c_str(), node.c_str(), owner.c_str());
+  CHECK(owner.size() > pdev.size() && owner.substr(owner.size() - pdev.size() - 1) == "/" + pdev,
+        "%s belongs to %s, not %s", node.c_str(), owner.c_str(), pdev.c_str());
+  auto board = loadBoard(camYaml({link}, "yuyv"));
+  auto* rig = dynamic_cast<hal::v4l2::V4l2Rig*>(board.cameras.get());
+  auto s = rig->open();
+  CHECK(s, "open: %s", s.message().c_str());
+  if (!s) return done("v4l2-by-path");
+  CHECK(rig->camera(0).resolvedPath() == node, "opened %s, the link names %s",
+        rig->camera(0).resolvedPath().c_str(), node.c_str());
+  hal::FrameSet fs;
+  int got = 0;
+  for (int i = 0; i < 5; ++i) {
+    s = rig->capture(fs);
+    CHECK(s, "capture %d: %s", i, s.message().c_str());
+    if (!s) break;
+    ++got;
+  }
+  if (got == 5) {
+    CHECK(fs.frames[0].width == 640 && fs.frames[0].height == 480, "size %dx%d", fs.frames[0].width,
+          fs.frames[0].height);
+    CHECK(spreadOf(fs.frames[0]) > 100, "grey spread %.0f", spreadOf(fs.frames[0]));
+    std::printf("opened through the link as %s: %d frames 640x480, spread %.0f\n",
+                rig->camera(0).resolvedPath().c_str(), got, spreadOf(fs.frames[0]));
+  }
+  rig->close();
+  return done("v4l2-by-path");
 }
 
 // ----------------------------------------------------------------------------------- libcamera
@@ -922,6 +968,7 @@ int main(int argc, char** argv) {
   if (cmd == "v4l2-stream") return need(1), v4l2Stream(a[1]);
   if (cmd == "v4l2-rig") return need(2), v4l2Rig(a[1], a[2]);
   if (cmd == "v4l2-removal") return need(2), v4l2Removal(a[1], a[2]);
+  if (cmd == "v4l2-by-path") return need(2), v4l2ByPath(a[1], a[2]);
   if (cmd == "libcamera-vimc") return libcameraVimc();
   if (cmd == "belt") return need(2), belt(a[1], a[2]);
   if (cmd == "belt-watchdog") return need(2), beltWatchdog(a[1], a[2]);

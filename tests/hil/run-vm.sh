@@ -135,23 +135,31 @@ for f in "${!want[@]}"; do
 done
 cp "$kroot/lib/modules/$kver"/modules.{order,builtin,builtin.modinfo} "$ir/lib/modules/$kver/" 2>/dev/null || true
 depmod -b "$ir" "$kver"
-# libcamera (when the test binary links it): its vimc IPA module and data, and udev, which libcamera
-# needs to see devices at all.
-lcdir=/usr/lib/x86_64-linux-gnu/libcamera
-hil_libs="$(ldd "$hil_bin")"
-if [[ "$hil_libs" == *libcamera* ]] && [ -f "$lcdir/ipa_vimc.so" ]; then
-  mkdir -p "$ir$lcdir" "$ir/usr/share/libcamera/ipa" "$ir/lib/systemd" "$ir/lib/udev" "$ir/run" "$ir/etc/udev"
-  cp "$lcdir"/ipa_vimc.so "$lcdir"/ipa_vimc.so.sign "$lcdir"/vimc_ipa_proxy "$ir$lcdir/"
-  cp -r /usr/share/libcamera/ipa/vimc "$ir/usr/share/libcamera/ipa/"
-  udev="$cache/udev"
-  cp "$udev/bin/udevadm" "$ir/bin/udevadm"
-  ln -sf /bin/udevadm "$ir/lib/systemd/systemd-udevd"
-  cp -r "$udev/lib/udev/rules.d" "$ir/lib/udev/"
-  for lib in $(ldd "$udev/bin/udevadm" "$lcdir/ipa_vimc.so" "$lcdir/vimc_ipa_proxy" | awk '/=> \//{print $3} /^\t\/lib/{print $1}' | sort -u); do
+# udevd and its rules, with v4l_id for 60-persistent-v4l.rules: the /dev/v4l/by-path links, and
+# libcamera lists only devices that udev has processed.
+mkdir -p "$ir/lib/systemd" "$ir/lib/udev" "$ir/run" "$ir/etc/udev"
+udev="$cache/udev"
+cp "$udev/bin/udevadm" "$ir/bin/udevadm"
+ln -sf /bin/udevadm "$ir/lib/systemd/systemd-udevd"
+cp -r "$udev/lib/udev/rules.d" "$ir/lib/udev/"
+cp "$udev/lib/udev/v4l_id" "$ir/lib/udev/"
+copy_libs() {
+  local lib
+  for lib in $(ldd "$@" | awk '/=> \//{print $3} /^\t\/lib/{print $1}' | sort -u); do
     [ -e "$ir$lib" ] && continue
     mkdir -p "$ir$(dirname "$lib")"
     cp -L "$lib" "$ir$lib"
   done
+}
+copy_libs "$udev/bin/udevadm" "$udev/lib/udev/v4l_id"
+# libcamera (when the test binary links it): its vimc IPA module and data.
+lcdir=/usr/lib/x86_64-linux-gnu/libcamera
+hil_libs="$(ldd "$hil_bin")"
+if [[ "$hil_libs" == *libcamera* ]] && [ -f "$lcdir/ipa_vimc.so" ]; then
+  mkdir -p "$ir$lcdir" "$ir/usr/share/libcamera/ipa"
+  cp "$lcdir"/ipa_vimc.so "$lcdir"/ipa_vimc.so.sign "$lcdir"/vimc_ipa_proxy "$ir$lcdir/"
+  cp -r /usr/share/libcamera/ipa/vimc "$ir/usr/share/libcamera/ipa/"
+  copy_libs "$lcdir/ipa_vimc.so" "$lcdir/vimc_ipa_proxy"
   touch "$ir/hil/with-libcamera"
 fi
 cp "$src/tests/hil/vm-init.sh" "$ir/init"

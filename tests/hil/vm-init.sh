@@ -158,12 +158,17 @@ run belt-sigterm timeout 180 bodynav_hil belt-sigterm "$belt_chip" "$belt_sim"
 run belt-stuck timeout 180 bodynav_hil belt-stuck "$belt_chip" "$belt_sim"
 run buttons timeout 180 bodynav_hil buttons "$btn_chip" "$btn_sim"
 
-# libcamera lists only devices that udev has processed: run udevd, then vimc.
+# udevd, after the tests above (which need none): it makes the /dev/v4l/by-path links, and
+# libcamera lists only devices that udev has processed.
+mkdir -p /run/udev
+/lib/systemd/systemd-udevd --daemon
+udevadm trigger --action=add
+udevadm settle --timeout=60
+echo "HIL-SETUP udev: $(ls /dev/v4l/by-path 2>/dev/null | tr '\n' ' ')"
+run v4l2-by-path timeout 180 bodynav_hil v4l2-by-path /dev/v4l/by-path/platform-vivid.0-video-index0 vivid.0
+
+# libcamera on vimc.
 libcamera_vimc() {
-  mkdir -p /run/udev
-  /lib/systemd/systemd-udevd --daemon
-  udevadm trigger --action=add
-  udevadm settle --timeout=60
   modprobe vimc || return 1
   udevadm settle --timeout=60
   sleep 1
