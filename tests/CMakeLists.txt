@@ -30,6 +30,11 @@ endfunction()
 
 bodynav_test(common_tests common/config_reader_test.cpp)
 bodynav_test(hal_tests hal/registry_test.cpp hal/replay_test.cpp hal/alsa_test.cpp)
+if(BODYNAV_BACKEND_V4L2)
+  # The v4l2 backend's frame conversion; MJPEG above all, which vivid (the hil camera) lacks.
+  bodynav_test(v4l2_tests hal/v4l2_convert_test.cpp)
+  target_include_directories(v4l2_tests PRIVATE ${PROJECT_SOURCE_DIR}/hal)
+endif()
 bodynav_test(sim_tests sim/world_test.cpp sim/renderer_test.cpp sim/walker_test.cpp)
 bodynav_test(app_tests app/sim_walk_test.cpp app/tuning_test.cpp app/service_test.cpp)
 bodynav_test(core_algo_tests core/rig_training_test.cpp core/guidance_test.cpp core/shift_test.cpp

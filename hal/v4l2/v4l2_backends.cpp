@@ -203,39 +203,45 @@ Status V4l2Camera::waitReadable(int timeout_ms) {
   return {};
 }
 
-Status V4l2Camera::convert(int index, size_t bytes) {
-  const auto* src = static_cast<const uint8_t*>(buffers_[static_cast<size_t>(index)].data);
-  switch (format_) {
+Status frameToGrey(PixelFormat format, const uint8_t* src, size_t bytes, int width, int height,
+                   int stride, uint8_t* grey) {
+  switch (format) {
     case PixelFormat::Grey:
-      for (int y = 0; y < height_; ++y)
-        std::memcpy(&grey_[static_cast<size_t>(y) * width_], src + static_cast<size_t>(y) * stride_,
-                    static_cast<size_t>(width_));
+      for (int y = 0; y < height; ++y)
+        std::memcpy(grey + static_cast<size_t>(y) * width, src + static_cast<size_t>(y) * stride,
+                    static_cast<size_t>(width));
       return {};
     case PixelFormat::Yuyv:
-      for (int y = 0; y < height_; ++y) {
-        const uint8_t* row = src + static_cast<size_t>(y) * stride_;
-        uint8_t* out = &grey_[static_cast<size_t>(y) * width_];
-        for (int x = 0; x < width_; ++x) out[x] = row[2 * x];
+      for (int y = 0; y < height; ++y) {
+        const uint8_t* row = src + static_cast<size_t>(y) * stride;
+        uint8_t* out = grey + static_cast<size_t>(y) * width;
+        for (int x = 0; x < width; ++x) out[x] = row[2 * x];
       }
       return {};
     case PixelFormat::Mjpeg: {
-      // Decodes straight into the preallocated grey buffer.
-      cv::Mat dst(height_, width_, CV_8UC1, grey_.data());
+      // Decodes straight into the caller's grey buffer.
+      cv::Mat dst(height, width, CV_8UC1, grey);
       const cv::Mat buf(1, static_cast<int>(bytes), CV_8UC1, const_cast<uint8_t*>(src));
       cv::Mat decoded = cv::imdecode(buf, cv::IMREAD_GRAYSCALE, &dst);
-      if (decoded.empty()) return fail("undecodable MJPEG frame");
-      if (decoded.data != grey_.data()) {
-        if (decoded.cols != width_ || decoded.rows != height_)
-          return fail("MJPEG frame is " + std::to_string(decoded.cols) + "x" +
-                      std::to_string(decoded.rows));
-        decoded.copyTo(dst);
+      if (decoded.empty()) return makeError("undecodable MJPEG frame");
+      if (decoded.data != grey) {
+        if (decoded.cols != width || decoded.rows != height)
+          return makeError("MJPEG frame is " + std::to_string(decoded.cols) + "x" +
+                           std::to_string(decoded.rows));
+        decoded.copyTo(cv::Mat(height, width, CV_8UC1, grey));
       }
       return {};
     }
     case PixelFormat::Auto:
       break;
   }
-  return fail("no format negotiated");
+  return makeError("no format negotiated");
+}
+
+Status V4l2Camera::convert(int index, size_t bytes) {
+  const auto* src = static_cast<const uint8_t*>(buffers_[static_cast<size_t>(index)].data);
+  const Status st = frameToGrey(format_, src, bytes, width_, height_, stride_, grey_.data());
+  return st ? st : fail(st.message());
 }
 
 Status V4l2Camera::grabLatest() {

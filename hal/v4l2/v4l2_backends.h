@@ -36,6 +36,12 @@ struct RigSettings {
   int timeout_ms = 2000;  // no frame for this long counts as a lost camera
 };
 
+// One frame in `format` converted to 8-bit grey into `grey` (width x height, rows packed): GREY
+// rows copied and YUYV's luma taken from rows `stride` bytes apart; MJPEG (`bytes` long) decoded,
+// and a frame of another size is an error. What the camera does with each frame it takes.
+Status frameToGrey(PixelFormat format, const uint8_t* src, size_t bytes, int width, int height,
+                   int stride, uint8_t* grey);
+
 // One capture device. Not thread-safe; the rig drives it from the loop.
 class V4l2Camera {
  public:
