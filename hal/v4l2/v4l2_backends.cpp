@@ -219,17 +219,16 @@ Status frameToGrey(PixelFormat format, const uint8_t* src, size_t bytes, int wid
       }
       return {};
     case PixelFormat::Mjpeg: {
-      // Decodes straight into the caller's grey buffer.
-      cv::Mat dst(height, width, CV_8UC1, grey);
+      // Decoded into a Mat of its own, then copied: given an output Mat, OpenCV's imdecode returns
+      // that Mat untouched when it cannot read the frame's header (4.6), which passed a corrupt
+      // frame off as a good one showing the last frame's pixels.
       const cv::Mat buf(1, static_cast<int>(bytes), CV_8UC1, const_cast<uint8_t*>(src));
-      cv::Mat decoded = cv::imdecode(buf, cv::IMREAD_GRAYSCALE, &dst);
+      const cv::Mat decoded = cv::imdecode(buf, cv::IMREAD_GRAYSCALE);
       if (decoded.empty()) return makeError("undecodable MJPEG frame");
-      if (decoded.data != grey) {
-        if (decoded.cols != width || decoded.rows != height)
-          return makeError("MJPEG frame is " + std::to_string(decoded.cols) + "x" +
-                           std::to_string(decoded.rows));
-        decoded.copyTo(cv::Mat(height, width, CV_8UC1, grey));
-      }
+      if (decoded.cols != width || decoded.rows != height)
+        return makeError("MJPEG frame is " + std::to_string(decoded.cols) + "x" +
+                         std::to_string(decoded.rows));
+      decoded.copyTo(cv::Mat(height, width, CV_8UC1, grey));
       return {};
     }
     case PixelFormat::Auto:

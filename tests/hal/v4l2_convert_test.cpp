@@ -1,7 +1,7 @@
 // The v4l2 backend's conversion of a captured frame to grey. vivid, the camera of the emulated-
 // hardware suite, offers no MJPEG, so MJPEG decoding is checked here on frames OpenCV encodes:
 // the size, the pixels, a colour frame, a frame without Huffman tables (as many UVC cameras send
-// them), and a frame of the wrong size.
+// them), and the errors.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -130,6 +130,26 @@ TEST(V4l2Convert, MjpegOfAnotherSizeIsAnError) {
   const Status st = decode(jpeg(small), grey);
   ASSERT_FALSE(st);
   EXPECT_NE(st.message().find("320x240"), std::string::npos) << st.message();
+}
+
+// Not a stale frame: the buffer still holds the last frame's pixels, which must not be passed on
+// as a new one.
+TEST(V4l2Convert, UndecodableMjpegIsAnError) {
+  std::vector<uint8_t> junk(5000);
+  for (size_t i = 0; i < junk.size(); ++i) junk[i] = static_cast<uint8_t>(i * 37 + 11);
+  std::vector<uint8_t> grey;
+  Status st = decode(junk, grey);
+  ASSERT_FALSE(st);
+  EXPECT_NE(st.message().find("undecodable"), std::string::npos) << st.message();
+  // A JPEG start of image followed by garbage: the JPEG decoder is picked and its header fails.
+  junk[0] = 0xFF, junk[1] = 0xD8, junk[2] = 0xFF, junk[3] = 0xE0;
+  st = decode(junk, grey);
+  EXPECT_FALSE(st) << "a frame with a broken header was taken";
+  // A frame cut short (a USB transfer lost) must not read past its bytes. It may decode in part
+  // (libjpeg pads a truncated scan) or fail, but not crash.
+  std::vector<uint8_t> cut = jpeg(cv::Mat(kH, kW, CV_8UC1, cv::Scalar(90)));
+  cut.resize(cut.size() / 3);
+  (void)decode(cut, grey);
 }
 
 TEST(V4l2Convert, YuyvTakesTheLumaOfPaddedRows) {
