@@ -30,6 +30,11 @@ endfunction()
 
 bodynav_test(common_tests common/config_reader_test.cpp)
 bodynav_test(hal_tests hal/registry_test.cpp hal/replay_test.cpp hal/alsa_test.cpp)
+if(BODYNAV_BACKEND_V4L2)
+  # The v4l2 backend's frame conversion; MJPEG above all, which vivid (the hil camera) lacks.
+  bodynav_test(v4l2_tests hal/v4l2_convert_test.cpp)
+  target_include_directories(v4l2_tests PRIVATE ${PROJECT_SOURCE_DIR}/hal)
+endif()
 bodynav_test(sim_tests sim/world_test.cpp sim/renderer_test.cpp sim/walker_test.cpp)
 bodynav_test(app_tests app/sim_walk_test.cpp app/tuning_test.cpp app/service_test.cpp)
 bodynav_test(core_algo_tests core/rig_training_test.cpp core/guidance_test.cpp core/shift_test.cpp
@@ -143,7 +148,8 @@ if(BODYNAV_BACKEND_GPIOD AND BODYNAV_BACKEND_V4L2)
            $<TARGET_FILE:bodynav_hil> $<TARGET_FILE:bodynav>)
   set_tests_properties(hil.vm PROPERTIES LABELS hil TIMEOUT 1500 FIXTURES_SETUP hil_vm
                        SKIP_RETURN_CODE 77)
-  set(hil_tests v4l2-format v4l2-stream v4l2-rig v4l2-removal belt belt-watchdog belt-sigterm buttons run)
+  set(hil_tests v4l2-format v4l2-stream v4l2-rig v4l2-removal belt belt-watchdog belt-sigterm belt-stuck buttons run
+      run-sigterm v4l2-by-path)
   if(BODYNAV_BACKEND_LIBCAMERA)
     list(APPEND hil_tests libcamera-vimc)
   endif()
