@@ -17,6 +17,9 @@ filter:
   neighbourhood_hops: 4   # the filter's local window [1, 50]
   transition_sigma_hops: 1.0
   epsilon: 1.0
+  likelihood_exponent: 1.0  # each frame's likelihood to this power (frames 0.1 s apart are not
+                            # independent views; 0.3 with transition_sigma_hops 0.6 raised node
+                            # accuracy in home, not yet checked elsewhere) [0.01, 1]
   lost_confidence: 0.25   # below: "lost" [0, 1]
 guide:
   smoothing_s: 0.8        # cue direction time constant [0, 10]
@@ -24,6 +27,11 @@ guide:
   arrive_confidence: 0.5  # filter confidence needed to say "arrived" [0, 1]
   gamma_gate_deg: 15      # a node's rotation is used when within this of the tracked one [1, 180]
   gamma_gain: 0.15        # share of the disagreement corrected per frame [0, 1]
+  homing_weight: 0        # reactive heading (Şahin) toward the next via point's view, blended
+                          # with departure − γ at this weight; 0: off (not yet an improvement
+                          # in the worlds) [0, 100]
+  homing_min_consistency: 0.1  # |Σ u_ij| / pairs it needs [0, 1]
+  homing_min_matches: 20  # matches to the next via point it needs [4, 2000]
 closure:                  # loop closure and relocalization (incremental bag of words)
   enabled: true
   max_words: 1000000      # vocabulary capacity (~3 descriptors per word seen in the worlds);
