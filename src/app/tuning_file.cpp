@@ -54,6 +54,8 @@ core::Tuning read(config::Reader& r) {
         s->number("homing_min_consistency", 0, 1, t.guide.homing_min_consistency);
     t.guide.homing_min_matches =
         static_cast<int>(s->integer("homing_min_matches", 4, 2000, t.guide.homing_min_matches));
+    t.guide.arrive_parallax_deg =
+        s->number("arrive_parallax_deg", 0, 90, t.guide.arrive_parallax_deg);
   }
   if (auto s = r.optionalChild("closure")) {
     auto& c = t.closure;

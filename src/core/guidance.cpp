@@ -202,9 +202,19 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   } else {
     lost_frames_ = 0;
   }
+  // At the goal node: how far off its own view (the reactive heading and the parallax).
+  Homing goal_view;
+  if (est.node == goal_ && t_.guide.arrive_parallax_deg > 0) {
+    const FeatureSet& gf = g_.node(goal_).features;
+    matchFeatures(obs, gf, static_cast<float>(t_.features.ratio), homing_matches_);
+    if (static_cast<int>(homing_matches_.size()) >= t_.guide.homing_min_matches)
+      goal_view = homingDirection(rig_, obs, gf, homing_matches_);
+  }
   if (est.node == goal_) {
-    // Arrived only when the goal node itself (not its neighbourhood) holds the belief.
-    if (filter_.belief()[goal_] >= t_.guide.arrive_confidence && ++arrive_frames_ >= 5) {
+    // Arrived only when the goal node itself (not its neighbourhood) holds the belief, and (when
+    // measured) the view is that of the goal's own spot.
+    const bool on_spot = !goal_view.valid || goal_view.parallax_deg <= t_.guide.arrive_parallax_deg;
+    if (filter_.belief()[goal_] >= t_.guide.arrive_confidence && on_spot && ++arrive_frames_ >= 5) {
       out.cue.kind = CueKind::Arrived;
       return out;
     }
@@ -234,7 +244,10 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     return out;
   }
   double raw = wrapDeg(dep - rot.gamma_deg);
-  if (t_.guide.homing_weight > 0 && out.next != kNoNode) {
+  if (goal_view.valid && goal_view.consistency >= t_.guide.homing_min_consistency) {
+    raw = goal_view.direction_deg;  // the last metres: toward the goal's own spot
+    out.homing_used = true;
+  } else if (t_.guide.homing_weight > 0 && out.next != kNoNode) {
     // Toward where the next via point's view was taken, while it is in sight.
     const FeatureSet& tf = g_.node(out.next).features;
     matchFeatures(obs, tf, static_cast<float>(t_.features.ratio), homing_matches_);
@@ -275,8 +288,8 @@ Homing homingDirection(const RigModel& rig, const FeatureSet& now, const Feature
   const Rotation rot = relativeRotation(rig, now, target, matches);
   if (!rot.valid) return h;
   // Unit vectors of the inlier landmarks, now and in the target view (bounded scratch).
-  thread_local std::vector<double> cx, cy, tx, ty;
-  cx.clear(), cy.clear(), tx.clear(), ty.clear();
+  thread_local std::vector<double> cx, cy, tx, ty, par;
+  cx.clear(), cy.clear(), tx.clear(), ty.clear(), par.clear();
   const size_t step = std::max<size_t>(1, (matches.size() + max_landmarks - 1) / max_landmarks);
   for (size_t k = 0; k < matches.size(); k += step) {
     const Feature& fn = now.feature(matches[k].a);
@@ -284,13 +297,17 @@ Homing homingDirection(const RigModel& rig, const FeatureSet& now, const Feature
     if (fn.camera >= rig.cameras.size() || ft.camera >= rig.cameras.size()) continue;
     const double bc = rig.cameras[fn.camera].bearingDeg(fn.x);
     const double bt = rig.cameras[ft.camera].bearingDeg(ft.x);
-    if (std::fabs(wrapDeg(bt - bc - rot.gamma_deg)) > inlier_deg) continue;
+    const double p = std::fabs(wrapDeg(bt - bc - rot.gamma_deg));
+    if (p > inlier_deg) continue;
+    par.push_back(p);
     cx.push_back(std::cos(bc * M_PI / 180)), cy.push_back(std::sin(bc * M_PI / 180));
     tx.push_back(std::cos(bt * M_PI / 180)), ty.push_back(std::sin(bt * M_PI / 180));
   }
   const size_t n = cx.size();
   h.landmarks = static_cast<int>(n);
   if (n < 4) return h;
+  std::nth_element(par.begin(), par.begin() + static_cast<long>(n / 2), par.end());
+  h.parallax_deg = par[n / 2];
   double hx = 0, hy = 0;
   size_t pairs = 0;
   for (size_t i = 0; i < n; ++i)

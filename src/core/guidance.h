@@ -118,6 +118,7 @@ struct Homing {
   bool valid = false;
   double direction_deg = 0;  // body frame, counter-clockwise positive
   double consistency = 0;    // |h| / pairs, 0..1
+  double parallax_deg = 0;  // median |bearing change − rotation| of the landmarks: ~0 on the spot
   int landmarks = 0;
 };
 Homing homingDirection(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,

@@ -45,6 +45,10 @@ struct Tuning {
     double homing_weight = 0;
     double homing_min_consistency = 0.1;
     int homing_min_matches = 20;
+    // At the goal node: head by the reactive heading toward the goal's own view, and say
+    // "arrived" only once the median parallax against it (bearing change beyond the rotation)
+    // is at most this; 0: off (arrived on the filter's belief alone).
+    double arrive_parallax_deg = 0;
   } guide;
   struct Closure {
     bool enabled = true;

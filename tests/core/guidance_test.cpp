@@ -131,7 +131,12 @@ TEST(ReactiveHeading, PointsTowardWhereTheTargetViewWasTaken) {
         << "from (" << px << ", " << py << ") facing " << yaw << ": " << h.direction_deg
         << " instead of " << want;
     EXPECT_GT(h.consistency, 0.2);
+    EXPECT_GT(h.parallax_deg, 3.0) << "a metre or more off the spot";
   }
+  // On the spot, only turned: no parallax.
+  const Homing here = homingDirection(rig, viewFrom(lm, 0, 0, 50), target, matches, 180.0);
+  ASSERT_TRUE(here.valid);
+  EXPECT_LT(here.parallax_deg, 0.5);
 }
 
 class ChainGraph : public ::testing::Test {
