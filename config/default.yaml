@@ -32,6 +32,10 @@ guide:
                           # in the worlds) [0, 100]
   homing_min_consistency: 0.1  # |Σ u_ij| / pairs it needs [0, 1]
   homing_min_matches: 20  # matches to the next via point it needs [4, 2000]
+  arrive_parallax_deg: 4  # at the goal node: head by the reactive heading toward its own view
+                          # and say "arrived" only when the median parallax against it is at
+                          # most this (atrium seeds 100-101: 6/6 against 2/6 without); 0: off
+                          # [0, 90]
 closure:                  # loop closure and relocalization (incremental bag of words)
   enabled: true
   max_words: 1000000      # vocabulary capacity (~3 descriptors per word seen in the worlds);

@@ -66,8 +66,12 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
     const double frame_rot = rot.valid ? rot.gamma_deg : std::numeric_limits<double>::quiet_NaN();
     nodes_[prev].edges.push_back({id, wrapDeg(dep), frame_rot});
     // The way back, in the new node's frame: opposite to the way walked, turned by how the body
-    // turned since `last` (at a corner the way back is not straight behind).
-    const double back = rot.valid ? dep + 180.0 - frame_rot : 180.0;
+    // turned since `last` — at a corner the way back is not straight behind. The rotation at this
+    // frame rests on few matches (the view has moved on), so it is used only for a clear turn
+    // (over 20° off the way walked) measured with confidence; otherwise straight behind.
+    const bool turned = rot.valid && rot.confidence >= 0.3 && rot.votes >= 10 &&
+                        std::fabs(wrapDeg(frame_rot - dep)) > 20.0;
+    const double back = turned ? dep + 180.0 - frame_rot : 180.0;
     nodes_[id].edges.push_back({prev, wrapDeg(back), rot.valid ? -frame_rot : frame_rot});
     dep_sx_ = dep_sy_ = 0;
     last_gamma_valid_ = false;

@@ -48,7 +48,7 @@ struct Tuning {
     // At the goal node: head by the reactive heading toward the goal's own view, and say
     // "arrived" only once the median parallax against it (bearing change beyond the rotation)
     // is at most this; 0: off (arrived on the filter's belief alone).
-    double arrive_parallax_deg = 0;
+    double arrive_parallax_deg = 4;
   } guide;
   struct Closure {
     bool enabled = true;
