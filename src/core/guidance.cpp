@@ -203,13 +203,10 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     lost_frames_ = 0;
   }
   // At the goal node: how far off its own view (the reactive heading and the parallax).
+  // (The goal is the filter's MAP node here: its matches are the ones the filter just made.)
   Homing goal_view;
-  if (est.node == goal_ && t_.guide.arrive_parallax_deg > 0) {
-    const FeatureSet& gf = g_.node(goal_).features;
-    matchFeatures(obs, gf, static_cast<float>(t_.features.ratio), homing_matches_);
-    if (static_cast<int>(homing_matches_.size()) >= t_.guide.homing_min_matches)
-      goal_view = homingDirection(rig_, obs, gf, homing_matches_);
-  }
+  if (est.node == goal_ && t_.guide.arrive_parallax_deg > 0)
+    goal_view = homingTo(obs, goal_, filter_.mapMatches());
   if (est.node == goal_) {
     // Arrived only when the goal node itself (not its neighbourhood) holds the belief, and (when
     // measured) the view is that of the goal's own spot.
@@ -246,20 +243,16 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   double raw = wrapDeg(dep - rot.gamma_deg);
   if (goal_view.valid && goal_view.consistency >= t_.guide.homing_min_consistency) {
     raw = goal_view.direction_deg;  // the last metres: toward the goal's own spot
-    out.homing_used = true;
   } else if (t_.guide.homing_weight > 0 && out.next != kNoNode) {
     // Toward where the next via point's view was taken, while it is in sight.
-    const FeatureSet& tf = g_.node(out.next).features;
-    matchFeatures(obs, tf, static_cast<float>(t_.features.ratio), homing_matches_);
-    if (static_cast<int>(homing_matches_.size()) >= t_.guide.homing_min_matches) {
-      const Homing hm = homingDirection(rig_, obs, tf, homing_matches_);
-      if (hm.valid && hm.consistency >= t_.guide.homing_min_consistency) {
-        const double w = t_.guide.homing_weight;
-        const double x = std::cos(raw * M_PI / 180) + w * std::cos(hm.direction_deg * M_PI / 180);
-        const double y = std::sin(raw * M_PI / 180) + w * std::sin(hm.direction_deg * M_PI / 180);
-        if (std::hypot(x, y) > 1e-6) raw = std::atan2(y, x) * 180 / M_PI;
-        out.homing_used = true;
-      }
+    matchFeatures(obs, g_.node(out.next).features, static_cast<float>(t_.features.ratio),
+                  homing_matches_);
+    const Homing hm = homingTo(obs, out.next, homing_matches_);
+    if (hm.valid && hm.consistency >= t_.guide.homing_min_consistency) {
+      const double w = t_.guide.homing_weight;
+      const double x = std::cos(raw * M_PI / 180) + w * std::cos(hm.direction_deg * M_PI / 180);
+      const double y = std::sin(raw * M_PI / 180) + w * std::sin(hm.direction_deg * M_PI / 180);
+      if (std::hypot(x, y) > 1e-6) raw = std::atan2(y, x) * 180 / M_PI;
     }
   }
   out.raw_direction_deg = raw;
@@ -280,6 +273,12 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   out.cue.kind = std::fabs(shown_deg_) > 135.0 ? CueKind::TurnAround : CueKind::Go;
   out.cue.strength = std::clamp(est.confidence, 0.3, 1.0);
   return out;
+}
+
+Homing Guide::homingTo(const FeatureSet& obs, uint32_t node,
+                       const std::vector<Match>& matches) const {
+  if (static_cast<int>(matches.size()) < t_.guide.homing_min_matches) return {};
+  return homingDirection(rig_, obs, g_.node(node).features, matches);
 }
 
 Homing homingDirection(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,

@@ -72,9 +72,26 @@ struct GuideStep {
   double gamma_deg = 0;     // rotation now vs the node's frame
   bool gamma_valid = false;
   double raw_direction_deg = 0;  // before smoothing
-  bool homing_used = false;      // the reactive heading toward `next` took part
   double confidence = 0;
 };
+
+// Reactive heading (Şahin, design notes): from matched features seen now and in a target view,
+// the body-frame direction that leads toward where the target view was taken. For each pair of
+// matched landmarks (i, j) with bearings u now (c) and in the target (t): A = sgn(u_i·u_j now −
+// then) (the pair looks narrower now: we are farther away, go toward it), B = 1 when the pair keeps
+// its left-right order, u_ij = (1 + B(A − 1)) · bisector of u_i^c and u_j^c; h = Σ u_ij. It needs
+// only bearings within each view, not the rotation between them. Matches whose bearing change
+// strays more than `inlier_deg` from the views' rotation are left out (mismatches).
+struct Homing {
+  bool valid = false;
+  double direction_deg = 0;  // body frame, counter-clockwise positive
+  double consistency = 0;    // |h| / pairs, 0..1
+  double parallax_deg = 0;  // median |bearing change − rotation| of the landmarks: ~0 on the spot
+  int landmarks = 0;
+};
+Homing homingDirection(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
+                       const std::vector<Match>& matches, double inlier_deg = 45.0,
+                       size_t max_landmarks = 160);
 
 class Guide {
  public:
@@ -100,30 +117,14 @@ class Guide {
   // γ tracking: the rotation since the previous frame (many matches, little parallax) predicts γ;
   // the node's own measurement corrects it when it agrees (see Guide::step).
   FeatureSet prev_obs_;
+  // The reactive heading toward `node`'s view from obs's `matches` with it (none: too few).
+  Homing homingTo(const FeatureSet& obs, uint32_t node, const std::vector<Match>& matches) const;
   std::vector<Match> vo_matches_, homing_matches_;
   bool track_valid_ = false;
   double track_gamma_deg_ = 0;
   uint32_t track_node_ = kNoNode;
   int rejected_ = 0;
 };
-
-// Reactive heading (Şahin, design notes): from matched features seen now and in a target view,
-// the body-frame direction that leads toward where the target view was taken. For each pair of
-// matched landmarks (i, j) with bearings u now (c) and in the target (t): A = sgn(u_i·u_j now −
-// then) (the pair looks narrower now: we are farther away, go toward it), B = 1 when the pair keeps
-// its left-right order, u_ij = (1 + B(A − 1)) · bisector of u_i^c and u_j^c; h = Σ u_ij. It needs
-// only bearings within each view, not the rotation between them. Matches whose bearing change
-// strays more than `inlier_deg` from the views' rotation are left out (mismatches).
-struct Homing {
-  bool valid = false;
-  double direction_deg = 0;  // body frame, counter-clockwise positive
-  double consistency = 0;    // |h| / pairs, 0..1
-  double parallax_deg = 0;  // median |bearing change − rotation| of the landmarks: ~0 on the spot
-  int landmarks = 0;
-};
-Homing homingDirection(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
-                       const std::vector<Match>& matches, double inlier_deg = 45.0,
-                       size_t max_landmarks = 160);
 
 // Belt mapping: intensities per motor for a direction — the nearest motor, or the two adjacent
 // motors with split intensity when the direction falls between them.
