@@ -36,6 +36,10 @@ guide:
                           # and say "arrived" only when the median parallax against it is at
                           # most this (atrium seeds 100-101: 6/6 against 2/6 without); 0: off
                           # [0, 90]
+  arrive_dwell_s: 5       # ... or within arrive_dwell_factor of it once the goal has held the
+                          # belief this long and its parallax has not improved for as long (in
+                          # a small room the person circles the spot); 0: off [0, 600]
+  arrive_dwell_factor: 3  # [1, 20]
 closure:                  # loop closure and relocalization (incremental bag of words)
   enabled: true
   max_words: 1000000      # vocabulary capacity (~3 descriptors per word seen in the worlds);
@@ -50,4 +54,8 @@ closure:                  # loop closure and relocalization (incremental bag of 
   exclude_s: 30           # nodes younger than this are not revisits [0, 3600]
   verify_min_matches: 40  # feature matches a merged pair needs [4, 2000]
   verify_min_confidence: 0.3  # share of matches agreeing on the pair's rotation [0, 1]
+  max_sector_share: 0.7   # a loop opens only when in at least half its pairs no 60° sector of
+                          # bearings holds more of the matches than this (one repeated notice
+                          # board matches from one direction; the same place all round); 1: off
+                          # [0.1, 1]
   relocalize_candidates: 12   # vocabulary hits a lost filter compares [1, 500]

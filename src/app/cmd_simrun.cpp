@@ -189,16 +189,23 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       auto r = nav.step(elapsed(), dt);
       if (!r) return r.error();
       ms_frame.add(r->process_ms);
-      if (r->record.created)
+      if (r->record.created) {
         node_pose.push_back({ws.pose.x_m, ws.pose.y_m, ws.pose.yaw_rad * 180 / M_PI});
+        if (std::getenv("BODYNAV_TRACE"))
+          std::fprintf(stderr, "node %zu made at %.2f,%.2f yaw %.0f (t %.1f)\n",
+                       node_pose.size() - 1, ws.pose.x_m, ws.pose.y_m, ws.pose.yaw_rad * 180 / M_PI,
+                       elapsed());
+      }
       if (std::getenv("BODYNAV_TRACE"))
         for (const auto& m : r->merges)
-          std::fprintf(
-              stderr, "  merge %u -> %u: gamma %.1f (true %.1f), %d matches, %.2f m apart\n",
-              m.from, m.into, m.gamma_deg,
-              core::wrapDeg(node_pose[m.from].yaw_deg - node_pose[m.into].yaw_deg), m.matches,
-              std::hypot(node_pose[m.from].x - node_pose[m.into].x,
-                         node_pose[m.from].y - node_pose[m.into].y));
+          std::fprintf(stderr,
+                       "  merge %u -> %u: gamma %.1f (true %.1f), %d matches (%.0f %% in a "
+                       "sector), %.1f m apart\n",
+                       m.from, m.into, m.gamma_deg,
+                       core::wrapDeg(node_pose[m.from].yaw_deg - node_pose[m.into].yaw_deg),
+                       m.matches, 100 * m.sector_share,
+                       std::hypot(node_pose[m.from].x - node_pose[m.into].x,
+                                  node_pose[m.from].y - node_pose[m.into].y));
       for (const auto& p : world.places)
         if (std::hypot(p.at.x - ws.pose.x_m, p.at.y - ws.pose.y_m) < 1.2 &&
             std::find(marked.begin(), marked.end(), p.name) == marked.end() &&
@@ -382,6 +389,16 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
 
   // 4. Guided walk: the person feels only the belt.
   if (auto s = nav.guideTo(goal, start_node); !s) return s.error();
+  if (std::getenv("BODYNAV_TRACE"))
+    for (const auto& n : graph.nodes())
+      for (const auto& e : n.edges)
+        std::fprintf(stderr, "edge %u -> %u: departure %.0f (true %.0f), frame rotation %.1f\n",
+                     n.id, e.to, e.departure_bearing_deg,
+                     core::wrapDeg(std::atan2(node_pose[e.to].y - node_pose[n.id].y,
+                                              node_pose[e.to].x - node_pose[n.id].x) *
+                                       180 / M_PI -
+                                   node_pose[n.id].yaw_deg),
+                     e.frame_rotation_deg);
   sim::Person person(world, start, sim::PersonParams{}, seed + 2000);
   std::vector<double> belt_az;
   for (size_t m = 0; m < board.belt->motorCount(); ++m)
@@ -426,10 +443,11 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       std::fprintf(
           stderr,
           "t %.1f pos %.2f,%.2f yaw %.0f | node %u (true %u) conf %.2f next %u gamma %.1f (true "
-          "%.1f) dir %.0f kind %d\n",
+          "%.1f) dir %.0f kind %d goal %.1f m par %.1f\n",
           t, p.x_m, p.y_m, yaw_deg, gs.node, nearest, gs.confidence, gs.next, gs.gamma_deg,
           gs.node != core::kNoNode ? core::wrapDeg(yaw_deg - node_pose[gs.node].yaw_deg) : 0.0,
-          gs.cue.direction_body_deg, static_cast<int>(gs.cue.kind));
+          gs.cue.direction_body_deg, static_cast<int>(gs.cue.kind),
+          std::hypot(goal_pose.x - p.x_m, goal_pose.y - p.y_m), gs.goal_parallax_deg);
     if (std::getenv("BODYNAV_TRACE") && nav.guide())
       for (const auto& sc : nav.guide()->filter().lastScores())
         std::fprintf(stderr, "    node %u (%.1f m away): %d matches, psi %.1f, lik %.1f\n", sc.node,

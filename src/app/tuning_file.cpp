@@ -56,6 +56,9 @@ core::Tuning read(config::Reader& r) {
         static_cast<int>(s->integer("homing_min_matches", 4, 2000, t.guide.homing_min_matches));
     t.guide.arrive_parallax_deg =
         s->number("arrive_parallax_deg", 0, 90, t.guide.arrive_parallax_deg);
+    t.guide.arrive_dwell_s = s->number("arrive_dwell_s", 0, 600, t.guide.arrive_dwell_s);
+    t.guide.arrive_dwell_factor =
+        s->number("arrive_dwell_factor", 1, 20, t.guide.arrive_dwell_factor);
   }
   if (auto s = r.optionalChild("closure")) {
     auto& c = t.closure;
@@ -76,6 +79,7 @@ core::Tuning read(config::Reader& r) {
     c.verify_min_matches = static_cast<size_t>(
         s->integer("verify_min_matches", 4, 2000, static_cast<long>(c.verify_min_matches)));
     c.verify_min_confidence = s->number("verify_min_confidence", 0, 1, c.verify_min_confidence);
+    c.max_sector_share = s->number("max_sector_share", 0.1, 1, c.max_sector_share);
     c.relocalize_candidates = static_cast<size_t>(
         s->integer("relocalize_candidates", 1, 500, static_cast<long>(c.relocalize_candidates)));
     if (c.min_length >= c.window_nodes)

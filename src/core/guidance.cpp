@@ -118,8 +118,16 @@ Guide::Guide(const PlaceGraph& g, const RigModel& rig, const Tuning& t)
   homing_matches_.reserve(t.features.per_camera * 16);
 }
 
-void Guide::start(uint32_t from, uint32_t goal) {
+void Guide::setGoal(uint32_t goal) {
   goal_ = goal;
+  clock_s_ = 0;
+  goal_held_s_ = 0;
+  goal_best_parallax_ = -1;
+  goal_best_at_s_ = 0;
+}
+
+void Guide::start(uint32_t from, uint32_t goal) {
+  setGoal(goal);
   track_valid_ = false;
   filter_.reset(from);
   have_dir_ = false;
@@ -127,7 +135,7 @@ void Guide::start(uint32_t from, uint32_t goal) {
 }
 
 void Guide::startLost(uint32_t goal) {
-  goal_ = goal;
+  setGoal(goal);
   track_valid_ = false;
   filter_.resetUniform();
   have_dir_ = false;
@@ -136,6 +144,7 @@ void Guide::startLost(uint32_t goal) {
 
 GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   GuideStep out;
+  clock_s_ += dt_s;
   const FilterEstimate est = filter_.update(obs);
   out.node = est.node;
   out.confidence = est.confidence;
@@ -209,14 +218,31 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     goal_view = homingTo(obs, goal_, filter_.mapMatches());
   if (est.node == goal_) {
     // Arrived only when the goal node itself (not its neighbourhood) holds the belief, and (when
-    // measured) the view is that of the goal's own spot.
-    const bool on_spot = !goal_view.valid || goal_view.parallax_deg <= t_.guide.arrive_parallax_deg;
-    if (filter_.belief()[goal_] >= t_.guide.arrive_confidence && on_spot && ++arrive_frames_ >= 5) {
+    // measured) the view is that of the goal's own spot — or as near to it as the person gets:
+    // the goal has held the belief for arrive_dwell_s, its parallax has not improved for as long
+    // (standing at it, or circling round it), and it is within arrive_dwell_factor of the gate.
+    const bool held = filter_.belief()[goal_] >= t_.guide.arrive_confidence;
+    goal_held_s_ = held ? goal_held_s_ + dt_s : 0;
+    bool on_spot = !goal_view.valid;
+    if (goal_view.valid) {
+      out.goal_parallax_deg = goal_view.parallax_deg;
+      on_spot = goal_view.parallax_deg <= t_.guide.arrive_parallax_deg;
+      if (goal_best_parallax_ < 0 || goal_view.parallax_deg < goal_best_parallax_ - 0.5) {
+        goal_best_parallax_ = goal_view.parallax_deg;
+        goal_best_at_s_ = clock_s_;
+      }
+      const double dwell = t_.guide.arrive_dwell_s;
+      if (dwell > 0 && goal_held_s_ >= dwell && clock_s_ - goal_best_at_s_ >= dwell &&
+          goal_view.parallax_deg <= t_.guide.arrive_dwell_factor * t_.guide.arrive_parallax_deg)
+        on_spot = true;
+    }
+    if (held && on_spot && ++arrive_frames_ >= 5) {
       out.cue.kind = CueKind::Arrived;
       return out;
     }
   } else {
     arrive_frames_ = 0;
+    goal_held_s_ = 0;
   }
   // Next via point: the node after this one on the shortest path to the goal.
   const auto path = g_.path(est.node, goal_);

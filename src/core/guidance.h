@@ -73,6 +73,7 @@ struct GuideStep {
   bool gamma_valid = false;
   double raw_direction_deg = 0;  // before smoothing
   double confidence = 0;
+  double goal_parallax_deg = -1;  // median parallax against the goal's view (-1: not measured)
 };
 
 // Reactive heading (Şahin, design notes): from matched features seen now and in a target view,
@@ -113,6 +114,10 @@ class Guide {
   double shown_deg_ = 0;
   bool have_dir_ = false;
   int arrive_frames_ = 0;
+  double clock_s_ = 0;      // time guided so far
+  double goal_held_s_ = 0;  // how long the goal node has held the belief
+  double goal_best_parallax_ = -1, goal_best_at_s_ = 0;  // least parallax at the goal, and when
+  void setGoal(uint32_t goal);
   int lost_frames_ = 0;
   // γ tracking: the rotation since the previous frame (many matches, little parallax) predicts γ;
   // the node's own measurement corrects it when it agrees (see Guide::step).

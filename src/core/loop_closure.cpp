@@ -67,6 +67,25 @@ std::vector<std::pair<size_t, size_t>> LoopCloser::align(const std::vector<float
   return out;
 }
 
+// The largest share of the matches that falls in one 60° sector of bearings (two adjacent 30°
+// bins): near 1 when everything matched is one object (a notice board that the building has
+// several of), lower when the matches lie all round the view, as they do at the same place.
+double LoopCloser::sectorShare(const RigModel& rig, const FeatureSet& fs,
+                               const std::vector<Match>& matches) {
+  int bins[12] = {0};
+  int n = 0;
+  for (const auto& m : matches) {
+    const Feature& f = fs.feature(m.a);
+    if (f.camera >= rig.cameras.size()) continue;
+    const double b = wrapDeg(rig.cameras[f.camera].bearingDeg(f.x)) + 180.0;
+    ++bins[std::clamp(static_cast<int>(b / 30.0), 0, 11)];
+    ++n;
+  }
+  int best = 0;
+  for (int i = 0; i < 12; ++i) best = std::max(best, bins[i] + bins[(i + 1) % 12]);
+  return n ? static_cast<double>(best) / n : 1.0;
+}
+
 bool LoopCloser::verify(const PlaceGraph& g, uint32_t a, uint32_t b, const RigModel& rig,
                         double& gamma, int& matches) {
   const Node& na = g.node(a);
@@ -78,6 +97,7 @@ bool LoopCloser::verify(const PlaceGraph& g, uint32_t a, uint32_t b, const RigMo
   const Rotation rot = relativeRotation(rig, na.features, nb.features, scratch_);
   if (!rot.valid || rot.confidence < t_.closure.verify_min_confidence) return false;
   gamma = rot.gamma_deg;
+  spread_ = sectorShare(rig, na.features, scratch_);
   return true;
 }
 
@@ -96,6 +116,7 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
       int m = 0;
       if (verify(g, id, v, rig, gamma, m) && m > best_matches) {
         best = v, best_matches = m, best_gamma = gamma;
+        best_spread_ = spread_;
         best_pair_matches_ = scratch_;  // the merge below needs exactly these
       }
     }
@@ -109,7 +130,7 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
   if (best == kNoNode) return false;
   g.merge(id, best, best_gamma, best_pair_matches_, rig);
   vocab_.mergeNodes(id, best);
-  events_.push_back({id, best, best_gamma, best_matches});
+  events_.push_back({id, best, best_gamma, best_matches, best_spread_});
   follow_ = best;
   follow_misses_ = 0;
   return true;
@@ -152,21 +173,29 @@ bool LoopCloser::tryAlign(PlaceGraph& g, double t_s, const RigModel& rig) {
     uint32_t a, b;
     double gamma;
     int matches;
+    double sector_share;
   };
   std::vector<Verified> ok;
   for (const auto& [a, b] : best_pairs) {
     double gamma = 0;
     int m = 0;
-    if (verify(g, a, b, rig, gamma, m)) ok.push_back({a, b, gamma, m});
+    if (verify(g, a, b, rig, gamma, m)) ok.push_back({a, b, gamma, m, spread_});
   }
   if (ok.size() < t_.closure.min_length) return false;
+  // A loop is opened only on pairs that match all round the view: in most of them no one sector
+  // may hold nearly all the matches (then it is one repeated object, not the same place).
+  const size_t spread_ok =
+      static_cast<size_t>(std::count_if(ok.begin(), ok.end(), [&](const Verified& v) {
+        return v.sector_share <= t_.closure.max_sector_share;
+      }));
+  if (2 * spread_ok < ok.size()) return false;
   for (const auto& v : ok) {
     if (!g.node(v.a).active() || !g.node(v.b).active()) continue;
     matchFeatures(g.node(v.a).features, g.node(v.b).features, static_cast<float>(t_.features.ratio),
                   scratch_);
     g.merge(v.a, v.b, v.gamma, scratch_, rig);
     vocab_.mergeNodes(v.a, v.b);
-    events_.push_back({v.a, v.b, v.gamma, v.matches});
+    events_.push_back({v.a, v.b, v.gamma, v.matches, v.sector_share});
   }
   ++closures_;
   follow_ = ok.back().b;

@@ -21,6 +21,7 @@ struct MergeEvent {
   uint32_t from = kNoNode, into = kNoNode;
   double gamma_deg = 0;  // yaw(from) − yaw(into)
   int matches = 0;
+  double sector_share = 0;  // share of the matches in the fullest 60° sector of bearings
 };
 
 class LoopCloser {
@@ -56,6 +57,9 @@ class LoopCloser {
   };
   std::deque<Recent> recent_;
   std::vector<MergeEvent> events_;
+  static double sectorShare(const RigModel& rig, const FeatureSet& fs,
+                            const std::vector<Match>& matches);
+  double spread_ = 1, best_spread_ = 1;  // sectorShare of the last verify() / best follow pair
   std::vector<Match> scratch_, best_pair_matches_;
   uint32_t follow_ = kNoNode;  // map node of the last merge, while following
   int follow_misses_ = 0;

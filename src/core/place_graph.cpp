@@ -44,6 +44,10 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
     r.created = true;
     r.node = addNode(obs, t_s);
     dep_sx_ = dep_sy_ = 0;
+    track_deg_ = 0;
+    track_valid_ = true;
+    prev_obs_.reset(obs.kind(), obs.capacity());
+    for (size_t i = 0; i < obs.size(); ++i) prev_obs_.push(obs.feature(i), obs.descriptor(i));
     return r;
   }
   Node& last = nodes_[resolve(last_)];
@@ -63,31 +67,64 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
     if (dep_sx_ == 0 && dep_sy_ == 0) dep = last_gamma_valid_ ? last_gamma_deg_ : 0;
     const uint32_t prev = last.id;
     const uint32_t id = addNode(obs, t_s);
-    const double frame_rot = rot.valid ? rot.gamma_deg : std::numeric_limits<double>::quiet_NaN();
+    // The rotation between the two frames: the tracked one, else this frame's own (weak) one.
+    const bool known = updateTrack(obs, rot, rig);
+    const double frame_rot = known       ? track_deg_
+                             : rot.valid ? rot.gamma_deg
+                                         : std::numeric_limits<double>::quiet_NaN();
     nodes_[prev].edges.push_back({id, wrapDeg(dep), frame_rot});
     // The way back, in the new node's frame: opposite to the way walked, turned by how the body
-    // turned since `last` — at a corner the way back is not straight behind. The rotation at this
-    // frame rests on few matches (the view has moved on), so it is used only for a clear turn
-    // (over 20° off the way walked) measured with confidence; otherwise straight behind.
-    const bool turned = rot.valid && rot.confidence >= 0.3 && rot.votes >= 10 &&
-                        std::fabs(wrapDeg(frame_rot - dep)) > 20.0;
+    // turned since `last` — at a corner the way back is not straight behind. Only the tracked
+    // rotation turns it, and only for a clear turn (over 20° off the way walked); otherwise
+    // straight behind.
+    const bool turned = known && std::fabs(wrapDeg(frame_rot - dep)) > 20.0;
     const double back = turned ? dep + 180.0 - frame_rot : 180.0;
-    nodes_[id].edges.push_back({prev, wrapDeg(back), rot.valid ? -frame_rot : frame_rot});
+    nodes_[id].edges.push_back(
+        {prev, wrapDeg(back), std::isnan(frame_rot) ? frame_rot : -frame_rot});
     dep_sx_ = dep_sy_ = 0;
     last_gamma_valid_ = false;
+    track_deg_ = 0;  // the new node's frame is this frame
+    track_valid_ = true;
     ref_matches_ = -1;
     r.created = true;
     r.node = id;
     return r;
   }
-  if (rot.valid && rot.confidence > 0.2) {
-    dep_sx_ += std::cos(rot.gamma_deg * M_PI / 180.0);
-    dep_sy_ += std::sin(rot.gamma_deg * M_PI / 180.0);
-    last_gamma_deg_ = rot.gamma_deg;
+  // The heading walked (relative to the last node's frame): the tracked rotation, else this
+  // frame's own measurement when it is fair.
+  const bool tracked = updateTrack(obs, rot, rig);
+  if (tracked || (rot.valid && rot.confidence > 0.2)) {
+    const double g = tracked ? track_deg_ : rot.gamma_deg;
+    dep_sx_ += std::cos(g * M_PI / 180.0);
+    dep_sy_ += std::sin(g * M_PI / 180.0);
+    last_gamma_deg_ = g;
     last_gamma_valid_ = true;
   }
   r.node = last.id;
   return r;
+}
+
+bool PlaceGraph::updateTrack(const FeatureSet& obs, const Rotation& rot, const RigModel& rig) {
+  const bool strong = rot.valid && rot.confidence >= 0.3 && rot.votes >= 10;
+  bool stepped = false;
+  if (track_valid_ && prev_obs_.size() > 0) {
+    matchFeatures(obs, prev_obs_, static_cast<float>(t_.features.ratio), track_matches_);
+    const Rotation d = relativeRotation(rig, obs, prev_obs_, track_matches_);
+    if (d.valid && d.votes >= 8) {
+      track_deg_ = wrapDeg(track_deg_ + d.gamma_deg);
+      stepped = true;
+    }
+  }
+  if (!stepped) {
+    track_valid_ = strong;  // lost the thread: only a confident measurement picks it up
+    if (strong) track_deg_ = rot.gamma_deg;
+  } else if (strong && std::fabs(wrapDeg(rot.gamma_deg - track_deg_)) <= 15.0) {
+    track_deg_ = wrapDeg(track_deg_ + 0.15 * wrapDeg(rot.gamma_deg - track_deg_));
+  }
+  if (prev_obs_.capacity() < obs.size()) prev_obs_.reset(obs.kind(), obs.capacity());
+  prev_obs_.clear();
+  for (size_t i = 0; i < obs.size(); ++i) prev_obs_.push(obs.feature(i), obs.descriptor(i));
+  return track_valid_;
 }
 
 void PlaceGraph::mark(const std::string& name) {
@@ -180,6 +217,7 @@ void PlaceGraph::merge(uint32_t from, uint32_t into, double gamma_deg,
   if (last_ == from) {
     last_ = into;
     ref_matches_ = -1;
+    track_valid_ = false;  // measured in `from`'s frame
   }
 }
 
@@ -190,7 +228,8 @@ void PlaceGraph::restore(std::vector<Node> nodes) {
       std::count_if(nodes_.begin(), nodes_.end(), [](const Node& n) { return !n.active(); }));
   last_ = nodes_.empty() ? kNoNode : static_cast<uint32_t>(nodes_.size() - 1);
   dep_sx_ = dep_sy_ = 0;
-  last_gamma_valid_ = false;
+  last_gamma_valid_ = track_valid_ = false;
+  prev_obs_.clear();
   ref_matches_ = -1;
 }
 

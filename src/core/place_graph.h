@@ -93,6 +93,15 @@ class PlaceGraph {
   double dep_sx_ = 0, dep_sy_ = 0;
   double last_gamma_deg_ = 0;
   bool last_gamma_valid_ = false;
+  // The rotation of the current frame against the last node, tracked frame to frame (many
+  // matches, little parallax) and corrected by the node's own confident measurements: the
+  // frame that makes a new node has, by definition, little overlap left with the last one, so
+  // its own measurement is the least reliable of the walk (home: 30-150° off at corners).
+  FeatureSet prev_obs_;
+  std::vector<Match> track_matches_;
+  double track_deg_ = 0;
+  bool track_valid_ = false;
+  bool updateTrack(const FeatureSet& obs, const Rotation& rot, const RigModel& rig);
   int ref_matches_ = -1;  // matches of the first frame after the last node was made
 };
 

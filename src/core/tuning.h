@@ -49,6 +49,11 @@ struct Tuning {
     // "arrived" only once the median parallax against it (bearing change beyond the rotation)
     // is at most this; 0: off (arrived on the filter's belief alone).
     double arrive_parallax_deg = 4;
+    // ... or within this factor of it once the goal has held the belief for arrive_dwell_s and
+    // the parallax has not improved for as long (in a small room 4° is ~0.2 m: the person
+    // circles round the spot without reaching it); 0: no dwell rule.
+    double arrive_dwell_s = 5;
+    double arrive_dwell_factor = 3;
   } guide;
   struct Closure {
     bool enabled = true;
@@ -63,6 +68,10 @@ struct Tuning {
     double exclude_s = 30;         // nodes younger than this are not revisits
     size_t verify_min_matches = 40;
     double verify_min_confidence = 0.3;
+    // A loop opens only when in at least half its pairs no 60° sector of bearings holds more
+    // than this share of the matches (one repeated object — a notice board, a sign — matches
+    // from one direction; the same place matches all round).
+    double max_sector_share = 0.7;
     size_t relocalize_candidates = 12;  // vocabulary hits the lost filter looks at
   } closure;
 };

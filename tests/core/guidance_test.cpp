@@ -52,6 +52,22 @@ RigModel flatRig() {
   return r;
 }
 
+// The view after the body turned left by `deg`: each landmark's body bearing drops by `deg`,
+// and it is seen by the camera whose axis is nearest (flatRig: 90° apart, 0.15°/px).
+void addTurned(const FeatureSet& src, double deg, FeatureSet& out) {
+  for (size_t i = 0; i < src.size(); ++i) {
+    Feature f = src.feature(i);
+    const double cams[4] = {0.0, 90.0, 180.0, -90.0};
+    const double b = wrapDeg(cams[f.camera] - 0.15 * (f.x - 320.0) - deg);
+    int best = 0;
+    for (int c = 1; c < 4; ++c)
+      if (std::fabs(wrapDeg(b - cams[c])) < std::fabs(wrapDeg(b - cams[best]))) best = c;
+    f.camera = static_cast<uint8_t>(best);
+    f.x = static_cast<float>(320.0 - wrapDeg(b - cams[best]) / 0.15);
+    out.push(f, src.descriptor(i));
+  }
+}
+
 }  // namespace
 
 TEST(BeltMapping, EightMotors) {
@@ -201,6 +217,43 @@ TEST(PlaceGraphEdges, WayBackAfterACornerIsTurned) {
   EXPECT_NEAR(fwd->departure_bearing_deg, 0.0, 3.0);  // walked straight on before turning
   // Back is behind where the body faced at node 0: after turning left, that is on the left now.
   EXPECT_NEAR(back->departure_bearing_deg, 90.0, 3.0);
+}
+
+// The frame that makes a new node has little left in common with the last node, so its own
+// rotation against it is weak; the rotation between the two nodes' frames is tracked frame to
+// frame instead (here the body keeps turning in that last frame: only the tracking knows).
+TEST(PlaceGraphEdges, FrameRotationIsTrackedFrameToFrame) {
+  Tuning tuning;
+  tuning.graph.max_nodes = 16;
+  tuning.features.per_camera = 100;
+  std::mt19937 rng(12);
+  const FeatureSet p = place(rng), q = place(rng);  // the place, and what comes into view
+  const RigModel rig = flatRig();
+  PlaceGraph graph(tuning, DescriptorKind::Orb);
+  for (int k = 0; k < 4; ++k) graph.observe(revisit(p, rng, 0.95), k * 0.1, rig);
+  ASSERT_EQ(graph.size(), 1u);
+  // Turn left on the spot, 15° a frame, while the next place comes into view.
+  for (int k = 1; k <= 6; ++k) {
+    FeatureSet view(DescriptorKind::Orb, p.size() + q.size());
+    addTurned(revisit(p, rng, 0.95), 15.0 * k, view);
+    addTurned(revisit(q, rng, 0.15 * k), 15.0 * k, view);
+    graph.observe(view, 0.4 + 0.1 * k, rig);
+    ASSERT_EQ(graph.size(), 1u) << "frame " << k;
+  }
+  // One more 15°, and the old place is all but gone: a new node.
+  FeatureSet view(DescriptorKind::Orb, p.size() + q.size());
+  addTurned(revisit(p, rng, 0.03), 105.0, view);
+  addTurned(revisit(q, rng, 0.95), 105.0, view);
+  graph.observe(view, 1.1, rig);
+  ASSERT_EQ(graph.size(), 2u);
+  const Edge* fwd = graph.edge(0, 1);
+  const Edge* back = graph.edge(1, 0);
+  ASSERT_TRUE(fwd && back);
+  EXPECT_NEAR(fwd->frame_rotation_deg, 105.0, 3.0);
+  EXPECT_NEAR(back->frame_rotation_deg, -105.0, 3.0);
+  EXPECT_NEAR(wrapDeg(back->departure_bearing_deg -
+                      (fwd->departure_bearing_deg + 180.0 - fwd->frame_rotation_deg)),
+              0.0, 1e-6);
 }
 
 TEST_F(ChainGraph, PlannerFindsShortestPaths) {

@@ -241,5 +241,61 @@ TEST(LoopCloser, ClosesARunWalkedTheOtherWay) {
   EXPECT_EQ(lc.closures(), 1u);
 }
 
+// A building with the same notice board in several places: views that share only the board
+// (all their matches in one narrow sector of bearings) must not close a loop, however many in a
+// row; with the sector check off, the same walk does close one (so the check is what refuses).
+TEST(LoopCloser, ARunOfViewsSharingOneRepeatedObjectIsNotALoop) {
+  for (const bool check : {true, false}) {
+    Tuning t;
+    t.graph.max_nodes = 200;
+    t.graph.min_node_matches = 100;  // every view a node (they share the board)
+    if (!check) t.closure.max_sector_share = 1.0;
+    PlaceGraph g(t, DescriptorKind::Orb);
+    LoopCloser lc(t, DescriptorKind::Orb);
+    std::mt19937 rng(7);
+    const RigModel rig = oneCameraRig();
+    // The board: 70 features within 20 px (5°) of bearing.
+    FeatureSet board(DescriptorKind::Orb, 70);
+    {
+      const FeatureSet b = randomPlace(rng, 70);
+      std::uniform_real_distribution<float> px(560, 580);
+      for (size_t i = 0; i < b.size(); ++i) {
+        Feature f = b.feature(i);
+        f.x = px(rng);
+        board.push(f, b.descriptor(i));
+      }
+    }
+    auto withBoard = [&] {
+      const FeatureSet p = randomPlace(rng, 80);  // the node keeps 150 per camera
+      const FeatureSet bb = revisit(board, rng, 8);
+      FeatureSet fs(DescriptorKind::Orb, p.size() + bb.size());
+      for (size_t i = 0; i < p.size(); ++i) fs.push(p.feature(i), p.descriptor(i));
+      for (size_t i = 0; i < bb.size(); ++i) fs.push(bb.feature(i), bb.descriptor(i));
+      return fs;
+    };
+    double time = 0;
+    size_t merged = 0;
+    auto add = [&](const FeatureSet& fs) {
+      const auto r = g.observe(fs, time, rig);
+      EXPECT_TRUE(r.created);
+      merged += lc.onNewNode(g, r.node, time, rig).size();
+      time += 10;
+    };
+    // (Enough other places that the board's words are not among the commonest, which the
+    // vocabulary ignores.)
+    for (int i = 0; i < 20; ++i) add(randomPlace(rng, 150));
+    for (int i = 0; i < 5; ++i) add(withBoard());  // a stretch along the board
+    for (int i = 0; i < 20; ++i) add(randomPlace(rng, 150));
+    // Elsewhere, another stretch along another copy of the board.
+    for (int i = 0; i < 5; ++i) add(withBoard());
+    if (check) {
+      EXPECT_EQ(merged, 0u);
+      EXPECT_EQ(lc.closures(), 0u);
+    } else {
+      EXPECT_GE(merged, t.closure.min_length) << "the walk must be one that would close";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace bodynav::core
