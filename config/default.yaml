@@ -40,6 +40,10 @@ guide:
                           # belief this long and its parallax has not improved for as long (in
                           # a small room the person circles the spot); 0: off [0, 600]
   arrive_dwell_factor: 3  # [1, 20]
+  ahead_gain: 1           # path following: the cue turns by this share of (rotation on the
+                          # landmarks ahead − rotation all round), the parallax of drifting
+                          # sideways, which steers back onto the taught path; 0: off [0, 5]
+  ahead_cone_deg: 60      # "ahead": within this of the way to go [10, 180]
 closure:                  # loop closure and relocalization (incremental bag of words)
   enabled: true
   max_words: 1000000      # vocabulary capacity (~3 descriptors per word seen in the worlds);

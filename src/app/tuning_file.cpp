@@ -59,6 +59,8 @@ core::Tuning read(config::Reader& r) {
     t.guide.arrive_dwell_s = s->number("arrive_dwell_s", 0, 600, t.guide.arrive_dwell_s);
     t.guide.arrive_dwell_factor =
         s->number("arrive_dwell_factor", 1, 20, t.guide.arrive_dwell_factor);
+    t.guide.ahead_gain = s->number("ahead_gain", 0, 5, t.guide.ahead_gain);
+    t.guide.ahead_cone_deg = s->number("ahead_cone_deg", 10, 180, t.guide.ahead_cone_deg);
   }
   if (auto s = r.optionalChild("closure")) {
     auto& c = t.closure;

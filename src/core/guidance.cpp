@@ -116,6 +116,7 @@ Guide::Guide(const PlaceGraph& g, const RigModel& rig, const Tuning& t)
     : g_(g), rig_(rig), t_(t), filter_(g, t) {
   vo_matches_.reserve(t.features.per_camera * 16);
   homing_matches_.reserve(t.features.per_camera * 16);
+  ahead_matches_.reserve(t.features.per_camera * 16);
 }
 
 void Guide::setGoal(uint32_t goal) {
@@ -267,6 +268,26 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     return out;
   }
   double raw = wrapDeg(dep - rot.gamma_deg);
+  if (t_.guide.ahead_gain > 0 && meas.valid) {
+    // Bearing-only path following (Krajník et al.'s convergence theorem for teach and repeat):
+    // the rotation measured on the landmarks ahead alone differs from the all-round one by the
+    // parallax of a sideways offset from the taught path (ahead, left and right shifts do not
+    // cancel); steering by it brings the walker back onto the path instead of parallel to it.
+    ahead_matches_.clear();
+    const FeatureSet& nf = g_.node(est.node).features;
+    for (const auto& m : filter_.mapMatches()) {
+      const Feature& f = nf.feature(m.b);
+      if (f.camera < rig_.cameras.size() &&
+          std::fabs(wrapDeg(rig_.cameras[f.camera].bearingDeg(f.x) - dep)) <=
+              t_.guide.ahead_cone_deg)
+        ahead_matches_.push_back(m);
+    }
+    const Rotation ahead = relativeRotation(rig_, obs, nf, ahead_matches_);
+    if (ahead.valid && ahead.votes >= 8) {
+      out.lateral_deg = std::clamp(wrapDeg(ahead.gamma_deg - meas.gamma_deg), -30.0, 30.0);
+      raw = wrapDeg(raw - t_.guide.ahead_gain * out.lateral_deg);
+    }
+  }
   if (goal_view.valid && goal_view.consistency >= t_.guide.homing_min_consistency) {
     raw = goal_view.direction_deg;  // the last metres: toward the goal's own spot
   } else if (t_.guide.homing_weight > 0 && out.next != kNoNode) {

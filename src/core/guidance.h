@@ -74,6 +74,7 @@ struct GuideStep {
   double raw_direction_deg = 0;  // before smoothing
   double confidence = 0;
   double goal_parallax_deg = -1;  // median parallax against the goal's view (-1: not measured)
+  double lateral_deg = 0;  // rotation ahead − all round: a sideways offset's parallax (0: none)
 };
 
 // Reactive heading (Şahin, design notes): from matched features seen now and in a target view,
@@ -124,7 +125,7 @@ class Guide {
   FeatureSet prev_obs_;
   // The reactive heading toward `node`'s view from obs's `matches` with it (none: too few).
   Homing homingTo(const FeatureSet& obs, uint32_t node, const std::vector<Match>& matches) const;
-  std::vector<Match> vo_matches_, homing_matches_;
+  std::vector<Match> vo_matches_, homing_matches_, ahead_matches_;
   bool track_valid_ = false;
   double track_gamma_deg_ = 0;
   uint32_t track_node_ = kNoNode;

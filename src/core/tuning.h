@@ -54,6 +54,11 @@ struct Tuning {
     // circles round the spot without reaching it); 0: no dwell rule.
     double arrive_dwell_s = 5;
     double arrive_dwell_factor = 3;
+    // Path following: the cue is turned by this share of the difference between the rotation
+    // measured on the landmarks ahead (within ahead_cone_deg of the way to go) and all round,
+    // which steers a walker who has drifted sideways back onto the taught path; 0: off.
+    double ahead_gain = 1;
+    double ahead_cone_deg = 60;
   } guide;
   struct Closure {
     bool enabled = true;

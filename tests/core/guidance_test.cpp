@@ -155,6 +155,63 @@ TEST(ReactiveHeading, PointsTowardWhereTheTargetViewWasTaken) {
   EXPECT_LT(here.parallax_deg, 0.5);
 }
 
+// Landmarks with their own descriptors, seen from a pose (as viewFrom).
+FeatureSet distinctView(const std::vector<std::pair<double, double>>& lm, double px, double py,
+                        double yaw_deg) {
+  FeatureSet v = viewFrom(lm, px, py, yaw_deg);
+  FeatureSet f(DescriptorKind::Orb, lm.size());
+  std::mt19937 rng(99);  // the same descriptors for landmark i in every view
+  for (size_t i = 0; i < v.size(); ++i) {
+    uint8_t d[32];
+    for (auto& b : d) b = static_cast<uint8_t>(rng());
+    f.push(v.feature(i), d);
+  }
+  return f;
+}
+
+// A walker who has drifted sideways off the taught path along a corridor is steered back onto
+// it: the rotation on the landmarks ahead carries the offset's parallax. The all-round rotation
+// goes by whatever holds most landmarks — here the near end wall behind, whose parallax has the
+// other sign — and would steer farther off.
+TEST(PathFollowing, SteersBackOntoTheTaughtPath) {
+  std::vector<std::pair<double, double>> lm;  // a 2.4 m corridor along x, and its two ends
+  for (double x = -3; x <= 14; x += 0.8) lm.push_back({x, 1.2}), lm.push_back({x, -1.2});
+  for (double y = -1.1; y <= 1.1; y += 0.2) lm.push_back({14.5, y});
+  for (double y = -1.15; y <= 1.15; y += 0.05) lm.push_back({-3.5, y});  // a poster wall
+  const RigModel rig = flatRig();
+  auto rawDirection = [&](double gain, double offset) {
+    Tuning t;
+    t.guide.ahead_gain = gain;
+    t.graph.max_nodes = 8;
+    PlaceGraph g(t, DescriptorKind::Orb);
+    std::vector<Node> nodes(2);
+    for (uint32_t i = 0; i < 2; ++i) {
+      nodes[i].id = i;
+      nodes[i].features = distinctView(lm, 4.0 * i, 0, 0);  // both made facing along +x
+      nodes[i].created_s = i;
+    }
+    nodes[0].edges.push_back({1, 0.0, 0.0});
+    nodes[1].edges.push_back({0, 180.0, 0.0});
+    g.restore(std::move(nodes));
+    Guide guide(g, rig, t);
+    guide.start(0, 1);
+    const GuideStep s = guide.step(distinctView(lm, 0.0, offset, 0), 0.1);  // beside node 0
+    EXPECT_EQ(s.node, 0u);
+    EXPECT_TRUE(s.gamma_valid);
+    EXPECT_NEAR(s.gamma_deg, 0.0, 10.0) << "facing along the path";
+    return s.raw_direction_deg;
+  };
+  for (const double offset : {0.5, -0.5}) {  // left (+y) or right of the path
+    const double with = rawDirection(1.0, offset), without = rawDirection(0.0, offset);
+    // Left of the path: turn right (negative), and the other way round.
+    EXPECT_LT(with * offset, 0.0) << offset << ": " << with;
+    EXPECT_GT(std::fabs(with), 1.0) << offset;
+    EXPECT_GT(without * offset, 0.0) << "the all-round rotation alone steers away: " << without;
+  }
+  // On the path, no correction.
+  EXPECT_NEAR(rawDirection(1.0, 0.0), 0.0, 1.0);
+}
+
 class ChainGraph : public ::testing::Test {
  protected:
   void SetUp() override {
