@@ -106,6 +106,7 @@ sim::Felt readBelt(const hal::sim::SimState& st, const std::vector<double>& az) 
 
 Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   const std::string& scenario = spec.scenario;
+  const bool trace = std::getenv("BODYNAV_TRACE") != nullptr;  // per-frame lines on stderr
   if (scenario != "homing" && scenario != "replay" && scenario != "point-to-point" &&
       scenario != "relocalize")
     return makeError("--scenario: '" + scenario +
@@ -191,12 +192,12 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       ms_frame.add(r->process_ms);
       if (r->record.created) {
         node_pose.push_back({ws.pose.x_m, ws.pose.y_m, ws.pose.yaw_rad * 180 / M_PI});
-        if (std::getenv("BODYNAV_TRACE"))
+        if (trace)
           std::fprintf(stderr, "node %zu made at %.2f,%.2f yaw %.0f (t %.1f)\n",
                        node_pose.size() - 1, ws.pose.x_m, ws.pose.y_m, ws.pose.yaw_rad * 180 / M_PI,
                        elapsed());
       }
-      if (std::getenv("BODYNAV_TRACE"))
+      if (trace)
         for (const auto& m : r->merges)
           std::fprintf(stderr,
                        "  merge %u -> %u: gamma %.1f (true %.1f), %d matches (%.0f %% in a "
@@ -389,7 +390,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
 
   // 4. Guided walk: the person feels only the belt.
   if (auto s = nav.guideTo(goal, start_node); !s) return s.error();
-  if (std::getenv("BODYNAV_TRACE"))
+  if (trace)
     for (const auto& n : graph.nodes())
       for (const auto& e : n.edges)
         std::fprintf(stderr, "edge %u -> %u: departure %.0f (true %.0f), frame rotation %.1f\n",
@@ -439,7 +440,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       if (frames_n % 40 == 0)
         arrows.push_back({{p.x_m, p.y_m}, yaw_deg + gs.cue.direction_body_deg});
     }
-    if (std::getenv("BODYNAV_TRACE"))
+    if (trace)
       std::fprintf(
           stderr,
           "t %.1f pos %.2f,%.2f yaw %.0f | node %u (true %u) conf %.2f next %u gamma %.1f (true "
@@ -449,7 +450,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           gs.cue.direction_body_deg, static_cast<int>(gs.cue.kind),
           std::hypot(goal_pose.x - p.x_m, goal_pose.y - p.y_m), gs.goal_parallax_deg,
           gs.lateral_deg);
-    if (std::getenv("BODYNAV_TRACE") && nav.guide())
+    if (trace && nav.guide())
       for (const auto& sc : nav.guide()->filter().lastScores())
         std::fprintf(stderr, "    node %u (%.1f m away): %d matches, psi %.1f, lik %.1f\n", sc.node,
                      std::hypot(node_pose[sc.node].x - p.x_m, node_pose[sc.node].y - p.y_m),

@@ -31,6 +31,12 @@ bool FeatureSet::push(const Feature& f, const void* d) {
   return true;
 }
 
+void FeatureSet::assign(const FeatureSet& o) {
+  if (kind_ != o.kind_ || capacity() < o.size()) reset(o.kind_, o.capacity());
+  clear();
+  for (size_t i = 0; i < o.size(); ++i) push(o.feature(i), o.descriptor(i));
+}
+
 void FeatureSet::keep(const std::vector<uint32_t>& idx) {
   size_t n = 0;
   for (uint32_t i : idx) {

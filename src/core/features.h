@@ -45,6 +45,8 @@ class FeatureSet {
   const void* descriptor(size_t i) const {
     return kind_ == DescriptorKind::Orb ? static_cast<const void*>(orb(i)) : sift(i);
   }
+  // Becomes a copy of `o`, taking memory only when its capacity (or kind) does not fit.
+  void assign(const FeatureSet& o);
   // Keeps only the features whose indices are listed (in that order).
   void keep(const std::vector<uint32_t>& indices);
 

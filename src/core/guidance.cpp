@@ -176,7 +176,7 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     }
   }
   const bool meas_ok = meas.valid && meas.votes >= 5;
-  const bool meas_strong = meas_ok && meas.votes >= 10 && meas.confidence >= 0.3;
+  const bool meas_strong = meas.confident();
   double gamma = 0;
   bool gamma_ok = false;
   if (predicted && meas_strong &&
@@ -197,9 +197,7 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   track_valid_ = gamma_ok;
   track_gamma_deg_ = gamma;
   track_node_ = est.node;
-  if (prev_obs_.capacity() < obs.size()) prev_obs_.reset(obs.kind(), obs.capacity());
-  prev_obs_.clear();
-  for (size_t i = 0; i < obs.size(); ++i) prev_obs_.push(obs.feature(i), obs.descriptor(i));
+  prev_obs_.assign(obs);
   Rotation rot = meas;
   rot.gamma_deg = gamma;
   out.gamma_valid = gamma_ok;
@@ -268,38 +266,40 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     return out;
   }
   double raw = wrapDeg(dep - rot.gamma_deg);
-  if (t_.guide.ahead_gain > 0 && meas.valid) {
-    // Bearing-only path following (Krajník et al.'s convergence theorem for teach and repeat):
-    // the rotation measured on the landmarks ahead alone differs from the all-round one by the
-    // parallax of a sideways offset from the taught path (ahead, left and right shifts do not
-    // cancel); steering by it brings the walker back onto the path instead of parallel to it.
-    ahead_matches_.clear();
-    const FeatureSet& nf = g_.node(est.node).features;
-    for (const auto& m : filter_.mapMatches()) {
-      const Feature& f = nf.feature(m.b);
-      if (f.camera < rig_.cameras.size() &&
-          std::fabs(wrapDeg(rig_.cameras[f.camera].bearingDeg(f.x) - dep)) <=
-              t_.guide.ahead_cone_deg)
-        ahead_matches_.push_back(m);
-    }
-    const Rotation ahead = relativeRotation(rig_, obs, nf, ahead_matches_);
-    if (ahead.valid && ahead.votes >= 8) {
-      out.lateral_deg = std::clamp(wrapDeg(ahead.gamma_deg - meas.gamma_deg), -30.0, 30.0);
-      raw = wrapDeg(raw - t_.guide.ahead_gain * out.lateral_deg);
-    }
-  }
   if (goal_view.valid && goal_view.consistency >= t_.guide.homing_min_consistency) {
     raw = goal_view.direction_deg;  // the last metres: toward the goal's own spot
-  } else if (t_.guide.homing_weight > 0 && out.next != kNoNode) {
-    // Toward where the next via point's view was taken, while it is in sight.
-    matchFeatures(obs, g_.node(out.next).features, static_cast<float>(t_.features.ratio),
-                  homing_matches_);
-    const Homing hm = homingTo(obs, out.next, homing_matches_);
-    if (hm.valid && hm.consistency >= t_.guide.homing_min_consistency) {
-      const double w = t_.guide.homing_weight;
-      const double x = std::cos(raw * M_PI / 180) + w * std::cos(hm.direction_deg * M_PI / 180);
-      const double y = std::sin(raw * M_PI / 180) + w * std::sin(hm.direction_deg * M_PI / 180);
-      if (std::hypot(x, y) > 1e-6) raw = std::atan2(y, x) * 180 / M_PI;
+  } else {
+    if (t_.guide.ahead_gain > 0 && meas.valid) {
+      // Bearing-only path following (Krajník et al.'s convergence theorem for teach and repeat):
+      // the rotation measured on the landmarks ahead alone differs from the all-round one by the
+      // parallax of a sideways offset from the taught path (ahead, left and right shifts do not
+      // cancel); steering by it brings the walker back onto the path instead of parallel to it.
+      ahead_matches_.clear();
+      const FeatureSet& nf = g_.node(est.node).features;
+      for (const auto& m : filter_.mapMatches()) {
+        const Feature& f = nf.feature(m.b);
+        if (f.camera < rig_.cameras.size() &&
+            std::fabs(wrapDeg(rig_.cameras[f.camera].bearingDeg(f.x) - dep)) <=
+                t_.guide.ahead_cone_deg)
+          ahead_matches_.push_back(m);
+      }
+      const Rotation ahead = relativeRotation(rig_, obs, nf, ahead_matches_);
+      if (ahead.valid && ahead.votes >= 8) {
+        out.lateral_deg = std::clamp(wrapDeg(ahead.gamma_deg - meas.gamma_deg), -30.0, 30.0);
+        raw = wrapDeg(raw - t_.guide.ahead_gain * out.lateral_deg);
+      }
+    }
+    if (t_.guide.homing_weight > 0 && out.next != kNoNode) {
+      // Toward where the next via point's view was taken, while it is in sight.
+      matchFeatures(obs, g_.node(out.next).features, static_cast<float>(t_.features.ratio),
+                    homing_matches_);
+      const Homing hm = homingTo(obs, out.next, homing_matches_);
+      if (hm.valid && hm.consistency >= t_.guide.homing_min_consistency) {
+        const double w = t_.guide.homing_weight;
+        const double x = std::cos(raw * M_PI / 180) + w * std::cos(hm.direction_deg * M_PI / 180);
+        const double y = std::sin(raw * M_PI / 180) + w * std::sin(hm.direction_deg * M_PI / 180);
+        if (std::hypot(x, y) > 1e-6) raw = std::atan2(y, x) * 180 / M_PI;
+      }
     }
   }
   out.raw_direction_deg = raw;

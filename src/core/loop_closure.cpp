@@ -87,7 +87,7 @@ double LoopCloser::sectorShare(const RigModel& rig, const FeatureSet& fs,
 }
 
 bool LoopCloser::verify(const PlaceGraph& g, uint32_t a, uint32_t b, const RigModel& rig,
-                        double& gamma, int& matches) {
+                        double& gamma, int& matches, double& sector_share) {
   const Node& na = g.node(a);
   const Node& nb = g.node(b);
   if (!na.active() || !nb.active() || a == b) return false;
@@ -97,7 +97,7 @@ bool LoopCloser::verify(const PlaceGraph& g, uint32_t a, uint32_t b, const RigMo
   const Rotation rot = relativeRotation(rig, na.features, nb.features, scratch_);
   if (!rot.valid || rot.confidence < t_.closure.verify_min_confidence) return false;
   gamma = rot.gamma_deg;
-  spread_ = sectorShare(rig, na.features, scratch_);
+  sector_share = sectorShare(rig, na.features, scratch_);
   return true;
 }
 
@@ -108,15 +108,14 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
   std::vector<uint32_t> seen{follow_, id};
   uint32_t best = kNoNode;
   int best_matches = 0;
-  double best_gamma = 0;
+  double best_gamma = 0, best_share = 1;
   for (size_t k = 0; k < frontier.size(); ++k) {
     const auto [v, d] = frontier[k];
     if (v != id && g.node(v).created_s < t_new - t_.closure.exclude_s) {
-      double gamma = 0;
+      double gamma = 0, share = 1;
       int m = 0;
-      if (verify(g, id, v, rig, gamma, m) && m > best_matches) {
-        best = v, best_matches = m, best_gamma = gamma;
-        best_spread_ = spread_;
+      if (verify(g, id, v, rig, gamma, m, share) && m > best_matches) {
+        best = v, best_matches = m, best_gamma = gamma, best_share = share;
         best_pair_matches_ = scratch_;  // the merge below needs exactly these
       }
     }
@@ -130,7 +129,7 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
   if (best == kNoNode) return false;
   g.merge(id, best, best_gamma, best_pair_matches_, rig);
   vocab_.mergeNodes(id, best);
-  events_.push_back({id, best, best_gamma, best_matches, best_spread_});
+  events_.push_back({id, best, best_gamma, best_matches, best_share});
   follow_ = best;
   follow_misses_ = 0;
   return true;
@@ -177,9 +176,9 @@ bool LoopCloser::tryAlign(PlaceGraph& g, double t_s, const RigModel& rig) {
   };
   std::vector<Verified> ok;
   for (const auto& [a, b] : best_pairs) {
-    double gamma = 0;
+    double gamma = 0, share = 1;
     int m = 0;
-    if (verify(g, a, b, rig, gamma, m)) ok.push_back({a, b, gamma, m, spread_});
+    if (verify(g, a, b, rig, gamma, m, share)) ok.push_back({a, b, gamma, m, share});
   }
   if (ok.size() < t_.closure.min_length) return false;
   // A loop is opened only on pairs that match all round the view: in most of them no one sector

@@ -43,9 +43,10 @@ class LoopCloser {
                                                       size_t cols, float gap, float& score);
 
  private:
-  // Feature check of a candidate pair; fills `m` and the rotation.
+  // Feature check of a candidate pair; fills the match count, the rotation and the share of the
+  // matches in the fullest sector (sectorShare).
   bool verify(const PlaceGraph& g, uint32_t a, uint32_t b, const RigModel& rig, double& gamma,
-              int& matches);
+              int& matches, double& sector_share);
   bool tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig);
   bool tryAlign(PlaceGraph& g, double t_s, const RigModel& rig);
 
@@ -59,7 +60,6 @@ class LoopCloser {
   std::vector<MergeEvent> events_;
   static double sectorShare(const RigModel& rig, const FeatureSet& fs,
                             const std::vector<Match>& matches);
-  double spread_ = 1, best_spread_ = 1;  // sectorShare of the last verify() / best follow pair
   std::vector<Match> scratch_, best_pair_matches_;
   uint32_t follow_ = kNoNode;  // map node of the last merge, while following
   int follow_misses_ = 0;

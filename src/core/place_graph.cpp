@@ -46,8 +46,7 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
     dep_sx_ = dep_sy_ = 0;
     track_deg_ = 0;
     track_valid_ = true;
-    prev_obs_.reset(obs.kind(), obs.capacity());
-    for (size_t i = 0; i < obs.size(); ++i) prev_obs_.push(obs.feature(i), obs.descriptor(i));
+    prev_obs_.assign(obs);
     return r;
   }
   Node& last = nodes_[resolve(last_)];
@@ -105,7 +104,7 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
 }
 
 bool PlaceGraph::updateTrack(const FeatureSet& obs, const Rotation& rot, const RigModel& rig) {
-  const bool strong = rot.valid && rot.confidence >= 0.3 && rot.votes >= 10;
+  const bool strong = rot.confident();
   bool stepped = false;
   if (track_valid_ && prev_obs_.size() > 0) {
     matchFeatures(obs, prev_obs_, static_cast<float>(t_.features.ratio), track_matches_);
@@ -121,9 +120,7 @@ bool PlaceGraph::updateTrack(const FeatureSet& obs, const Rotation& rot, const R
   } else if (strong && std::fabs(wrapDeg(rot.gamma_deg - track_deg_)) <= 15.0) {
     track_deg_ = wrapDeg(track_deg_ + 0.15 * wrapDeg(rot.gamma_deg - track_deg_));
   }
-  if (prev_obs_.capacity() < obs.size()) prev_obs_.reset(obs.kind(), obs.capacity());
-  prev_obs_.clear();
-  for (size_t i = 0; i < obs.size(); ++i) prev_obs_.push(obs.feature(i), obs.descriptor(i));
+  prev_obs_.assign(obs);
   return track_valid_;
 }
 

@@ -46,6 +46,8 @@ struct Rotation {
   int votes = 0;
   int matches = 0;
   bool valid = false;
+  // Enough agreeing matches to trust on its own (not only as a correction of a tracked value).
+  bool confident() const { return valid && votes >= 10 && confidence >= 0.3; }
 };
 
 // Relative rotation between `now` and `then` from their matches (a = now, b = then): histogram
