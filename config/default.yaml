@@ -6,6 +6,9 @@ features:
   per_camera: 300         # features kept per camera per frame [50, 2000]
   ratio: 0.8              # ratio test for matches [0.5, 0.95]
   min_matches: 12         # fewer matches: the views are unrelated [4, 200]
+  track_cone_deg: 35      # the rotation since the last frame is voted by the matches within
+                          # this of straight ahead or behind (camera 0 faces ahead), which
+                          # walking moves least; 90: all [5, 90]
 graph:
   new_node_similarity: 48 # δ on Ψ (mean Hamming distance for ORB) [1, 256]
   max_nodes: 4000         # place-graph capacity [10, 100000]
@@ -62,4 +65,12 @@ closure:                  # loop closure and relocalization (incremental bag of 
                           # bearings holds more of the matches than this (one repeated notice
                           # board matches from one direction; the same place all round); 1: off
                           # [0.1, 1]
+  max_half_share: 0.9     # ... nor one half of the view more than this (a mural on one wall
+                          # matches on that side only; the same place on both walls) [0.5, 1]
+  max_rotation_error_deg: 45  # a merged pair's rotation must agree with the walk's within this:
+                          # against the path through the last merge while following, pair
+                          # against pair in an opening alignment; 180: off [1, 180]
+  retrace_min_s: 3        # a walk back to where it was between this and exclude_s ago (a
+                          # detour into a room and out by the same door) closes on one pair that
+                          # the walk's own rotation agrees with; 0: off [0, 3600]
   relocalize_candidates: 12   # vocabulary hits a lost filter compares [1, 500]

@@ -200,11 +200,11 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       if (trace)
         for (const auto& m : r->merges)
           std::fprintf(stderr,
-                       "  merge %u -> %u: gamma %.1f (true %.1f), %d matches (%.0f %% in a "
-                       "sector), %.1f m apart\n",
+                       "  merge %u -> %u: gamma %.1f (true %.1f, walk %.1f), %d matches (%.0f "
+                       "%% in a sector, %.0f %% in a half), %.1f m apart\n",
                        m.from, m.into, m.gamma_deg,
                        core::wrapDeg(node_pose[m.from].yaw_deg - node_pose[m.into].yaw_deg),
-                       m.matches, 100 * m.sector_share,
+                       m.expected_deg, m.matches, 100 * m.sector_share, 100 * m.half_share,
                        std::hypot(node_pose[m.from].x - node_pose[m.into].x,
                                   node_pose[m.from].y - node_pose[m.into].y));
       for (const auto& p : world.places)

@@ -21,6 +21,7 @@ core::Tuning read(config::Reader& r) {
     t.features.ratio = s->number("ratio", 0.5, 0.95, t.features.ratio);
     t.features.min_matches =
         static_cast<int>(s->integer("min_matches", 4, 200, t.features.min_matches));
+    t.features.track_cone_deg = s->number("track_cone_deg", 5, 90, t.features.track_cone_deg);
   }
   if (auto s = r.optionalChild("graph")) {
     t.graph.new_node_similarity =
@@ -82,6 +83,10 @@ core::Tuning read(config::Reader& r) {
         s->integer("verify_min_matches", 4, 2000, static_cast<long>(c.verify_min_matches)));
     c.verify_min_confidence = s->number("verify_min_confidence", 0, 1, c.verify_min_confidence);
     c.max_sector_share = s->number("max_sector_share", 0.1, 1, c.max_sector_share);
+    c.max_half_share = s->number("max_half_share", 0.5, 1, c.max_half_share);
+    c.max_rotation_error_deg =
+        s->number("max_rotation_error_deg", 1, 180, c.max_rotation_error_deg);
+    c.retrace_min_s = s->number("retrace_min_s", 0, 3600, c.retrace_min_s);
     c.relocalize_candidates = static_cast<size_t>(
         s->integer("relocalize_candidates", 1, 500, static_cast<long>(c.relocalize_candidates)));
     if (c.min_length >= c.window_nodes)

@@ -161,9 +161,9 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   bool predicted = false;
   double pred = 0;
   if (track_valid_ && prev_obs_.size() > 0) {
-    matchFeatures(obs, prev_obs_, static_cast<float>(t_.features.ratio), vo_matches_);
-    const Rotation d = relativeRotation(rig_, obs, prev_obs_, vo_matches_);
-    if (d.valid && d.votes >= 8) {
+    const Rotation d = frameRotation(rig_, obs, prev_obs_, static_cast<float>(t_.features.ratio),
+                                     t_.features.track_cone_deg, vo_matches_);
+    if (d.valid) {
       pred = track_gamma_deg_ + d.gamma_deg;
       predicted = true;
       if (est.node != track_node_) {

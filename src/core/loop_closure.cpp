@@ -67,11 +67,12 @@ std::vector<std::pair<size_t, size_t>> LoopCloser::align(const std::vector<float
   return out;
 }
 
-// The largest share of the matches that falls in one 60° sector of bearings (two adjacent 30°
-// bins): near 1 when everything matched is one object (a notice board that the building has
-// several of), lower when the matches lie all round the view, as they do at the same place.
-double LoopCloser::sectorShare(const RigModel& rig, const FeatureSet& fs,
-                               const std::vector<Match>& matches) {
+// The largest shares of the matches that fall in one 60° sector of bearings (two adjacent 30°
+// bins) and in one half of the view (six bins): near 1 when everything matched is one object (a
+// notice board or a mural that the building has several of), lower when the matches lie all
+// round the view, as they do at the same place.
+void LoopCloser::spread(const RigModel& rig, const FeatureSet& fs,
+                        const std::vector<Match>& matches, double& sector, double& half) {
   int bins[12] = {0};
   int n = 0;
   for (const auto& m : matches) {
@@ -81,23 +82,29 @@ double LoopCloser::sectorShare(const RigModel& rig, const FeatureSet& fs,
     ++bins[std::clamp(static_cast<int>(b / 30.0), 0, 11)];
     ++n;
   }
-  int best = 0;
-  for (int i = 0; i < 12; ++i) best = std::max(best, bins[i] + bins[(i + 1) % 12]);
-  return n ? static_cast<double>(best) / n : 1.0;
+  int best2 = 0, best6 = 0;
+  for (int i = 0; i < 12; ++i) {
+    int s6 = 0;
+    for (int k = 0; k < 6; ++k) s6 += bins[(i + k) % 12];
+    best2 = std::max(best2, bins[i] + bins[(i + 1) % 12]);
+    best6 = std::max(best6, s6);
+  }
+  sector = n ? static_cast<double>(best2) / n : 1.0;
+  half = n ? static_cast<double>(best6) / n : 1.0;
 }
 
 bool LoopCloser::verify(const PlaceGraph& g, uint32_t a, uint32_t b, const RigModel& rig,
-                        double& gamma, int& matches, double& sector_share) {
+                        Check& out) {
   const Node& na = g.node(a);
   const Node& nb = g.node(b);
   if (!na.active() || !nb.active() || a == b) return false;
   matchFeatures(na.features, nb.features, static_cast<float>(t_.features.ratio), scratch_);
-  matches = static_cast<int>(scratch_.size());
+  out.matches = static_cast<int>(scratch_.size());
   if (scratch_.size() < t_.closure.verify_min_matches) return false;
   const Rotation rot = relativeRotation(rig, na.features, nb.features, scratch_);
   if (!rot.valid || rot.confidence < t_.closure.verify_min_confidence) return false;
-  gamma = rot.gamma_deg;
-  sector_share = sectorShare(rig, na.features, scratch_);
+  out.gamma = rot.gamma_deg;
+  spread(rig, na.features, scratch_, out.sector_share, out.half_share);
   return true;
 }
 
@@ -107,16 +114,25 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
   std::vector<std::pair<uint32_t, int>> frontier{{follow_, 0}};
   std::vector<uint32_t> seen{follow_, id};
   uint32_t best = kNoNode;
-  int best_matches = 0;
-  double best_gamma = 0, best_share = 1;
+  Check best_check;
+  double best_expected = std::numeric_limits<double>::quiet_NaN();
   for (size_t k = 0; k < frontier.size(); ++k) {
     const auto [v, d] = frontier[k];
     if (v != id && g.node(v).created_s < t_new - t_.closure.exclude_s) {
-      double gamma = 0, share = 1;
-      int m = 0;
-      if (verify(g, id, v, rig, gamma, m, share) && m > best_matches) {
-        best = v, best_matches = m, best_gamma = gamma, best_share = share;
-        best_pair_matches_ = scratch_;  // the merge below needs exactly these
+      Check c;
+      // One object seen from one side (sector share) is not enough either: at a junction the
+      // walk turns off the revisit and the view still holds the corner's poster.
+      if (verify(g, id, v, rig, c) && c.matches > best_check.matches &&
+          c.sector_share <= t_.closure.max_sector_share) {
+        // The rotation the walk predicts: yaw(id) − yaw(v) along the edges from the new node
+        // through the last merge into the map. A pair that disagrees is a look-alike the walk
+        // has left the revisit for (campus: the next corridor's posters, 90-170° off).
+        const double expected = -g.pathRotation(id, v);
+        if (std::isnan(expected) ||
+            std::fabs(wrapDeg(c.gamma - expected)) <= t_.closure.max_rotation_error_deg) {
+          best = v, best_check = c, best_expected = expected;
+          best_pair_matches_ = scratch_;  // the merge below needs exactly these
+        }
       }
     }
     if (d >= 3) continue;
@@ -127,9 +143,10 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
       }
   }
   if (best == kNoNode) return false;
-  g.merge(id, best, best_gamma, best_pair_matches_, rig);
+  g.merge(id, best, best_check.gamma, best_pair_matches_, rig);
   vocab_.mergeNodes(id, best);
-  events_.push_back({id, best, best_gamma, best_matches, best_share});
+  events_.push_back({id, best, best_check.gamma, best_check.matches, best_check.sector_share,
+                     best_check.half_share, best_expected});
   follow_ = best;
   follow_misses_ = 0;
   return true;
@@ -170,35 +187,106 @@ bool LoopCloser::tryAlign(PlaceGraph& g, double t_s, const RigModel& rig) {
   // Every pair must pass the feature check (enough of them, or the run is not a loop).
   struct Verified {
     uint32_t a, b;
-    double gamma;
-    int matches;
-    double sector_share;
+    Check c;
   };
   std::vector<Verified> ok;
   for (const auto& [a, b] : best_pairs) {
-    double gamma = 0, share = 1;
-    int m = 0;
-    if (verify(g, a, b, rig, gamma, m, share)) ok.push_back({a, b, gamma, m, share});
+    Check c;
+    if (verify(g, a, b, rig, c)) ok.push_back({a, b, c});
   }
   if (ok.size() < t_.closure.min_length) return false;
-  // A loop is opened only on pairs that match all round the view: in most of them no one sector
-  // may hold nearly all the matches (then it is one repeated object, not the same place).
+  // The pairs must agree on how the two walks' frames are turned: γ_i − γ_r equals the rotation
+  // walked from a_r to a_i minus the map's from b_r to b_i. The largest agreeing subset is kept
+  // (a look-alike pair whose rotation the walk contradicts is not merged).
+  std::vector<size_t> agree, best_agree;
+  for (size_t r = 0; r < ok.size() && best_agree.size() < ok.size(); ++r) {
+    agree.clear();
+    for (size_t i = 0; i < ok.size(); ++i) {
+      const double walked = i == r ? 0.0 : g.pathRotation(ok[r].a, ok[i].a);
+      const double mapped = i == r ? 0.0 : g.pathRotation(ok[r].b, ok[i].b);
+      // (Where either walk's rotation is unknown the pair cannot contradict: it is kept.)
+      if (std::isnan(walked) || std::isnan(mapped) ||
+          std::fabs(wrapDeg(ok[i].c.gamma - ok[r].c.gamma - walked + mapped)) <=
+              t_.closure.max_rotation_error_deg)
+        agree.push_back(i);
+    }
+    if (agree.size() > best_agree.size()) best_agree = agree;
+  }
+  if (best_agree.size() < t_.closure.min_length) return false;
+  std::vector<Verified> kept;
+  for (size_t i : best_agree) kept.push_back(ok[i]);
+  ok.swap(kept);
+  // A loop is opened only on pairs that match all round the view: in most of them neither one
+  // sector nor one half of the view may hold nearly all the matches (then it is one repeated
+  // object — a notice board, a mural on one wall — not the same place, where both walls match).
   const size_t spread_ok =
       static_cast<size_t>(std::count_if(ok.begin(), ok.end(), [&](const Verified& v) {
-        return v.sector_share <= t_.closure.max_sector_share;
+        return v.c.sector_share <= t_.closure.max_sector_share &&
+               v.c.half_share <= t_.closure.max_half_share;
       }));
   if (2 * spread_ok < ok.size()) return false;
   for (const auto& v : ok) {
     if (!g.node(v.a).active() || !g.node(v.b).active()) continue;
     matchFeatures(g.node(v.a).features, g.node(v.b).features, static_cast<float>(t_.features.ratio),
                   scratch_);
-    g.merge(v.a, v.b, v.gamma, scratch_, rig);
+    g.merge(v.a, v.b, v.c.gamma, scratch_, rig);
     vocab_.mergeNodes(v.a, v.b);
-    events_.push_back({v.a, v.b, v.gamma, v.matches, v.sector_share});
+    events_.push_back(
+        {v.a, v.b, v.c.gamma, v.c.matches, v.c.sector_share, v.c.half_share, std::nan("")});
   }
   ++closures_;
   follow_ = ok.back().b;
   follow_misses_ = 0;
+  recent_.clear();
+  return true;
+}
+
+// A place the walk left a few seconds ago and came back to facing the other way: the nodes made
+// between retrace_min_s and exclude_s ago and at least three hops back along the walk are checked
+// one by one. One pair suffices because it must pass everything at once: the feature check, a
+// view matched all round, more matches than with the node just left, a turn of over 90° (walking
+// back), and a rotation the walk's tracked rotation since then agrees with. Loop closure proper
+// waits exclude_s, and a detour of a few seconds (home: into a room and out by the same door, 8 s)
+// would otherwise stay in the map, and homing would walk it.
+bool LoopCloser::tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigModel& rig) {
+  if (t_.closure.retrace_min_s <= 0 || !g.node(id).active()) return false;
+  g.neighbours(id, 2, near_);
+  // The old node must look at least as much like the view now as the node the walk just left
+  // (about one node spacing away) does, and clearly more than a bare feature check: in an open
+  // hall, views 5-14 m apart share 40-55 matches of distant walls at the walk's own rotation.
+  size_t need = std::max<size_t>(t_.closure.verify_min_matches * 3 / 2, 1);
+  for (const Edge& e : g.node(id).edges) {
+    if (!g.node(e.to).active()) continue;
+    matchFeatures(g.node(id).features, g.node(e.to).features, static_cast<float>(t_.features.ratio),
+                  scratch_);
+    need = std::max(need, scratch_.size());
+  }
+  uint32_t best = kNoNode;
+  Check best_check;
+  double best_walked = 0;
+  for (const Node& n : g.nodes()) {
+    if (!n.active() || n.id == id || n.created_s > t_s - t_.closure.retrace_min_s ||
+        n.created_s < t_s - t_.closure.exclude_s)
+      continue;
+    if (std::any_of(near_.begin(), near_.end(), [&](const auto& p) { return p.first == n.id; }))
+      continue;
+    Check c;
+    if (!verify(g, id, n.id, rig, c) || c.sector_share > t_.closure.max_sector_share ||
+        c.half_share > t_.closure.max_half_share || std::fabs(c.gamma) < 90.0 ||
+        static_cast<size_t>(c.matches) < need || c.matches <= best_check.matches)
+      continue;
+    const double walked = g.pathRotation(n.id, id);  // yaw(id) − yaw(n)
+    if (std::isnan(walked) ||
+        std::fabs(wrapDeg(c.gamma - walked)) > t_.closure.max_rotation_error_deg)
+      continue;
+    best = n.id, best_check = c, best_walked = walked;
+    best_pair_matches_ = scratch_;
+  }
+  if (best == kNoNode) return false;
+  g.merge(id, best, best_check.gamma, best_pair_matches_, rig);
+  vocab_.mergeNodes(id, best);
+  events_.push_back({id, best, best_check.gamma, best_check.matches, best_check.sector_share,
+                     best_check.half_share, best_walked});
   recent_.clear();
   return true;
 }
@@ -224,7 +312,7 @@ const std::vector<MergeEvent>& LoopCloser::onNewNode(PlaceGraph& g, uint32_t id,
   }
   recent_.push_back({id, std::move(hits)});
   while (recent_.size() > t_.closure.window_nodes) recent_.pop_front();
-  tryAlign(g, t_s, rig);
+  if (!tryAlign(g, t_s, rig)) tryRetrace(g, id, t_s, rig);
   return events_;
 }
 

@@ -5,11 +5,14 @@
 // nodes whose pairs each pass a feature check (matches and an agreeing rotation through the match
 // matrix) is merged pair by pair. A single look-alike node never closes a loop. After a closure
 // the alignment is followed: each next new node is checked against the map nodes around the last
-// merge and merged at once when it passes, until the walk leaves the known part.
+// merge and merged at once when it passes, until the walk leaves the known part. A walk that
+// turns back within a short time (a detour into a room, out by the same door) is closed by one
+// pair: too recent for the alignment, but the walk's own tracked rotation predicts the pair's.
 #pragma once
 
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <vector>
 
 #include "place_graph.h"
@@ -22,6 +25,10 @@ struct MergeEvent {
   double gamma_deg = 0;  // yaw(from) − yaw(into)
   int matches = 0;
   double sector_share = 0;  // share of the matches in the fullest 60° sector of bearings
+  double half_share = 0;    // ... and in the fullest half of the view (180°)
+  // γ predicted from the walk since the last merge and the map's edges (NaN: not known, or an
+  // opening alignment).
+  double expected_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 class LoopCloser {
@@ -43,12 +50,17 @@ class LoopCloser {
                                                       size_t cols, float gap, float& score);
 
  private:
-  // Feature check of a candidate pair; fills the match count, the rotation and the share of the
-  // matches in the fullest sector (sectorShare).
-  bool verify(const PlaceGraph& g, uint32_t a, uint32_t b, const RigModel& rig, double& gamma,
-              int& matches, double& sector_share);
+  struct Check {
+    double gamma = 0;  // yaw(a) − yaw(b)
+    int matches = 0;
+    double sector_share = 1, half_share = 1;  // spread()
+  };
+  // Feature check of a candidate pair: enough matches agreeing on a rotation. Leaves the
+  // matches in scratch_.
+  bool verify(const PlaceGraph& g, uint32_t a, uint32_t b, const RigModel& rig, Check& out);
   bool tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig);
   bool tryAlign(PlaceGraph& g, double t_s, const RigModel& rig);
+  bool tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigModel& rig);
 
   const Tuning& t_;
   Vocabulary vocab_;
@@ -58,10 +70,13 @@ class LoopCloser {
   };
   std::deque<Recent> recent_;
   std::vector<MergeEvent> events_;
-  static double sectorShare(const RigModel& rig, const FeatureSet& fs,
-                            const std::vector<Match>& matches);
+  // The largest shares of the matches (by bearing of their feature in `fs`) that fall in one
+  // 60° sector and in one half of the view.
+  static void spread(const RigModel& rig, const FeatureSet& fs, const std::vector<Match>& matches,
+                     double& sector, double& half);
   std::vector<Match> scratch_, best_pair_matches_;
-  uint32_t follow_ = kNoNode;  // map node of the last merge, while following
+  std::vector<std::pair<uint32_t, int>> near_;  // BFS scratch
+  uint32_t follow_ = kNoNode;                   // map node of the last merge, while following
   int follow_misses_ = 0;
   size_t closures_ = 0;
 };

@@ -107,9 +107,9 @@ bool PlaceGraph::updateTrack(const FeatureSet& obs, const Rotation& rot, const R
   const bool strong = rot.confident();
   bool stepped = false;
   if (track_valid_ && prev_obs_.size() > 0) {
-    matchFeatures(obs, prev_obs_, static_cast<float>(t_.features.ratio), track_matches_);
-    const Rotation d = relativeRotation(rig, obs, prev_obs_, track_matches_);
-    if (d.valid && d.votes >= 8) {
+    const Rotation d = frameRotation(rig, obs, prev_obs_, static_cast<float>(t_.features.ratio),
+                                     t_.features.track_cone_deg, track_matches_);
+    if (d.valid) {
       track_deg_ = wrapDeg(track_deg_ + d.gamma_deg);
       stepped = true;
     }
@@ -212,9 +212,17 @@ void PlaceGraph::merge(uint32_t from, uint32_t into, double gamma_deg,
   f.merged_into = into;
   ++merged_;
   if (last_ == from) {
+    // The recording goes on from `into`: what was measured against `from`'s frame is turned
+    // into `into`'s (yaw − yaw(into) = yaw − yaw(from) + γ), so the next edge keeps a tracked
+    // frame rotation.
     last_ = into;
     ref_matches_ = -1;
-    track_valid_ = false;  // measured in `from`'s frame
+    track_deg_ = wrapDeg(track_deg_ + gamma_deg);
+    last_gamma_deg_ = wrapDeg(last_gamma_deg_ + gamma_deg);
+    const double c = std::cos(gamma_deg * M_PI / 180.0), s = std::sin(gamma_deg * M_PI / 180.0);
+    const double x = dep_sx_ * c - dep_sy_ * s;
+    dep_sy_ = dep_sx_ * s + dep_sy_ * c;
+    dep_sx_ = x;
   }
 }
 
@@ -241,6 +249,18 @@ const Edge* PlaceGraph::edge(uint32_t from, uint32_t to) const {
   for (const auto& e : nodes_[from].edges)
     if (e.to == to) return &e;
   return nullptr;
+}
+
+double PlaceGraph::pathRotation(uint32_t a, uint32_t b) const {
+  const std::vector<uint32_t> p = path(a, b);
+  if (p.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double r = 0;
+  for (size_t i = 1; i < p.size(); ++i) {
+    const Edge* e = edge(p[i - 1], p[i]);
+    if (!e || std::isnan(e->frame_rotation_deg)) return std::numeric_limits<double>::quiet_NaN();
+    r += e->frame_rotation_deg;
+  }
+  return wrapDeg(r);
 }
 
 std::vector<uint32_t> PlaceGraph::path(uint32_t from, uint32_t to) const {

@@ -181,7 +181,7 @@ Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& pr
 }
 
 Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
-                          const std::vector<Match>& matches, double bin_deg) {
+                          const std::vector<Match>& matches, double bin_deg, double axis_cone_deg) {
   Rotation r;
   r.matches = static_cast<int>(matches.size());
   if (matches.size() < 4 || !rig.valid()) return r;
@@ -191,14 +191,23 @@ Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const Feat
   // Reused scratch, never grows past the match capacity.
   thread_local std::vector<double> g;
   g.clear();
-  for (const auto& m : matches) {
-    const Feature& fn = now.feature(m.a);
-    const Feature& ft = then.feature(m.b);
-    const double v =
-        wrapDeg(rig.cameras[ft.camera].bearingDeg(ft.x) - rig.cameras[fn.camera].bearingDeg(fn.x));
-    g.push_back(v);
-    hist[static_cast<int>((v + 180.0) / 360.0 * bins) % bins]++;
+  for (int pass = 0; pass < 2 && g.empty(); ++pass) {
+    // Pass 0 keeps the matches along the walk's axis; pass 1 (all) when too few are there.
+    const bool along = pass == 0 && axis_cone_deg < 90.0;
+    if (pass == 0 && !along) continue;
+    for (const auto& m : matches) {
+      const Feature& fn = now.feature(m.a);
+      const Feature& ft = then.feature(m.b);
+      const double bn = rig.cameras[fn.camera].bearingDeg(fn.x);
+      if (along) {
+        const double a = std::fabs(wrapDeg(bn));
+        if (std::min(a, 180.0 - a) > axis_cone_deg) continue;
+      }
+      g.push_back(wrapDeg(rig.cameras[ft.camera].bearingDeg(ft.x) - bn));
+    }
+    if (along && g.size() < 12) g.clear();
   }
+  for (double v : g) hist[static_cast<int>((v + 180.0) / 360.0 * bins) % bins]++;
   int best = 0, best_score = -1;
   for (int i = 0; i < bins; ++i) {
     const int s = hist[(i + bins - 1) % bins] + 2 * hist[i] + hist[(i + 1) % bins];
@@ -214,9 +223,17 @@ Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const Feat
   if (n < 3) return r;
   r.gamma_deg = wrapDeg(peak + sum / n);
   r.votes = n;
-  r.confidence = static_cast<double>(n) / static_cast<double>(matches.size());
+  r.confidence = static_cast<double>(n) / static_cast<double>(g.size());
   r.valid = true;
   return r;
+}
+
+Rotation frameRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& prev,
+                       float ratio, double axis_cone_deg, std::vector<Match>& scratch) {
+  matchFeatures(now, prev, ratio, scratch);
+  Rotation d = relativeRotation(rig, now, prev, scratch, 2.0, axis_cone_deg);
+  if (d.votes < 8) d.valid = false;
+  return d;
 }
 
 }  // namespace bodynav::core

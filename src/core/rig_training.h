@@ -51,8 +51,19 @@ struct Rotation {
 };
 
 // Relative rotation between `now` and `then` from their matches (a = now, b = then): histogram
-// vote over the per-match rotations, then a circular mean inside the peak.
+// vote over the per-match rotations, then a circular mean inside the peak. With axis_cone_deg <
+// 90 only the matches whose bearing now lies within that of straight ahead or straight behind
+// vote (when at least 12 do): walking forward moves those least, whatever their distance, while
+// a near wall beside the walk shifts by many degrees per step and biases the vote (home, a 1.5 m
+// room: 2° a frame, 20° an edge).
 Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
-                          const std::vector<Match>& matches, double bin_deg = 2.0);
+                          const std::vector<Match>& matches, double bin_deg = 2.0,
+                          double axis_cone_deg = 90.0);
+
+// The rotation since the previous frame, which tracking integrates (many matches, little
+// parallax): `now` matched against `prev` into `scratch`, voted along the walk's axis; invalid
+// unless at least 8 matches agree. One definition for recording and guidance.
+Rotation frameRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& prev,
+                       float ratio, double axis_cone_deg, std::vector<Match>& scratch);
 
 }  // namespace bodynav::core

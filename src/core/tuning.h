@@ -16,6 +16,9 @@ struct Tuning {
     size_t per_camera = 300;   // extractor capacity per camera
     double ratio = 0.8;        // Lowe ratio test
     int min_matches = 12;      // fewer: the views are unrelated (similarity = infinity)
+    // Frame-to-frame rotation (tracking): only matches within this of straight ahead or behind
+    // vote, where walking moves them least (90: all).
+    double track_cone_deg = 35;
   } features;
   struct Graph {
     double new_node_similarity = 48;  // δ: a new node when Ψ(current, last node) exceeds it
@@ -77,6 +80,13 @@ struct Tuning {
     // than this share of the matches (one repeated object — a notice board, a sign — matches
     // from one direction; the same place matches all round).
     double max_sector_share = 0.7;
+    double max_half_share = 0.9;  // ... nor one half of the view more than this
+    // The merged pairs' rotations must agree with the walk's, within this (follow: against the
+    // path through the last merge; an opening alignment: pair against pair).
+    double max_rotation_error_deg = 45;
+    // A walk that turns back to where it was between retrace_min_s and exclude_s ago closes on
+    // one pair (LoopCloser::tryRetrace); 0: off.
+    double retrace_min_s = 3;
     size_t relocalize_candidates = 12;  // vocabulary hits the lost filter looks at
   } closure;
 };

@@ -168,9 +168,17 @@ TEST(PlaceGraphMerge, EdgesMoveIntoTheTargetFrame) {
   EXPECT_GT(g.node(0).features.size(), 80u);
 }
 
-TEST(LoopCloser, ClosesARevisitedRunAndNotALoneLookAlike) {
+// The tests' rig is one camera of 160°: all its matches lie in one half of the view, which the
+// closure's half-view check would refuse (it is for rings that see all round).
+Tuning oneCameraTuning() {
   Tuning t;
   t.graph.max_nodes = 200;
+  t.closure.max_half_share = 1.0;
+  return t;
+}
+
+TEST(LoopCloser, ClosesARevisitedRunAndNotALoneLookAlike) {
+  Tuning t = oneCameraTuning();
   t.closure.exclude_s = 30;
   PlaceGraph g(t, DescriptorKind::Orb);
   LoopCloser lc(t, DescriptorKind::Orb);
@@ -213,8 +221,7 @@ TEST(LoopCloser, ClosesARevisitedRunAndNotALoneLookAlike) {
 }
 
 TEST(LoopCloser, ClosesARunWalkedTheOtherWay) {
-  Tuning t;
-  t.graph.max_nodes = 200;
+  Tuning t = oneCameraTuning();
   PlaceGraph g(t, DescriptorKind::Orb);
   LoopCloser lc(t, DescriptorKind::Orb);
   std::mt19937 rng(6);
@@ -246,8 +253,7 @@ TEST(LoopCloser, ClosesARunWalkedTheOtherWay) {
 // row; with the sector check off, the same walk does close one (so the check is what refuses).
 TEST(LoopCloser, ARunOfViewsSharingOneRepeatedObjectIsNotALoop) {
   for (const bool check : {true, false}) {
-    Tuning t;
-    t.graph.max_nodes = 200;
+    Tuning t = oneCameraTuning();
     t.graph.min_node_matches = 100;  // every view a node (they share the board)
     if (!check) t.closure.max_sector_share = 1.0;
     PlaceGraph g(t, DescriptorKind::Orb);
@@ -294,6 +300,188 @@ TEST(LoopCloser, ARunOfViewsSharingOneRepeatedObjectIsNotALoop) {
     } else {
       EXPECT_GE(merged, t.closure.min_length) << "the walk must be one that would close";
     }
+  }
+}
+
+// A ring of four 90° cameras (0, 90, 180, -90°), so a place can be seen facing any way.
+RigModel ringRig() {
+  RigModel rig;
+  for (int k = 0; k < 4; ++k) {
+    CameraBearing c;
+    c.theta_deg = wrapDeg(90.0 * k);
+    c.k_deg_per_px = -90.0 / 640;
+    c.cx_px = 320;
+    c.width = 640;
+    c.height = 480;
+    rig.cameras.push_back(c);
+  }
+  rig.H = {{0, 90, 180, -90}, {-90, 0, 90, 180}, {180, -90, 0, 90}, {90, 180, -90, 0}};
+  return rig;
+}
+
+// A place all round: n random features on each camera.
+FeatureSet ringPlace(std::mt19937& rng, size_t n) {
+  FeatureSet fs(DescriptorKind::Orb, 4 * n);
+  for (uint8_t c = 0; c < 4; ++c) {
+    const FeatureSet p = randomPlace(rng, n);
+    for (size_t i = 0; i < p.size(); ++i) {
+      Feature f = p.feature(i);
+      f.camera = c;
+      fs.push(f, p.descriptor(i));
+    }
+  }
+  return fs;
+}
+
+// The place seen again by a body turned `quarters` × 90° to the left (γ = 90° · quarters): what
+// camera c saw, camera c − quarters sees at the same column.
+FeatureSet ringRevisit(const FeatureSet& p, std::mt19937& rng, int quarters) {
+  FeatureSet r = revisit(p, rng, 8);
+  FeatureSet fs(DescriptorKind::Orb, r.size());
+  for (size_t i = 0; i < r.size(); ++i) {
+    Feature f = r.feature(i);
+    f.camera = static_cast<uint8_t>(((f.camera - quarters) % 4 + 4) % 4);
+    fs.push(f, r.descriptor(i));
+  }
+  return fs;
+}
+
+// Builds a walk node by node as a recording would, with the frame rotation of each step given
+// (what tracking measured), and runs loop closure after each node.
+struct Walk {
+  Tuning t;
+  PlaceGraph g;
+  LoopCloser lc;
+  RigModel rig = ringRig();
+  size_t merged = 0;
+  std::vector<MergeEvent> events;
+  explicit Walk(const Tuning& tuning)
+      : t(tuning), g(t, DescriptorKind::Orb), lc(t, DescriptorKind::Orb) {}
+  // yaw(new) − yaw(last) = frame_rot; returns the new node's id.
+  uint32_t add(const FeatureSet& fs, double t_s, double frame_rot) {
+    std::vector<Node> ns = g.nodes();
+    Node n;
+    n.id = static_cast<uint32_t>(ns.size());
+    n.features = fs;
+    n.created_s = t_s;
+    if (!ns.empty()) {
+      const uint32_t prev = g.last();
+      ns[prev].edges.push_back({n.id, 0.0, frame_rot});
+      n.edges.push_back({prev, 180.0, -frame_rot});
+    }
+    ns.push_back(std::move(n));
+    g.restore(std::move(ns));
+    const uint32_t id = static_cast<uint32_t>(g.size() - 1);
+    for (const auto& e : lc.onNewNode(g, id, t_s, rig)) events.push_back(e), ++merged;
+    return id;
+  }
+  // n new places all round, one every dt_s seconds from t = 0, straight on; their views.
+  std::vector<FeatureSet> newPlaces(std::mt19937& rng, int n, double dt_s) {
+    std::vector<FeatureSet> out;
+    for (int i = 0; i < n; ++i) {
+      out.push_back(ringPlace(rng, 60));
+      add(out.back(), dt_s * i, 0.0);
+    }
+    return out;
+  }
+};
+
+// A detour into a dead end and back within a few seconds: the walk turns round (its tracked
+// rotation says 180°) and sees, turned round, the place it passed 3 s before. One pair closes it,
+// so homing does not walk the detour; the same view with a walk that did not turn does not, nor
+// does anything with the rule off.
+TEST(LoopCloser, ATurnBackCloseInTimeClosesOnOnePairTheWalkAgreesWith) {
+  for (const int variant : {0, 1, 2}) {  // 0: turned back; 1: the walk did not turn; 2: rule off
+    Tuning t;
+    t.graph.max_nodes = 100;
+    if (variant == 2) t.closure.retrace_min_s = 0;
+    Walk w(t);
+    std::mt19937 rng(11);
+    const std::vector<FeatureSet> places = w.newPlaces(rng, 10, 1.0);  // nodes 0..9
+    const uint32_t id = w.add(ringRevisit(places[7], rng, 2), 10.0, variant == 1 ? 0.0 : 180.0);
+    if (variant == 0) {
+      ASSERT_EQ(w.merged, 1u);
+      EXPECT_EQ(w.events[0].from, id);
+      EXPECT_EQ(w.events[0].into, 7u);
+      EXPECT_NEAR(std::fabs(w.events[0].gamma_deg), 180.0, 2.0);
+      // The way back from the turn now leads from place 7 straight on to 6.
+      EXPECT_EQ(w.g.path(id, 0).size(), 8u);  // 7, 6, ..., 0
+    } else {
+      EXPECT_EQ(w.merged, 0u) << "variant " << variant;
+    }
+  }
+}
+
+// After a loop closed, the walk is followed node by node; a view that matches the next map node
+// but at a rotation the walk contradicts (the walker turned 90° off the revisited corridor, and a
+// look-alike sits there) is not merged. The same view with a walk that went straight on is.
+TEST(LoopCloser, FollowingRefusesAPairTheWalksRotationContradicts) {
+  for (const bool turned : {false, true}) {
+    Tuning t;
+    t.graph.max_nodes = 100;
+    Walk w(t);
+    std::mt19937 rng(12);
+    const std::vector<FeatureSet> places = w.newPlaces(rng, 12, 10.0);
+    double time = 120;
+    for (int p = 2; p <= 6; ++p) w.add(ringRevisit(places[p], rng, 0), time += 10, 0.0);
+    ASSERT_EQ(w.lc.closures(), 1u);
+    const size_t before = w.merged;
+    w.add(ringRevisit(places[7], rng, 0), time += 10, turned ? 90.0 : 0.0);
+    EXPECT_EQ(w.merged - before, turned ? 0u : 1u) << (turned ? "turned" : "straight");
+  }
+}
+
+// An aligned run whose pairs disagree on the frames' rotation: a pair whose measured rotation the
+// two walks contradict is left out of the merge, the rest close.
+TEST(LoopCloser, AnOpeningAlignmentKeepsOnlyPairsThatAgreeOnTheRotation) {
+  Tuning t;
+  t.graph.max_nodes = 100;
+  Walk w(t);
+  std::mt19937 rng(13);
+  const std::vector<FeatureSet> places = w.newPlaces(rng, 12, 10.0);
+  double time = 120;
+  std::vector<uint32_t> ids;
+  // Places 2..7 again, straight on; place 4's view comes turned by 90° (a look-alike of it).
+  for (int p = 2; p <= 7; ++p)
+    ids.push_back(w.add(ringRevisit(places[p], rng, p == 4 ? 1 : 0), time += 10, 0.0));
+  EXPECT_EQ(w.lc.closures(), 1u);
+  for (const auto& e : w.events) EXPECT_NE(e.into, 4u) << "the contradicting pair merged";
+  EXPECT_TRUE(w.g.node(ids[2]).active());
+  EXPECT_GE(w.merged, 4u);
+}
+
+// Two stretches of corridor with the same mural on one wall: the views share the mural (half the
+// view, spread over 180° of bearings, so no 60° sector holds most of it) and nothing on the other
+// wall. Matches confined to one half of the view are one object, not the same place: no loop;
+// with the half-view check off, the same walk closes.
+TEST(LoopCloser, AMuralOnOneWallIsNotALoop) {
+  for (const bool check : {true, false}) {
+    Tuning t;
+    t.graph.max_nodes = 100;
+    if (!check) t.closure.max_half_share = 1.0;
+    Walk w(t);
+    std::mt19937 rng(14);
+    const FeatureSet mural = ringPlace(rng, 60);
+    auto alongMural = [&] {  // cameras 0 and 1 see the mural, 2 and 3 a wall of their own
+      const FeatureSet m = revisit(mural, rng, 8);
+      const FeatureSet other = ringPlace(rng, 60);
+      FeatureSet fs(DescriptorKind::Orb, m.size());
+      for (size_t i = 0; i < m.size(); ++i) {
+        const bool on_mural = m.feature(i).camera < 2;
+        fs.push(on_mural ? m.feature(i) : other.feature(i),
+                on_mural ? m.descriptor(i) : other.descriptor(i));
+      }
+      return fs;
+    };
+    double time = 0;
+    for (int i = 0; i < 20; ++i) w.add(ringPlace(rng, 60), time += 10, 0.0);
+    for (int i = 0; i < 5; ++i) w.add(alongMural(), time += 10, 0.0);
+    for (int i = 0; i < 20; ++i) w.add(ringPlace(rng, 60), time += 10, 0.0);
+    for (int i = 0; i < 5; ++i) w.add(alongMural(), time += 10, 0.0);
+    if (check)
+      EXPECT_EQ(w.merged, 0u);
+    else
+      EXPECT_GE(w.merged, t.closure.min_length) << "the walk must be one that would close";
   }
 }
 

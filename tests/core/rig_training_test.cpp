@@ -109,3 +109,56 @@ TEST(RigTraining, TooFewFramesIsAnError) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.message().find("need at least 20"), std::string::npos);
 }
+
+// Walking forward past a near wall: the wall's features shift by many degrees per step, a far
+// wall's by one or two, the end walls' not at all. Voting along the walk's axis (straight ahead and
+// behind) measures the body's own turn; voting with every match is pulled toward the far wall's
+// parallax.
+TEST(RelativeRotation, AlongTheWalkIgnoresTheParallaxBeside) {
+  RigModel rig;
+  const double thetas[4] = {0, 90, 180, -90};
+  for (double th : thetas) {
+    CameraBearing c;
+    c.theta_deg = th;
+    c.k_deg_per_px = -90.0 / kW;
+    c.cx_px = kW / 2.0;
+    c.width = kW, c.height = kH;
+    rig.cameras.push_back(c);
+  }
+  // A corridor: a near wall 0.5 m to the left, a densely textured far wall 3 m to the right,
+  // end walls 10 m ahead and behind.
+  struct P {
+    double x, y;
+  };
+  std::vector<P> pts;
+  for (int i = 0; i < 30; ++i) pts.push_back({-3.0 + 0.2 * i, 0.5});
+  for (int i = 0; i < 120; ++i) pts.push_back({-6.0 + 0.1 * i, -3.0});
+  for (int i = 0; i < 20; ++i)
+    pts.push_back({10.0, -1.0 + 0.1 * i}), pts.push_back({-10.0, -1.0 + 0.1 * i});
+  auto observe = [&](double ox, double oy, double yaw_deg) {
+    FeatureSet fs(DescriptorKind::Orb, pts.size());
+    uint8_t d[32] = {0};
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const double b = wrapDeg(std::atan2(pts[i].y - oy, pts[i].x - ox) * 180 / M_PI - yaw_deg);
+      uint8_t c = 0;
+      for (uint8_t k = 1; k < 4; ++k)
+        if (std::fabs(wrapDeg(b - thetas[k])) < std::fabs(wrapDeg(b - thetas[c]))) c = k;
+      Feature f;
+      f.camera = c;
+      f.x = static_cast<float>(kW / 2.0 + wrapDeg(b - thetas[c]) / rig.cameras[c].k_deg_per_px);
+      f.y = 100;
+      f.response = static_cast<float>(i);  // tags the landmark
+      fs.push(f, d);
+    }
+    return fs;
+  };
+  const FeatureSet then = observe(0, 0, 0), now = observe(0.12, 0, 1.0);
+  std::vector<Match> m;
+  for (uint32_t i = 0; i < pts.size(); ++i) m.push_back({i, i, 0});
+  const Rotation along = relativeRotation(rig, now, then, m, 2.0, 35.0);
+  const Rotation all = relativeRotation(rig, now, then, m, 2.0, 90.0);
+  ASSERT_TRUE(along.valid);
+  ASSERT_TRUE(all.valid);
+  EXPECT_NEAR(along.gamma_deg, 1.0, 0.2);
+  EXPECT_GT(std::fabs(all.gamma_deg - 1.0), 0.5) << "the case must be one that biases the vote";
+}
