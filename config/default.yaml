@@ -16,6 +16,8 @@ graph:
   new_node_overlap: 0.4   # new node when matches to the last node fall below this share of
                           # the matches just after it was made [0.05, 0.95]
   min_node_matches: 40    # fewer matches to the last node: a new place [4, 2000]
+  back_turn_deg: 20       # an edge's way back is turned by the tracked rotation only when it
+                          # is more than this off the way walked; else straight behind [0, 180]
 filter:
   neighbourhood_hops: 4   # the filter's local window [1, 50]
   transition_sigma_hops: 1.0
@@ -30,6 +32,7 @@ guide:
   arrive_confidence: 0.5  # filter confidence needed to say "arrived" [0, 1]
   gamma_gate_deg: 15      # a node's rotation is used when within this of the tracked one [1, 180]
   gamma_gain: 0.15        # share of the disagreement corrected per frame [0, 1]
+                          # (both also correct the rotation tracked while recording)
   homing_weight: 0        # reactive heading (Şahin) toward the next via point's view, blended
                           # with departure − γ at this weight; 0: off (not yet an improvement
                           # in the worlds) [0, 100]

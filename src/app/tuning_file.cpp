@@ -31,6 +31,7 @@ core::Tuning read(config::Reader& r) {
     t.graph.new_node_overlap = s->number("new_node_overlap", 0.05, 0.95, t.graph.new_node_overlap);
     t.graph.min_node_matches = static_cast<size_t>(
         s->integer("min_node_matches", 4, 2000, static_cast<long>(t.graph.min_node_matches)));
+    t.graph.back_turn_deg = s->number("back_turn_deg", 0, 180, t.graph.back_turn_deg);
     t.graph.features_per_node = static_cast<size_t>(
         s->integer("features_per_node", 20, 2000, static_cast<long>(t.graph.features_per_node)));
   }

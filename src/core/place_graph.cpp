@@ -74,9 +74,9 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
     nodes_[prev].edges.push_back({id, wrapDeg(dep), frame_rot});
     // The way back, in the new node's frame: opposite to the way walked, turned by how the body
     // turned since `last` — at a corner the way back is not straight behind. Only the tracked
-    // rotation turns it, and only for a clear turn (over 20° off the way walked); otherwise
-    // straight behind.
-    const bool turned = known && std::fabs(wrapDeg(frame_rot - dep)) > 20.0;
+    // rotation turns it, and only for a clear turn (graph.back_turn_deg off the way walked);
+    // otherwise straight behind.
+    const bool turned = known && std::fabs(wrapDeg(frame_rot - dep)) > t_.graph.back_turn_deg;
     const double back = turned ? dep + 180.0 - frame_rot : 180.0;
     nodes_[id].edges.push_back(
         {prev, wrapDeg(back), std::isnan(frame_rot) ? frame_rot : -frame_rot});
@@ -117,8 +117,9 @@ bool PlaceGraph::updateTrack(const FeatureSet& obs, const Rotation& rot, const R
   if (!stepped) {
     track_valid_ = strong;  // lost the thread: only a confident measurement picks it up
     if (strong) track_deg_ = rot.gamma_deg;
-  } else if (strong && std::fabs(wrapDeg(rot.gamma_deg - track_deg_)) <= 15.0) {
-    track_deg_ = wrapDeg(track_deg_ + 0.15 * wrapDeg(rot.gamma_deg - track_deg_));
+  } else if (strong && std::fabs(wrapDeg(rot.gamma_deg - track_deg_)) <= t_.guide.gamma_gate_deg) {
+    // The same correction as guidance's tracked γ (guide.gamma_gate_deg, guide.gamma_gain).
+    track_deg_ = wrapDeg(track_deg_ + t_.guide.gamma_gain * wrapDeg(rot.gamma_deg - track_deg_));
   }
   prev_obs_.assign(obs);
   return track_valid_;
@@ -283,25 +284,6 @@ std::vector<uint32_t> PlaceGraph::path(uint32_t from, uint32_t to) const {
   out.push_back(from);
   std::reverse(out.begin(), out.end());
   return out;
-}
-
-int PlaceGraph::hops(uint32_t a, uint32_t b, int limit) const {
-  if (a == b) return 0;
-  // Recorded walks are chains (plus loop-closure edges later): BFS bounded by `limit`.
-  std::vector<std::pair<uint32_t, int>> frontier{{a, 0}};
-  std::vector<uint32_t> seen{a};
-  for (size_t i = 0; i < frontier.size(); ++i) {
-    const auto [v, d] = frontier[i];
-    if (d >= limit) continue;
-    for (const auto& e : nodes_[v].edges) {
-      if (e.to == b) return d + 1;
-      if (std::find(seen.begin(), seen.end(), e.to) == seen.end()) {
-        seen.push_back(e.to);
-        frontier.push_back({e.to, d + 1});
-      }
-    }
-  }
-  return limit + 1;
 }
 
 void PlaceGraph::neighbours(uint32_t a, int limit,

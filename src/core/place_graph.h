@@ -77,7 +77,6 @@ class PlaceGraph {
   // yaw(b) − yaw(a), composed from the frame rotations along the shortest path; NaN when there
   // is no path or an edge on it has no measured rotation.
   double pathRotation(uint32_t a, uint32_t b) const;
-  int hops(uint32_t a, uint32_t b, int limit) const;
   // Every node within `limit` hops of `a` (a itself at 0), with its hop count, by one bounded
   // BFS into `out` (cleared; no allocation once it has grown to the neighbourhood's size).
   void neighbours(uint32_t a, int limit, std::vector<std::pair<uint32_t, int>>& out) const;

@@ -26,6 +26,9 @@ struct Tuning {
     size_t features_per_node = 150;  // per camera
     double new_node_overlap = 0.4;   // new node when matches fall below this share of the first
     size_t min_node_matches = 40;    // fewer matches to the last node: a new place
+    // The way back along an edge is turned by the tracked frame rotation only when that is
+    // more than this off the way walked (a clear turn); else it is straight behind.
+    double back_turn_deg = 20;
   } graph;
   struct Filter {
     int neighbourhood_hops = 4;

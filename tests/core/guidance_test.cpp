@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <tuple>
@@ -321,8 +322,15 @@ TEST_F(ChainGraph, PlannerFindsShortestPaths) {
   for (size_t i = 1; i < p.size(); ++i) EXPECT_EQ(p[i], p[i - 1] - 1);
   EXPECT_EQ(graph->path(4, 4).size(), 1u);
   EXPECT_TRUE(graph->path(0, 99).empty());
-  EXPECT_EQ(graph->hops(0, 5, 10), 5);
-  EXPECT_EQ(graph->hops(0, 5, 3), 4);  // beyond the limit
+  std::vector<std::pair<uint32_t, int>> near;
+  graph->neighbours(0, 10, near);
+  const auto at5 =
+      std::find_if(near.begin(), near.end(), [](const auto& p) { return p.first == 5; });
+  ASSERT_NE(at5, near.end());
+  EXPECT_EQ(at5->second, 5);
+  graph->neighbours(0, 3, near);  // node 5 lies beyond the limit
+  EXPECT_EQ(near.size(), 4u);
+  EXPECT_TRUE(std::none_of(near.begin(), near.end(), [](const auto& p) { return p.first == 5; }));
 }
 
 TEST_F(ChainGraph, FilterConvergesAndFollowsTheWalk) {
