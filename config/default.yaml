@@ -70,10 +70,10 @@ closure:                  # loop closure and relocalization (incremental bag of 
                           # [0.1, 1]
   max_half_share: 0.9     # ... nor one half of the view more than this (a mural on one wall
                           # matches on that side only; the same place on both walls) [0.5, 1]
-  max_rotation_error_deg: 45  # a merged pair's rotation must agree with the walk's within this:
+  max_rotation_error_deg: 30  # a merged pair's rotation must agree with the walk's within this:
                           # against the path through the last merge while following, pair
                           # against pair in an opening alignment; 180: off [1, 180]
-  retrace_min_s: 3        # a walk back to where it was between this and exclude_s ago (a
-                          # detour into a room and out by the same door) closes on one pair that
-                          # the walk's own rotation agrees with; 0: off [0, 3600]
+  retrace_min_s: 3        # a walk back the way it came to where it was between this and
+                          # exclude_s ago (a detour into a room and out by the same door) closes
+                          # on one strong pair turned round; 0: off [0, 3600]
   relocalize_candidates: 12   # vocabulary hits a lost filter compares [1, 500]

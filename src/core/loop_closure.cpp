@@ -244,10 +244,11 @@ bool LoopCloser::tryAlign(PlaceGraph& g, double t_s, const RigModel& rig) {
 // A place the walk left a few seconds ago and came back to facing the other way: the nodes made
 // between retrace_min_s and exclude_s ago and at least three hops back along the walk are checked
 // one by one. One pair suffices because it must pass everything at once: the feature check, a
-// view matched all round, more matches than with the node just left, a turn of over 90° (walking
-// back), and a rotation the walk's tracked rotation since then agrees with. Loop closure proper
-// waits exclude_s, and a detour of a few seconds (home: into a room and out by the same door, 8 s)
-// would otherwise stay in the map, and homing would walk it.
+// view matched all round, more matches than with the node just left, views turned round (over
+// 150°: walking back the way it came) and a walk whose tracked rotation turned back as well. Loop
+// closure proper waits exclude_s, and a detour of a few seconds (home: into a room and out by
+// the same door, 8 s) would otherwise stay in the map, and homing would walk it. A 90° corner is
+// not enough: in an open hall, views 5 m apart round a corner match at the walk's rotation.
 bool LoopCloser::tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigModel& rig) {
   if (t_.closure.retrace_min_s <= 0 || !g.node(id).active()) return false;
   g.neighbours(id, 2, near_);
@@ -272,13 +273,13 @@ bool LoopCloser::tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigMod
       continue;
     Check c;
     if (!verify(g, id, n.id, rig, c) || c.sector_share > t_.closure.max_sector_share ||
-        c.half_share > t_.closure.max_half_share || std::fabs(c.gamma) < 90.0 ||
+        c.half_share > t_.closure.max_half_share || std::fabs(c.gamma) < 150.0 ||
         static_cast<size_t>(c.matches) < need || c.matches <= best_check.matches)
       continue;
+    // The walk must have turned back too; its tracked rotation, integrated round a small room,
+    // may drift by 30-40° (home), so it is asked only for a turn of over 90°.
     const double walked = g.pathRotation(n.id, id);  // yaw(id) − yaw(n)
-    if (std::isnan(walked) ||
-        std::fabs(wrapDeg(c.gamma - walked)) > t_.closure.max_rotation_error_deg)
-      continue;
+    if (std::isnan(walked) || std::fabs(walked) < 90.0) continue;
     best = n.id, best_check = c, best_walked = walked;
     best_pair_matches_ = scratch_;
   }

@@ -86,7 +86,7 @@ struct Tuning {
     double max_half_share = 0.9;  // ... nor one half of the view more than this
     // The merged pairs' rotations must agree with the walk's, within this (follow: against the
     // path through the last merge; an opening alignment: pair against pair).
-    double max_rotation_error_deg = 45;
+    double max_rotation_error_deg = 30;
     // A walk that turns back to where it was between retrace_min_s and exclude_s ago closes on
     // one pair (LoopCloser::tryRetrace); 0: off.
     double retrace_min_s = 3;

@@ -388,17 +388,21 @@ struct Walk {
 
 // A detour into a dead end and back within a few seconds: the walk turns round (its tracked
 // rotation says 180°) and sees, turned round, the place it passed 3 s before. One pair closes it,
-// so homing does not walk the detour; the same view with a walk that did not turn does not, nor
-// does anything with the rule off.
+// so homing does not walk the detour; the same view with a walk that did not turn does not, nor a
+// 90° corner (an open hall matches round corners), nor anything with the rule off.
 TEST(LoopCloser, ATurnBackCloseInTimeClosesOnOnePairTheWalkAgreesWith) {
-  for (const int variant : {0, 1, 2}) {  // 0: turned back; 1: the walk did not turn; 2: rule off
+  // 0: turned back; 1: the walk did not turn; 2: rule off; 3: a 90° corner, not a turn back
+  for (const int variant : {0, 1, 2, 3}) {
     Tuning t;
     t.graph.max_nodes = 100;
     if (variant == 2) t.closure.retrace_min_s = 0;
     Walk w(t);
     std::mt19937 rng(11);
     const std::vector<FeatureSet> places = w.newPlaces(rng, 10, 1.0);  // nodes 0..9
-    const uint32_t id = w.add(ringRevisit(places[7], rng, 2), 10.0, variant == 1 ? 0.0 : 180.0);
+    const uint32_t id = w.add(ringRevisit(places[7], rng, variant == 3 ? 1 : 2), 10.0,
+                              variant == 1   ? 0.0
+                              : variant == 3 ? 90.0
+                                             : 180.0);
     if (variant == 0) {
       ASSERT_EQ(w.merged, 1u);
       EXPECT_EQ(w.events[0].from, id);
