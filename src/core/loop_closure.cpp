@@ -22,6 +22,7 @@ LoopCloser::LoopCloser(const Tuning& t, DescriptorKind kind)
     : t_(t), vocab_(kind, vocabOptions(t)) {
   scratch_.reserve(t.features.per_camera * 16);
   best_pair_matches_.reserve(t.features.per_camera * 16);
+  neighbour_matches_.reserve(t.features.per_camera * 16);
 }
 
 void LoopCloser::index(const PlaceGraph& g, uint32_t id) {
@@ -108,6 +109,14 @@ bool LoopCloser::verify(const PlaceGraph& g, uint32_t a, uint32_t b, const RigMo
   return true;
 }
 
+void LoopCloser::mergePair(PlaceGraph& g, uint32_t from, uint32_t into, const Check& c,
+                           double expected_deg, const std::vector<Match>& matches,
+                           const RigModel& rig) {
+  g.merge(from, into, c.gamma, matches, rig);
+  vocab_.mergeNodes(from, into);
+  events_.push_back({from, into, c.gamma, c.matches, c.sector_share, c.half_share, expected_deg});
+}
+
 bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
   // The map nodes within 3 hops of the last merge.
   const double t_new = g.node(id).created_s;
@@ -143,10 +152,7 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
       }
   }
   if (best == kNoNode) return false;
-  g.merge(id, best, best_check.gamma, best_pair_matches_, rig);
-  vocab_.mergeNodes(id, best);
-  events_.push_back({id, best, best_check.gamma, best_check.matches, best_check.sector_share,
-                     best_check.half_share, best_expected});
+  mergePair(g, id, best, best_check, best_expected, best_pair_matches_, rig);
   follow_ = best;
   follow_misses_ = 0;
   return true;
@@ -229,10 +235,7 @@ bool LoopCloser::tryAlign(PlaceGraph& g, double t_s, const RigModel& rig) {
     if (!g.node(v.a).active() || !g.node(v.b).active()) continue;
     matchFeatures(g.node(v.a).features, g.node(v.b).features, static_cast<float>(t_.features.ratio),
                   scratch_);
-    g.merge(v.a, v.b, v.c.gamma, scratch_, rig);
-    vocab_.mergeNodes(v.a, v.b);
-    events_.push_back(
-        {v.a, v.b, v.c.gamma, v.c.matches, v.c.sector_share, v.c.half_share, std::nan("")});
+    mergePair(g, v.a, v.b, v.c, std::numeric_limits<double>::quiet_NaN(), scratch_, rig);
   }
   ++closures_;
   follow_ = ok.back().b;
@@ -255,13 +258,18 @@ bool LoopCloser::tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigMod
   // The old node must look at least as much like the view now as the node the walk just left
   // (about one node spacing away) does, and clearly more than a bare feature check: in an open
   // hall, views 5-14 m apart share 40-55 matches of distant walls at the walk's own rotation.
-  size_t need = std::max<size_t>(t_.closure.verify_min_matches * 3 / 2, 1);
-  for (const Edge& e : g.node(id).edges) {
-    if (!g.node(e.to).active()) continue;
-    matchFeatures(g.node(id).features, g.node(e.to).features, static_cast<float>(t_.features.ratio),
-                  scratch_);
-    need = std::max(need, scratch_.size());
-  }
+  // Measured only once a candidate has passed the other checks (most new nodes have none).
+  size_t need = 0;
+  auto neededMatches = [&] {
+    size_t n = std::max<size_t>(t_.closure.verify_min_matches * 3 / 2, 1);
+    for (const Edge& e : g.node(id).edges) {
+      if (!g.node(e.to).active()) continue;
+      matchFeatures(g.node(id).features, g.node(e.to).features,
+                    static_cast<float>(t_.features.ratio), neighbour_matches_);
+      n = std::max(n, neighbour_matches_.size());
+    }
+    return n;
+  };
   uint32_t best = kNoNode;
   Check best_check;
   double best_walked = 0;
@@ -274,8 +282,10 @@ bool LoopCloser::tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigMod
     Check c;
     if (!verify(g, id, n.id, rig, c) || c.sector_share > t_.closure.max_sector_share ||
         c.half_share > t_.closure.max_half_share || std::fabs(c.gamma) < 150.0 ||
-        static_cast<size_t>(c.matches) < need || c.matches <= best_check.matches)
+        c.matches <= best_check.matches)
       continue;
+    if (need == 0) need = neededMatches();
+    if (static_cast<size_t>(c.matches) < need) continue;
     // The walk must have turned back too; its tracked rotation, integrated round a small room,
     // may drift by 30-40° (home), so it is asked only for a turn of over 90°.
     const double walked = g.pathRotation(n.id, id);  // yaw(id) − yaw(n)
@@ -284,10 +294,7 @@ bool LoopCloser::tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigMod
     best_pair_matches_ = scratch_;
   }
   if (best == kNoNode) return false;
-  g.merge(id, best, best_check.gamma, best_pair_matches_, rig);
-  vocab_.mergeNodes(id, best);
-  events_.push_back({id, best, best_check.gamma, best_check.matches, best_check.sector_share,
-                     best_check.half_share, best_walked});
+  mergePair(g, id, best, best_check, best_walked, best_pair_matches_, rig);
   recent_.clear();
   return true;
 }

@@ -61,6 +61,9 @@ class LoopCloser {
   bool tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig);
   bool tryAlign(PlaceGraph& g, double t_s, const RigModel& rig);
   bool tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigModel& rig);
+  // Merges `from` into `into` in the graph and the vocabulary, and records the event.
+  void mergePair(PlaceGraph& g, uint32_t from, uint32_t into, const Check& c, double expected_deg,
+                 const std::vector<Match>& matches, const RigModel& rig);
 
   const Tuning& t_;
   Vocabulary vocab_;
@@ -74,7 +77,7 @@ class LoopCloser {
   // 60° sector and in one half of the view.
   static void spread(const RigModel& rig, const FeatureSet& fs, const std::vector<Match>& matches,
                      double& sector, double& half);
-  std::vector<Match> scratch_, best_pair_matches_;
+  std::vector<Match> scratch_, best_pair_matches_, neighbour_matches_;
   std::vector<std::pair<uint32_t, int>> near_;  // BFS scratch
   uint32_t follow_ = kNoNode;                   // map node of the last merge, while following
   int follow_misses_ = 0;

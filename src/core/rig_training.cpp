@@ -191,22 +191,22 @@ Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const Feat
   // Reused scratch, never grows past the match capacity.
   thread_local std::vector<double> g;
   g.clear();
-  for (int pass = 0; pass < 2 && g.empty(); ++pass) {
-    // Pass 0 keeps the matches along the walk's axis; pass 1 (all) when too few are there.
-    const bool along = pass == 0 && axis_cone_deg < 90.0;
-    if (pass == 0 && !along) continue;
+  // Per-match rotations; `cone` < 90 keeps only the matches along the walk's axis.
+  auto collect = [&](double cone) {
     for (const auto& m : matches) {
       const Feature& fn = now.feature(m.a);
       const Feature& ft = then.feature(m.b);
       const double bn = rig.cameras[fn.camera].bearingDeg(fn.x);
-      if (along) {
-        const double a = std::fabs(wrapDeg(bn));
-        if (std::min(a, 180.0 - a) > axis_cone_deg) continue;
-      }
+      const double a = std::fabs(wrapDeg(bn));
+      if (cone < 90.0 && std::min(a, 180.0 - a) > cone) continue;
       g.push_back(wrapDeg(rig.cameras[ft.camera].bearingDeg(ft.x) - bn));
     }
-    if (along && g.size() < 12) g.clear();
+  };
+  if (axis_cone_deg < 90.0) {
+    collect(axis_cone_deg);
+    if (g.size() < 12) g.clear();  // too few along the axis: all of them vote
   }
+  if (g.empty()) collect(90.0);
   for (double v : g) hist[static_cast<int>((v + 180.0) / 360.0 * bins) % bins]++;
   int best = 0, best_score = -1;
   for (int i = 0; i < bins; ++i) {

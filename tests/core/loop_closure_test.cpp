@@ -355,8 +355,13 @@ struct Walk {
   RigModel rig = ringRig();
   size_t merged = 0;
   std::vector<MergeEvent> events;
-  explicit Walk(const Tuning& tuning)
-      : t(tuning), g(t, DescriptorKind::Orb), lc(t, DescriptorKind::Orb) {}
+  // A small map (100 nodes) with the given tuning otherwise.
+  static Tuning small(Tuning t) {
+    t.graph.max_nodes = 100;
+    return t;
+  }
+  explicit Walk(const Tuning& tuning = Tuning())
+      : t(small(tuning)), g(t, DescriptorKind::Orb), lc(t, DescriptorKind::Orb) {}
   // yaw(new) − yaw(last) = frame_rot; returns the new node's id.
   uint32_t add(const FeatureSet& fs, double t_s, double frame_rot) {
     std::vector<Node> ns = g.nodes();
@@ -394,7 +399,6 @@ TEST(LoopCloser, ATurnBackCloseInTimeClosesOnOnePairTheWalkAgreesWith) {
   // 0: turned back; 1: the walk did not turn; 2: rule off; 3: a 90° corner, not a turn back
   for (const int variant : {0, 1, 2, 3}) {
     Tuning t;
-    t.graph.max_nodes = 100;
     if (variant == 2) t.closure.retrace_min_s = 0;
     Walk w(t);
     std::mt19937 rng(11);
@@ -421,9 +425,7 @@ TEST(LoopCloser, ATurnBackCloseInTimeClosesOnOnePairTheWalkAgreesWith) {
 // look-alike sits there) is not merged. The same view with a walk that went straight on is.
 TEST(LoopCloser, FollowingRefusesAPairTheWalksRotationContradicts) {
   for (const bool turned : {false, true}) {
-    Tuning t;
-    t.graph.max_nodes = 100;
-    Walk w(t);
+    Walk w;
     std::mt19937 rng(12);
     const std::vector<FeatureSet> places = w.newPlaces(rng, 12, 10.0);
     double time = 120;
@@ -438,9 +440,7 @@ TEST(LoopCloser, FollowingRefusesAPairTheWalksRotationContradicts) {
 // An aligned run whose pairs disagree on the frames' rotation: a pair whose measured rotation the
 // two walks contradict is left out of the merge, the rest close.
 TEST(LoopCloser, AnOpeningAlignmentKeepsOnlyPairsThatAgreeOnTheRotation) {
-  Tuning t;
-  t.graph.max_nodes = 100;
-  Walk w(t);
+  Walk w;
   std::mt19937 rng(13);
   const std::vector<FeatureSet> places = w.newPlaces(rng, 12, 10.0);
   double time = 120;
@@ -461,7 +461,6 @@ TEST(LoopCloser, AnOpeningAlignmentKeepsOnlyPairsThatAgreeOnTheRotation) {
 TEST(LoopCloser, AMuralOnOneWallIsNotALoop) {
   for (const bool check : {true, false}) {
     Tuning t;
-    t.graph.max_nodes = 100;
     if (!check) t.closure.max_half_share = 1.0;
     Walk w(t);
     std::mt19937 rng(14);
