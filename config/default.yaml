@@ -16,6 +16,8 @@ graph:
   new_node_overlap: 0.4   # new node when matches to the last node fall below this share of
                           # the matches just after it was made [0.05, 0.95]
   min_node_matches: 40    # fewer matches to the last node: a new place [4, 2000]
+  finish_min_frames: 3    # frames walked since the last node for the end of a recording to
+                          # become a node of its own (where homing starts) [0, 1000]
   back_turn_deg: 20       # an edge's way back is turned by the tracked rotation only when it
                           # is more than this off the way walked; else straight behind [0, 180]
 filter:
@@ -47,9 +49,15 @@ guide:
                           # a small room the person circles the spot); 0: off [0, 600]
   arrive_dwell_factor: 3  # [1, 20]
   ahead_gain: 1           # path following: the cue turns by this share of (rotation on the
-                          # landmarks ahead − rotation all round), the parallax of drifting
+                          # landmarks ahead − tracked rotation), the parallax of drifting
                           # sideways, which steers back onto the taught path; 0: off [0, 5]
   ahead_cone_deg: 60      # "ahead": within this of the way to go [10, 180]
+  track_jump_hops: 3      # an estimate that jumps up to this many hops carries the tracked
+                          # rotation along the path; a longer jump re-measures it [1, 50]
+  measure_cone_deg: 90    # a node's own rotation votes with the matches within this of
+                          # straight ahead or behind (features.track_cone_deg); 90: all. 35
+                          # was tried (home seeds 100-103: start 57 -> 13 deg off, success
+                          # 2 -> 3 of 12): not yet adopted [5, 90]
 closure:                  # loop closure and relocalization (incremental bag of words)
   enabled: true
   max_words: 1000000      # vocabulary capacity (~3 descriptors per word seen in the worlds);

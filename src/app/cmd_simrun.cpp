@@ -181,6 +181,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   std::vector<sim::Vec2> taught;
   double taught_time = 0;
   std::vector<std::string> marked;
+  sim::BodyPose end_pose{};
   {
     sim::Walker w(*route, sim::WalkerParams{}, seed + 1000);
     for (bool first = true;; first = false) {
@@ -216,6 +217,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         }
       taught.push_back({ws.pose.x_m, ws.pose.y_m});
       clock->advanceNs(dt_ns);
+      end_pose = ws.pose;
       if (ws.done) {
         taught_time = ws.t_s;
         break;
@@ -224,6 +226,12 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   }
   nav.stopRecording();
   const core::PlaceGraph& graph = nav.graph();
+  if (graph.size() > node_pose.size()) {  // the end of the recording became a node
+    node_pose.push_back({end_pose.x_m, end_pose.y_m, end_pose.yaw_rad * 180 / M_PI});
+    if (trace)
+      std::fprintf(stderr, "node %zu made at %.2f,%.2f yaw %.0f (the end)\n", node_pose.size() - 1,
+                   end_pose.x_m, end_pose.y_m, end_pose.yaw_rad * 180 / M_PI);
+  }
   // Loop closure against ground truth: a node is a true revisit when an older node (made at
   // least closure.exclude_s earlier) was made within 2 m of it; a merge is false when the two
   // nodes' true creation points are more than 3 m apart.
@@ -444,12 +452,12 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       std::fprintf(
           stderr,
           "t %.1f pos %.2f,%.2f yaw %.0f | node %u (true %u) conf %.2f next %u gamma %.1f (true "
-          "%.1f) dir %.0f kind %d goal %.1f m par %.1f lat %.1f\n",
+          "%.1f) dir %.0f kind %d goal %.1f m par %.1f lat %.1f av %d\n",
           t, p.x_m, p.y_m, yaw_deg, gs.node, nearest, gs.confidence, gs.next, gs.gamma_deg,
           gs.node != core::kNoNode ? core::wrapDeg(yaw_deg - node_pose[gs.node].yaw_deg) : 0.0,
           gs.cue.direction_body_deg, static_cast<int>(gs.cue.kind),
           std::hypot(goal_pose.x - p.x_m, goal_pose.y - p.y_m), gs.goal_parallax_deg,
-          gs.lateral_deg);
+          gs.lateral_deg, gs.ahead_votes);
     if (trace && nav.guide())
       for (const auto& sc : nav.guide()->filter().lastScores())
         std::fprintf(stderr, "    node %u (%.1f m away): %d matches, psi %.1f, lik %.1f\n", sc.node,

@@ -90,6 +90,7 @@ Status Navigator::startRecording() {
 void Navigator::stopRecording() {
   if (mode_ != Mode::Record) return;
   mode_ = Mode::Idle;
+  if (graph_->finish(last_record_t_s_) != core::kNoNode) ++map_revision_;
   rebuildVocabulary();
 }
 
@@ -251,6 +252,7 @@ Result<FrameResult> Navigator::step(double t_s, double dt_s) {
     case Mode::Record:
       extract(*extractor_, obs_);
       r.record = graph_->observe(obs_, t_s, rig_);
+      last_record_t_s_ = t_s;
       if (r.record.created && closer_) {
         r.merges = closer_->onNewNode(*graph_, r.record.node, t_s, rig_);
         r.record.node = graph_->last();

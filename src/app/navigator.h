@@ -107,8 +107,9 @@ class Navigator {
   size_t next_place_ = 0;
   int marks_ = 0;
   uint64_t map_revision_ = 0, saved_revision_ = 0;
-  std::string refused_map_;  // a map file refused at load (its backup was used)
-  bool map_loaded_ = false;  // the graph came from a file: where the user is, is unknown
+  double last_record_t_s_ = 0;  // the time of the recording's last frame
+  std::string refused_map_;     // a map file refused at load (its backup was used)
+  bool map_loaded_ = false;     // the graph came from a file: where the user is, is unknown
 };
 
 // How `bodynav run` keeps its map: loaded at start (the map, else its backup, else empty, each

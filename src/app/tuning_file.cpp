@@ -31,6 +31,8 @@ core::Tuning read(config::Reader& r) {
     t.graph.new_node_overlap = s->number("new_node_overlap", 0.05, 0.95, t.graph.new_node_overlap);
     t.graph.min_node_matches = static_cast<size_t>(
         s->integer("min_node_matches", 4, 2000, static_cast<long>(t.graph.min_node_matches)));
+    t.graph.finish_min_frames = static_cast<size_t>(
+        s->integer("finish_min_frames", 0, 1000, static_cast<long>(t.graph.finish_min_frames)));
     t.graph.back_turn_deg = s->number("back_turn_deg", 0, 180, t.graph.back_turn_deg);
     t.graph.features_per_node = static_cast<size_t>(
         s->integer("features_per_node", 20, 2000, static_cast<long>(t.graph.features_per_node)));
@@ -63,6 +65,9 @@ core::Tuning read(config::Reader& r) {
         s->number("arrive_dwell_factor", 1, 20, t.guide.arrive_dwell_factor);
     t.guide.ahead_gain = s->number("ahead_gain", 0, 5, t.guide.ahead_gain);
     t.guide.ahead_cone_deg = s->number("ahead_cone_deg", 10, 180, t.guide.ahead_cone_deg);
+    t.guide.track_jump_hops =
+        static_cast<int>(s->integer("track_jump_hops", 1, 50, t.guide.track_jump_hops));
+    t.guide.measure_cone_deg = s->number("measure_cone_deg", 5, 90, t.guide.measure_cone_deg);
   }
   if (auto s = r.optionalChild("closure")) {
     auto& c = t.closure;

@@ -153,23 +153,30 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     out.cue.kind = CueKind::Lost;
     return out;
   }
-  const Rotation meas =
-      relativeRotation(rig_, obs, g_.node(est.node).features, filter_.mapMatches());
+  const Rotation meas = relativeRotation(rig_, obs, g_.node(est.node).features,
+                                         filter_.mapMatches(), 2.0, t_.guide.measure_cone_deg);
   // Predict γ from the rotation since the last frame (many matches, little parallax), carried
   // over to the new node's frame when the estimate moved along an edge whose frame rotation is
   // known; the node's own measurement corrects the prediction when the two agree.
   bool predicted = false;
   double pred = 0;
+  Rotation d;
+  if (prev_obs_.size() > 0)
+    d = frameRotation(rig_, obs, prev_obs_, static_cast<float>(t_.features.ratio),
+                      t_.features.track_cone_deg, vo_matches_);
+  if (d.valid) turned_deg_ = wrapDeg(turned_deg_ + d.gamma_deg);
   if (track_valid_ && prev_obs_.size() > 0) {
-    const Rotation d = frameRotation(rig_, obs, prev_obs_, static_cast<float>(t_.features.ratio),
-                                     t_.features.track_cone_deg, vo_matches_);
     if (d.valid) {
       pred = track_gamma_deg_ + d.gamma_deg;
       predicted = true;
       if (est.node != track_node_) {
-        const Edge* e = g_.edge(track_node_, est.node);
-        if (e && std::isfinite(e->frame_rotation_deg))
-          pred -= e->frame_rotation_deg;
+        // Along the edge, or (when the estimate jumped a few nodes) along the shortest path: a
+        // jump that dropped the tracked γ took the node's own measurement instead, parallax
+        // and all (home: 33° off after a jump between the two sides of a merged doorway).
+        const double r =
+            g_.pathRotation(track_node_, est.node, static_cast<size_t>(t_.guide.track_jump_hops));
+        if (std::isfinite(r))
+          pred -= r;
         else
           predicted = false;
       }
@@ -261,7 +268,7 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   if (!out.gamma_valid) {
     // Keep the last direction while the rotation is momentarily unknown.
     out.cue.kind = have_dir_ ? CueKind::Go : CueKind::Lost;
-    out.cue.direction_body_deg = shown_deg_;
+    out.cue.direction_body_deg = wrapDeg(shown_deg_ - turned_deg_);
     out.cue.strength = 0.5;
     return out;
   }
@@ -271,9 +278,11 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   } else {
     if (t_.guide.ahead_gain > 0 && meas.valid) {
       // Bearing-only path following (Krajník et al.'s convergence theorem for teach and repeat):
-      // the rotation measured on the landmarks ahead alone differs from the all-round one by the
-      // parallax of a sideways offset from the taught path (ahead, left and right shifts do not
-      // cancel); steering by it brings the walker back onto the path instead of parallel to it.
+      // the rotation measured on the landmarks ahead alone differs from the tracked one (free of
+      // parallax) by the parallax of a sideways offset from the taught path; steering by it
+      // brings the walker back onto the path instead of parallel to it. (Against the node's
+      // all-round measurement the difference was ~0 whenever most matches lay ahead: home,
+      // 0.75 m off the path for 4 m with no correction.)
       ahead_matches_.clear();
       const FeatureSet& nf = g_.node(est.node).features;
       for (const auto& m : filter_.mapMatches()) {
@@ -284,8 +293,9 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
           ahead_matches_.push_back(m);
       }
       const Rotation ahead = relativeRotation(rig_, obs, nf, ahead_matches_);
+      out.ahead_votes = ahead.valid ? ahead.votes : 0;
       if (ahead.valid && ahead.votes >= 8) {
-        out.lateral_deg = std::clamp(wrapDeg(ahead.gamma_deg - meas.gamma_deg), -30.0, 30.0);
+        out.lateral_deg = std::clamp(wrapDeg(ahead.gamma_deg - rot.gamma_deg), -30.0, 30.0);
         raw = wrapDeg(raw - t_.guide.ahead_gain * out.lateral_deg);
       }
     }
@@ -303,21 +313,26 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     }
   }
   out.raw_direction_deg = raw;
-  // Exponential smoothing on the unit circle, then hysteresis on what is shown.
+  // Exponential smoothing on the unit circle, then hysteresis on what is shown — both on the
+  // direction in a frame fixed to the ground (the body's own turning, frame to frame, added
+  // back), so that the belt follows a turning person at once instead of a smoothing time late:
+  // smoothed in the body frame, a 90°/s turn left the cue tens of degrees behind, and the person
+  // turned past the way to go and back (home: circling at the doorways).
+  const double world = wrapDeg(raw + turned_deg_);
   const double a = t_.guide.smoothing_s > 0 ? std::min(1.0, dt_s / t_.guide.smoothing_s) : 1.0;
   if (!have_dir_) {
-    smooth_x_ = std::cos(raw * M_PI / 180), smooth_y_ = std::sin(raw * M_PI / 180);
-    shown_deg_ = raw;
+    smooth_x_ = std::cos(world * M_PI / 180), smooth_y_ = std::sin(world * M_PI / 180);
+    shown_deg_ = world;
     have_dir_ = true;
   } else {
-    smooth_x_ = (1 - a) * smooth_x_ + a * std::cos(raw * M_PI / 180);
-    smooth_y_ = (1 - a) * smooth_y_ + a * std::sin(raw * M_PI / 180);
+    smooth_x_ = (1 - a) * smooth_x_ + a * std::cos(world * M_PI / 180);
+    smooth_y_ = (1 - a) * smooth_y_ + a * std::sin(world * M_PI / 180);
   }
   const double smoothed = std::atan2(smooth_y_, smooth_x_) * 180 / M_PI;
   if (std::fabs(wrapDeg(smoothed - shown_deg_)) > t_.guide.hysteresis_deg * 0.5)
     shown_deg_ = smoothed;
-  out.cue.direction_body_deg = shown_deg_;
-  out.cue.kind = std::fabs(shown_deg_) > 135.0 ? CueKind::TurnAround : CueKind::Go;
+  out.cue.direction_body_deg = wrapDeg(shown_deg_ - turned_deg_);
+  out.cue.kind = std::fabs(out.cue.direction_body_deg) > 135.0 ? CueKind::TurnAround : CueKind::Go;
   out.cue.strength = std::clamp(est.confidence, 0.3, 1.0);
   return out;
 }

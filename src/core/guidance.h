@@ -75,6 +75,7 @@ struct GuideStep {
   double confidence = 0;
   double goal_parallax_deg = -1;  // median parallax against the goal's view (-1: not measured)
   double lateral_deg = 0;  // rotation ahead − all round: a sideways offset's parallax (0: none)
+  int ahead_votes = -1;    // matches that voted for the rotation ahead (-1: not measured)
 };
 
 // Reactive heading (Şahin, design notes): from matched features seen now and in a target view,
@@ -112,7 +113,8 @@ class Guide {
   NodeFilter filter_;
   uint32_t goal_ = kNoNode;
   double smooth_x_ = 1, smooth_y_ = 0;
-  double shown_deg_ = 0;
+  double shown_deg_ = 0;   // in the ground-fixed frame of turned_deg_
+  double turned_deg_ = 0;  // the body's rotation since the start, summed frame to frame
   bool have_dir_ = false;
   int arrive_frames_ = 0;
   double clock_s_ = 0;      // time guided so far

@@ -60,33 +60,13 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
   // right after the node was made (the absolute level depends on how textured the place is).
   const bool moved_on = r.sim.matches < t_.graph.new_node_overlap * ref_matches_;
   if ((r.sim.psi > t_.graph.new_node_similarity || unrelated || moved_on) && !full()) {
-    // Departure bearing of last → new: the mean heading walked since `last` (relative to its
-    // frame: the direction of the way walked when the pace is even).
-    double dep = std::atan2(dep_sy_, dep_sx_) * 180.0 / M_PI;
-    if (dep_sx_ == 0 && dep_sy_ == 0) dep = last_gamma_valid_ ? last_gamma_deg_ : 0;
-    const uint32_t prev = last.id;
-    const uint32_t id = addNode(obs, t_s);
     // The rotation between the two frames: the tracked one, else this frame's own (weak) one.
     const bool known = updateTrack(obs, rot, rig);
     const double frame_rot = known       ? track_deg_
                              : rot.valid ? rot.gamma_deg
                                          : std::numeric_limits<double>::quiet_NaN();
-    nodes_[prev].edges.push_back({id, wrapDeg(dep), frame_rot});
-    // The way back, in the new node's frame: opposite to the way walked, turned by how the body
-    // turned since `last` — at a corner the way back is not straight behind. Only the tracked
-    // rotation turns it, and only for a clear turn (graph.back_turn_deg off the way walked);
-    // otherwise straight behind.
-    const bool turned = known && std::fabs(wrapDeg(frame_rot - dep)) > t_.graph.back_turn_deg;
-    const double back = turned ? dep + 180.0 - frame_rot : 180.0;
-    nodes_[id].edges.push_back(
-        {prev, wrapDeg(back), std::isnan(frame_rot) ? frame_rot : -frame_rot});
-    dep_sx_ = dep_sy_ = 0;
-    last_gamma_valid_ = false;
-    track_deg_ = 0;  // the new node's frame is this frame
-    track_valid_ = true;
-    ref_matches_ = -1;
     r.created = true;
-    r.node = id;
+    r.node = addLinkedNode(obs, t_s, known, frame_rot);
     return r;
   }
   // The heading walked (relative to the last node's frame): the tracked rotation, else this
@@ -101,6 +81,42 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
   }
   r.node = last.id;
   return r;
+}
+
+uint32_t PlaceGraph::addLinkedNode(const FeatureSet& obs, double t_s, bool known,
+                                   double frame_rot) {
+  // Departure bearing of last → new: the mean heading walked since `last` (relative to its
+  // frame: the direction of the way walked when the pace is even).
+  double dep = std::atan2(dep_sy_, dep_sx_) * 180.0 / M_PI;
+  if (dep_sx_ == 0 && dep_sy_ == 0) dep = last_gamma_valid_ ? last_gamma_deg_ : 0;
+  const uint32_t prev = resolve(last_);
+  const uint32_t id = addNode(obs, t_s);
+  nodes_[prev].edges.push_back({id, wrapDeg(dep), frame_rot});
+  // The way back, in the new node's frame: opposite to the way walked, turned by how the body
+  // turned since `last` — at a corner the way back is not straight behind. Only the tracked
+  // rotation turns it, and only for a clear turn (graph.back_turn_deg off the way walked);
+  // otherwise straight behind.
+  const bool turned = known && std::fabs(wrapDeg(frame_rot - dep)) > t_.graph.back_turn_deg;
+  const double back = turned ? dep + 180.0 - frame_rot : 180.0;
+  nodes_[id].edges.push_back({prev, wrapDeg(back), std::isnan(frame_rot) ? frame_rot : -frame_rot});
+  dep_sx_ = dep_sy_ = 0;
+  last_gamma_valid_ = false;
+  track_deg_ = 0;  // the new node's frame is this frame
+  track_valid_ = true;
+  ref_matches_ = -1;
+  frames_since_node_ = 0;
+  return id;
+}
+
+uint32_t PlaceGraph::finish(double t_s) {
+  // The place where the recording stops is where the user stands when they ask for the way
+  // home, and the end of the route: a node of its own, from the last frame, so that guidance
+  // starts on a node instead of applying the last node's departure from metres past it.
+  if (nodes_.empty() || full() || frames_since_node_ < t_.graph.finish_min_frames ||
+      prev_obs_.size() == 0)
+    return kNoNode;
+  return addLinkedNode(prev_obs_, t_s, track_valid_,
+                       track_valid_ ? track_deg_ : std::numeric_limits<double>::quiet_NaN());
 }
 
 bool PlaceGraph::updateTrack(const FeatureSet& obs, const Rotation& rot, const RigModel& rig) {
@@ -122,6 +138,7 @@ bool PlaceGraph::updateTrack(const FeatureSet& obs, const Rotation& rot, const R
     track_deg_ = wrapDeg(track_deg_ + t_.guide.gamma_gain * wrapDeg(rot.gamma_deg - track_deg_));
   }
   prev_obs_.assign(obs);
+  ++frames_since_node_;
   return track_valid_;
 }
 
@@ -252,9 +269,9 @@ const Edge* PlaceGraph::edge(uint32_t from, uint32_t to) const {
   return nullptr;
 }
 
-double PlaceGraph::pathRotation(uint32_t a, uint32_t b) const {
+double PlaceGraph::pathRotation(uint32_t a, uint32_t b, size_t max_hops) const {
   const std::vector<uint32_t> p = path(a, b);
-  if (p.empty()) return std::numeric_limits<double>::quiet_NaN();
+  if (p.empty() || p.size() - 1 > max_hops) return std::numeric_limits<double>::quiet_NaN();
   double r = 0;
   for (size_t i = 1; i < p.size(); ++i) {
     const Edge* e = edge(p[i - 1], p[i]);

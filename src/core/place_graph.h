@@ -49,6 +49,10 @@ class PlaceGraph {
   // no longer match. Returns false in `created` when the graph is full.
   RecordStep observe(const FeatureSet& obs, double t_s, const RigModel& rig);
   void mark(const std::string& name);  // marks the last node
+  // RECORD ends: makes a node of the last frame observed, when at least
+  // graph.finish_min_frames were walked since the last node (and the graph is not full).
+  // Returns the new node, or kNoNode.
+  uint32_t finish(double t_s);
 
   size_t size() const { return nodes_.size(); }  // ids in use, merged nodes included
   size_t activeCount() const { return nodes_.size() - merged_; }
@@ -75,8 +79,8 @@ class PlaceGraph {
   std::vector<uint32_t> path(uint32_t from, uint32_t to) const;
   const Edge* edge(uint32_t from, uint32_t to) const;
   // yaw(b) − yaw(a), composed from the frame rotations along the shortest path; NaN when there
-  // is no path or an edge on it has no measured rotation.
-  double pathRotation(uint32_t a, uint32_t b) const;
+  // is no path, the path is longer than max_hops, or an edge on it has no measured rotation.
+  double pathRotation(uint32_t a, uint32_t b, size_t max_hops = SIZE_MAX) const;
   // Every node within `limit` hops of `a` (a itself at 0), with its hop count, by one bounded
   // BFS into `out` (cleared; no allocation once it has grown to the neighbourhood's size).
   void neighbours(uint32_t a, int limit, std::vector<std::pair<uint32_t, int>>& out) const;
@@ -104,7 +108,11 @@ class PlaceGraph {
   double track_deg_ = 0;
   bool track_valid_ = false;
   bool updateTrack(const FeatureSet& obs, const Rotation& rot, const RigModel& rig);
-  int ref_matches_ = -1;  // matches of the first frame after the last node was made
+  // Adds a node made from `obs`, linked both ways to the last one (frame rotation `frame_rot`,
+  // tracked when `known`).
+  uint32_t addLinkedNode(const FeatureSet& obs, double t_s, bool known, double frame_rot);
+  size_t frames_since_node_ = 0;  // frames observed (and tracked) since the last node
+  int ref_matches_ = -1;          // matches of the first frame after the last node was made
 };
 
 }  // namespace bodynav::core

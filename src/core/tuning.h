@@ -26,6 +26,9 @@ struct Tuning {
     size_t features_per_node = 150;  // per camera
     double new_node_overlap = 0.4;   // new node when matches fall below this share of the first
     size_t min_node_matches = 40;    // fewer matches to the last node: a new place
+    // Frames walked since the last node for the end of a recording to become a node of its
+    // own (PlaceGraph::finish); 0: always.
+    size_t finish_min_frames = 3;
     // The way back along an edge is turned by the tracked frame rotation only when that is
     // more than this off the way walked (a clear turn); else it is straight behind.
     double back_turn_deg = 20;
@@ -61,10 +64,17 @@ struct Tuning {
     double arrive_dwell_s = 5;
     double arrive_dwell_factor = 3;
     // Path following: the cue is turned by this share of the difference between the rotation
-    // measured on the landmarks ahead (within ahead_cone_deg of the way to go) and all round,
-    // which steers a walker who has drifted sideways back onto the taught path; 0: off.
+    // measured on the landmarks ahead (within ahead_cone_deg of the way to go) and the tracked
+    // one (free of parallax), which steers a walker who has drifted sideways back onto the
+    // taught path; 0: off.
     double ahead_gain = 1;
     double ahead_cone_deg = 60;
+    // When the filter's estimate jumps up to this many hops, the tracked γ is carried over along
+    // the path's frame rotations; a longer jump takes the node's own measurement.
+    int track_jump_hops = 3;
+    // The node's own measurement of γ votes with the matches within this of straight ahead or
+    // behind (see features.track_cone_deg); 90: all.
+    double measure_cone_deg = 90;
   } guide;
   struct Closure {
     bool enabled = true;

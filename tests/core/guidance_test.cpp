@@ -314,6 +314,39 @@ TEST(PlaceGraphEdges, FrameRotationIsTrackedFrameToFrame) {
               0.0, 1e-6);
 }
 
+// Where the recording stops is where the user stands when they ask for the way home: it becomes
+// a node of its own, linked to the last one with the rotation tracked since.
+TEST(PlaceGraphEdges, TheEndOfARecordingIsANodeOfItsOwn) {
+  Tuning tuning;
+  tuning.graph.max_nodes = 16;
+  tuning.features.per_camera = 100;
+  std::mt19937 rng(14);
+  const FeatureSet p = place(rng);
+  const RigModel rig = flatRig();
+  PlaceGraph graph(tuning, DescriptorKind::Orb);
+  for (int k = 0; k < 4; ++k) graph.observe(revisit(p, rng, 0.95), k * 0.1, rig);
+  for (int k = 1; k <= 3; ++k) {  // turning left on the spot, 10° a frame
+    FeatureSet view(DescriptorKind::Orb, p.size());
+    addTurned(revisit(p, rng, 0.95), 10.0 * k, view);
+    graph.observe(view, 0.3 + 0.1 * k, rig);
+  }
+  ASSERT_EQ(graph.size(), 1u) << "still the same place";
+  EXPECT_EQ(graph.finish(0.7), 1u);
+  ASSERT_EQ(graph.size(), 2u);
+  EXPECT_EQ(graph.last(), 1u);
+  const Edge* fwd = graph.edge(0, 1);
+  ASSERT_TRUE(fwd && graph.edge(1, 0));
+  EXPECT_NEAR(fwd->frame_rotation_deg, 30.0, 3.0);
+  EXPECT_EQ(graph.finish(0.8), kNoNode) << "nothing walked since the last node";
+  // A recording that stops right after making a node adds nothing.
+  tuning.graph.finish_min_frames = 3;
+  PlaceGraph fresh(tuning, DescriptorKind::Orb);
+  fresh.observe(revisit(p, rng, 0.95), 0, rig);
+  fresh.observe(revisit(p, rng, 0.95), 0.1, rig);
+  EXPECT_EQ(fresh.finish(0.2), kNoNode);
+  EXPECT_EQ(fresh.size(), 1u);
+}
+
 TEST_F(ChainGraph, PlannerFindsShortestPaths) {
   const auto p = graph->path(9, 2);
   ASSERT_EQ(p.size(), 8u);
@@ -364,4 +397,23 @@ TEST_F(ChainGraph, GuideSaysTurnAroundThenArrives) {
     for (int k = 0; k < 5 && !arrived; ++k)
       arrived = g.step(revisit(places[n], rng, 0.7), 0.1).cue.kind == CueKind::Arrived;
   EXPECT_TRUE(arrived);
+}
+
+// The belt shows a direction fixed on the ground: when the body turns, the cue turns the other
+// way at once (the rotation frame to frame), not a smoothing time later.
+TEST_F(ChainGraph, TheCueHoldsItsDirectionWhileTheBodyTurns) {
+  std::mt19937 rng(15);
+  Guide g(*graph, rig, tuning);
+  g.start(0, 11);
+  GuideStep s;
+  for (int k = 0; k < 10; ++k) s = g.step(revisit(places[0], rng, 0.9), 0.1);
+  ASSERT_EQ(s.cue.kind, CueKind::Go);
+  EXPECT_NEAR(s.cue.direction_body_deg, 0.0, 3.0) << "straight on, along the recording";
+  for (const double turned : {30.0, 60.0}) {  // the body turns left, 30° a frame
+    FeatureSet view(DescriptorKind::Orb, places[0].size());
+    addTurned(revisit(places[0], rng, 0.9), turned, view);
+    s = g.step(view, 0.1);
+    ASSERT_EQ(s.cue.kind, CueKind::Go);
+    EXPECT_NEAR(s.cue.direction_body_deg, -turned, 4.0) << "the way on is now to the right";
+  }
 }
