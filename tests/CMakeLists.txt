@@ -35,7 +35,7 @@ if(BODYNAV_BACKEND_V4L2)
   bodynav_test(v4l2_tests hal/v4l2_convert_test.cpp)
   target_include_directories(v4l2_tests PRIVATE ${PROJECT_SOURCE_DIR}/hal)
 endif()
-bodynav_test(sim_tests sim/world_test.cpp sim/renderer_test.cpp sim/walker_test.cpp)
+bodynav_test(sim_tests sim/world_test.cpp sim/renderer_test.cpp sim/walker_test.cpp sim/person_test.cpp)
 bodynav_test(app_tests app/sim_walk_test.cpp app/tuning_test.cpp app/service_test.cpp)
 bodynav_test(core_algo_tests core/rig_training_test.cpp core/guidance_test.cpp core/shift_test.cpp
   core/loop_closure_test.cpp)

@@ -305,6 +305,10 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         const uint32_t nearest = nearestNode(ws.pose.x_m, ws.pose.y_m);
         const uint32_t est = fr->guide.node;
         const bool right = est != core::kNoNode && (est == nearest || graph.edge(est, nearest));
+        if (trace)
+          std::fprintf(stderr, "  reloc t %.1f pos %.2f,%.2f: node %u (true %u) conf %.2f%s\n",
+                       static_cast<double>(frame) * dt, ws.pose.x_m, ws.pose.y_m, est, nearest,
+                       fr->guide.confidence, right ? "" : " WRONG");
         ++frames_r;
         if (right)
           ++right_r;

@@ -90,7 +90,11 @@ Status Navigator::startRecording() {
 void Navigator::stopRecording() {
   if (mode_ != Mode::Record) return;
   mode_ = Mode::Idle;
-  if (graph_->finish(last_record_t_s_) != core::kNoNode) ++map_revision_;
+  if (const uint32_t end = graph_->finish(last_record_t_s_); end != core::kNoNode) {
+    // A node like any other: where the walk ended on a revisit, it closes the loop there too.
+    if (closer_) (void)closer_->onNewNode(*graph_, end, last_record_t_s_, rig_);
+    ++map_revision_;
+  }
   rebuildVocabulary();
 }
 

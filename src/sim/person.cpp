@@ -47,19 +47,21 @@ void Person::step(double t_s, double dt) {
     const double ds = speed * dt;
     const Vec2 a{pose_.x_m, pose_.y_m};
     const double dx = ds * std::cos(pose_.yaw_rad), dy = ds * std::sin(pose_.yaw_rad);
-    // Walls (and furniture above knee height) stop the person; slide along them if possible.
-    auto blocked = [&](double mx, double my) {
+    // Walls (and furniture above knee height) stop the person, a disc of body_radius_m; they
+    // slide along them where the way allows. (A crossing test alone let a person walk along a
+    // wall's own line, parallel to it, and into the corners of rooms through it.)
+    auto free = [&](double mx, double my) {
       const Vec2 b{a.x + mx, a.y + my};
-      const double n = std::hypot(mx, my);
-      if (n < 1e-9) return true;
-      const Vec2 probe{a.x + mx / n * (n + 0.25), a.y + my / n * (n + 0.25)};
-      return segmentHitsWall(w_, a, probe, 0.3) || segmentHitsWall(w_, a, b, 0.3);
+      if (std::hypot(mx, my) < 1e-9 || segmentHitsWall(w_, a, b, 0.3)) return false;
+      const double c = wallClearance(w_, b, 0.3);
+      // Away from a wall it already touches is always allowed (a start too near one).
+      return c >= p_.body_radius_m || c > wallClearance(w_, a, 0.3) + 1e-9;
     };
     double mx = dx, my = dy;
-    if (blocked(mx, my)) {
-      if (!blocked(dx, 0))
+    if (!free(mx, my)) {
+      if (free(dx, 0))
         my = 0;
-      else if (!blocked(0, dy))
+      else if (free(0, dy))
         mx = 0;
       else
         mx = my = 0;

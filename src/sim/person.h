@@ -17,6 +17,7 @@ struct PersonParams {
   double heading_noise_deg = 8;  // std of the person's heading error (slowly varying)
   double speed_min_mps = 1.0, speed_max_mps = 1.3;
   double walk_below_deg = 60;  // walks when the cue is within this of straight ahead
+  double body_radius_m = 0.2;  // no nearer a wall than this (a 0.9 m door leaves ±0.25 m)
 };
 
 // What the person feels now: a direction (body frame, counter-clockwise positive) or nothing.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 
 #include "bodynav/common/config_reader.h"
@@ -293,6 +294,19 @@ bool segmentHitsWall(const World& w, Vec2 a, Vec2 b, double min_height_m) {
     if (t >= 0 && t <= 1 && u >= 0 && u <= 1) return true;
   }
   return false;
+}
+
+double wallClearance(const World& w, Vec2 p, double min_height_m) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& s : w.walls) {
+    if (s.height_m < min_height_m) continue;
+    const double ex = s.b.x - s.a.x, ey = s.b.y - s.a.y;
+    const double len2 = ex * ex + ey * ey;
+    double t = len2 > 0 ? ((p.x - s.a.x) * ex + (p.y - s.a.y) * ey) / len2 : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    best = std::min(best, std::hypot(s.a.x + t * ex - p.x, s.a.y + t * ey - p.y));
+  }
+  return best;
 }
 
 }  // namespace bodynav::sim

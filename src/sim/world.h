@@ -96,5 +96,7 @@ std::vector<std::string> worldSearchPath();
 
 // Nearest wall hit of a segment a→b (for walkers that stop at walls); returns false if none.
 bool segmentHitsWall(const World& w, Vec2 a, Vec2 b, double min_height_m = 0.0);
+// Distance from p to the nearest wall at least min_height_m tall (infinity when none).
+double wallClearance(const World& w, Vec2 p, double min_height_m = 0.0);
 
 }  // namespace bodynav::sim
