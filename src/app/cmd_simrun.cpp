@@ -282,9 +282,11 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   if (scenario == "relocalize") {
     // Kidnapped starts: the unit knows the map but not where it is; the person walks on along
     // the route from a random point. Measured: seconds until the estimate is right (the true
-    // nearest node or a neighbour of it) and stays right.
+    // nearest node, a neighbour of it, or a copy of it: a node made within 2 m of it, the
+    // distance that makes a true revisit, which loop closure left unmerged) and stays right;
+    // "strict" leaves out the copies.
     Stats secs, ms_reloc;
-    size_t within = 0, frames_r = 0, right_r = 0;
+    size_t within = 0, within_strict = 0, frames_r = 0, right_r = 0;
     const double window_s = 8.0;
     std::mt19937_64 rng(seed * 7919 + 17);
     for (size_t k = 0; k < spec.starts; ++k) {
@@ -293,7 +295,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
                              std::max(0.0, taught_time - window_s - 1);
       while (w.state().t_s < t_start && !w.state().done) w.step(dt);
       if (auto s = nav.guideTo(0, core::kNoNode); !s) return s.error();
-      long last_wrong = -1, frame = 0;
+      long last_wrong = -1, last_wrong_strict = -1, frame = 0;
       for (; static_cast<double>(frame) * dt < window_s && !w.state().done; ++frame) {
         const auto& ws = w.step(dt);
         ss.pose = ws.pose;
@@ -304,7 +306,11 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         clock->advanceNs(dt_ns);
         const uint32_t nearest = nearestNode(ws.pose.x_m, ws.pose.y_m);
         const uint32_t est = fr->guide.node;
-        const bool right = est != core::kNoNode && (est == nearest || graph.edge(est, nearest));
+        const bool strict = est != core::kNoNode && (est == nearest || graph.edge(est, nearest));
+        const bool right = strict || (est != core::kNoNode && est < node_pose.size() &&
+                                      std::hypot(node_pose[est].x - node_pose[nearest].x,
+                                                 node_pose[est].y - node_pose[nearest].y) < 2.0);
+        if (!strict) last_wrong_strict = frame;
         if (trace)
           std::fprintf(stderr, "  reloc t %.1f pos %.2f,%.2f: node %u (true %u) conf %.2f%s\n",
                        static_cast<double>(frame) * dt, ws.pose.x_m, ws.pose.y_m, est, nearest,
@@ -321,6 +327,8 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       const double sec = never ? window_s : static_cast<double>(last_wrong + 2) * dt;
       secs.add(sec);
       if (!never && sec <= 3.0 + 1e-9) ++within;
+      if (last_wrong_strict + 1 < frame && (last_wrong_strict + 2) * dt <= 3.0 + 1e-9)
+        ++within_strict;
       nav.stop();
       if (!spec.quiet)
         std::fprintf(stderr, "  start %zu at %.0f s of the route: right after %.1f s%s\n", k,
@@ -338,7 +346,8 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     std::snprintf(
         b, sizeof b,
         "{\"world\": \"%s\", \"scenario\": \"relocalize\", \"seed\": %llu, \"success\": %s,\n"
-        " \"relocalize\": {\"starts\": %zu, \"within_3s\": %zu, \"window_s\": %.1f, "
+        " \"relocalize\": {\"starts\": %zu, \"within_3s\": %zu, \"within_3s_strict\": %zu, "
+        "\"window_s\": %.1f, "
         "\"seconds\": %s},\n"
         " \"loop_closure\": %s,\n"
         " \"node_accuracy\": %.4f, \"nodes\": %zu, \"frames\": %zu,\n"
@@ -346,8 +355,8 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         " \"rig\": {\"antisymmetry_error_deg\": %.3f, \"circular_error_deg\": %.3f},"
         " \"wall_time_s\": %.1f}\n",
         world.name.c_str(), static_cast<unsigned long long>(seed), rep.success ? "true" : "false",
-        spec.starts, within, window_s, secs.json().c_str(), lc_json, rep.node_accuracy,
-        graph.activeCount(), frames_r, ms_reloc.pct(0.5), ms_reloc.pct(0.95),
+        spec.starts, within, within_strict, window_s, secs.json().c_str(), lc_json,
+        rep.node_accuracy, graph.activeCount(), frames_r, ms_reloc.pct(0.5), ms_reloc.pct(0.95),
         rig.antisymmetry_error_deg, rig.circular_error_deg, rep.wall_s);
     rep.json = b;
     const std::string rp = (fs::path(spec.out) / "report.json").string();

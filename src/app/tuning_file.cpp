@@ -63,6 +63,9 @@ core::Tuning read(config::Reader& r) {
     t.guide.arrive_dwell_s = s->number("arrive_dwell_s", 0, 600, t.guide.arrive_dwell_s);
     t.guide.arrive_dwell_factor =
         s->number("arrive_dwell_factor", 1, 20, t.guide.arrive_dwell_factor);
+    t.guide.arrive_pass_factor = s->number("arrive_pass_factor", 0, 20, t.guide.arrive_pass_factor);
+    t.guide.arrive_pass_rise_deg =
+        s->number("arrive_pass_rise_deg", 0.5, 90, t.guide.arrive_pass_rise_deg);
     t.guide.ahead_gain = s->number("ahead_gain", 0, 5, t.guide.ahead_gain);
     t.guide.ahead_cone_deg = s->number("ahead_cone_deg", 10, 180, t.guide.ahead_cone_deg);
     t.guide.track_jump_hops =

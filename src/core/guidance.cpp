@@ -124,6 +124,8 @@ void Guide::setGoal(uint32_t goal) {
   clock_s_ = 0;
   goal_held_s_ = 0;
   goal_best_parallax_ = -1;
+  visit_best_ = -1;
+  visit_frames_ = 0;
   goal_best_at_s_ = 0;
 }
 
@@ -242,13 +244,35 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
           goal_view.parallax_deg <= t_.guide.arrive_dwell_factor * t_.guide.arrive_parallax_deg)
         on_spot = true;
     }
-    if (held && on_spot && ++arrive_frames_ >= 5) {
+    // ... or walking past it: a person who walks on at full pace holds the goal for under a
+    // second (home: 0.1 m from it, 5 frames short). The parallax passes through its least at
+    // the nearest point; once it has been within arrive_pass_factor of the gate in this visit
+    // and has risen again by arrive_pass_rise_deg, or the estimate has moved on, the spot is
+    // just behind.
+    const double pass_gate = t_.guide.arrive_pass_factor * t_.guide.arrive_parallax_deg;
+    if (goal_view.valid && held) {
+      visit_best_ =
+          visit_best_ < 0 ? goal_view.parallax_deg : std::min(visit_best_, goal_view.parallax_deg);
+      ++visit_frames_;
+    }
+    const bool passed = pass_gate > 0 && held && goal_view.valid && visit_best_ >= 0 &&
+                        visit_best_ <= pass_gate &&
+                        goal_view.parallax_deg >= visit_best_ + t_.guide.arrive_pass_rise_deg;
+    if ((held && on_spot && ++arrive_frames_ >= 5) || passed) {
       out.cue.kind = CueKind::Arrived;
       return out;
     }
   } else {
+    const bool passed = visit_frames_ >= 2 && visit_best_ >= 0 &&
+                        visit_best_ <= t_.guide.arrive_pass_factor * t_.guide.arrive_parallax_deg;
     arrive_frames_ = 0;
     goal_held_s_ = 0;
+    visit_frames_ = 0;
+    visit_best_ = -1;
+    if (passed) {
+      out.cue.kind = CueKind::Arrived;
+      return out;
+    }
   }
   // Next via point: the node after this one on the shortest path to the goal.
   const auto path = g_.path(est.node, goal_);

@@ -120,6 +120,8 @@ class Guide {
   double clock_s_ = 0;      // time guided so far
   double goal_held_s_ = 0;  // how long the goal node has held the belief
   double goal_best_parallax_ = -1, goal_best_at_s_ = 0;  // least parallax at the goal, and when
+  double visit_best_ = -1;  // least parallax while the goal has held the belief, this visit
+  int visit_frames_ = 0;    // frames of this visit with the parallax measured
   void setGoal(uint32_t goal);
   int lost_frames_ = 0;
   // γ tracking: the rotation since the previous frame (many matches, little parallax) predicts γ;

@@ -63,6 +63,10 @@ struct Tuning {
     // circles round the spot without reaching it); 0: no dwell rule.
     double arrive_dwell_s = 5;
     double arrive_dwell_factor = 3;
+    // ... or passing it: the least parallax of a visit within this factor of the gate, and the
+    // parallax risen again by arrive_pass_rise_deg (or the estimate moved on); 0: off.
+    double arrive_pass_factor = 2;
+    double arrive_pass_rise_deg = 3;
     // Path following: the cue is turned by this share of the difference between the rotation
     // measured on the landmarks ahead (within ahead_cone_deg of the way to go) and the tracked
     // one (free of parallax), which steers a walker who has drifted sideways back onto the

@@ -417,3 +417,37 @@ TEST_F(ChainGraph, TheCueHoldsItsDirectionWhileTheBodyTurns) {
     EXPECT_NEAR(s.cue.direction_body_deg, -turned, 4.0) << "the way on is now to the right";
   }
 }
+
+// A person who walks on past the goal at full pace holds it for a moment only: the unit says
+// "arrived" as the view of the goal's spot passes by (parallax least, then the estimate moves
+// on), not only after five frames standing on it.
+TEST_F(ChainGraph, ArrivesWhenWalkingPastTheGoal) {
+  // The views jitter by a pixel or two (a view identical to the node's has no parallax to
+  // measure at all, and arrives by the belief alone).
+  auto jittered = [](const FeatureSet& v, std::mt19937& rng) {
+    std::uniform_real_distribution<float> U(-2.0f, 2.0f);
+    FeatureSet out(DescriptorKind::Orb, v.size());
+    for (size_t i = 0; i < v.size(); ++i) {
+      Feature f = v.feature(i);
+      f.x += U(rng);
+      out.push(f, v.descriptor(i));
+    }
+    return out;
+  };
+  for (const double pass : {2.0, 0.0}) {
+    tuning.guide.arrive_pass_factor = pass;
+    std::mt19937 rng(16);
+    Guide g(*graph, rig, tuning);
+    g.start(11, 8);
+    bool arrived = false;
+    double parallax = -1;
+    for (uint32_t n : {11u, 10u, 9u, 8u, 7u, 6u})
+      for (int k = 0; k < (n == 8u ? 3 : 5) && !arrived; ++k) {
+        const GuideStep st = g.step(jittered(revisit(places[n], rng, 0.7), rng), 0.1);
+        if (st.node == 8u && st.goal_parallax_deg >= 0) parallax = st.goal_parallax_deg;
+        arrived = st.cue.kind == CueKind::Arrived;
+      }
+    EXPECT_GE(parallax, 0.0) << "the goal's parallax was measured";
+    EXPECT_EQ(arrived, pass > 0) << "arrive_pass_factor " << pass;
+  }
+}
