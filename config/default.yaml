@@ -9,6 +9,8 @@ features:
   track_cone_deg: 35      # the rotation since the last frame is voted by the matches within
                           # this of straight ahead or behind (camera 0 faces ahead), which
                           # walking moves least; 90: all [5, 90]
+  max_turn_rate_deg_s: 360  # a rotation since the last frame faster than this is a wrong peak
+                          # (cameras 90° apart, walls alike), not a turn [30, 3600]
 graph:
   new_node_similarity: 48 # δ on Ψ (mean Hamming distance for ORB) [1, 256]
   max_nodes: 4000         # place-graph capacity [10, 100000]

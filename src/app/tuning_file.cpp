@@ -22,6 +22,8 @@ core::Tuning read(config::Reader& r) {
     t.features.min_matches =
         static_cast<int>(s->integer("min_matches", 4, 200, t.features.min_matches));
     t.features.track_cone_deg = s->number("track_cone_deg", 5, 90, t.features.track_cone_deg);
+    t.features.max_turn_rate_deg_s =
+        s->number("max_turn_rate_deg_s", 30, 3600, t.features.max_turn_rate_deg_s);
   }
   if (auto s = r.optionalChild("graph")) {
     t.graph.new_node_similarity =

@@ -166,6 +166,8 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   if (prev_obs_.size() > 0)
     d = frameRotation(rig_, obs, prev_obs_, static_cast<float>(t_.features.ratio),
                       t_.features.track_cone_deg, vo_matches_);
+  if (d.valid && std::fabs(d.gamma_deg) > t_.features.max_turn_rate_deg_s * std::max(dt_s, 0.02))
+    d.valid = false;
   if (d.valid) turned_deg_ = wrapDeg(turned_deg_ + d.gamma_deg);
   if (track_valid_ && prev_obs_.size() > 0) {
     if (d.valid) {

@@ -47,6 +47,7 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
     track_deg_ = 0;
     track_valid_ = true;
     prev_obs_.assign(obs);
+    prev_t_s_ = t_s;
     return r;
   }
   Node& last = nodes_[resolve(last_)];
@@ -61,7 +62,7 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
   const bool moved_on = r.sim.matches < t_.graph.new_node_overlap * ref_matches_;
   if ((r.sim.psi > t_.graph.new_node_similarity || unrelated || moved_on) && !full()) {
     // The rotation between the two frames: the tracked one, else this frame's own (weak) one.
-    const bool known = updateTrack(obs, rot, rig);
+    const bool known = updateTrack(obs, t_s, rot, rig);
     const double frame_rot = known       ? track_deg_
                              : rot.valid ? rot.gamma_deg
                                          : std::numeric_limits<double>::quiet_NaN();
@@ -71,7 +72,7 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
   }
   // The heading walked (relative to the last node's frame): the tracked rotation, else this
   // frame's own measurement when it is fair.
-  const bool tracked = updateTrack(obs, rot, rig);
+  const bool tracked = updateTrack(obs, t_s, rot, rig);
   if (tracked || (rot.valid && rot.confidence > 0.2)) {
     const double g = tracked ? track_deg_ : rot.gamma_deg;
     dep_sx_ += std::cos(g * M_PI / 180.0);
@@ -119,13 +120,15 @@ uint32_t PlaceGraph::finish(double t_s) {
                        track_valid_ ? track_deg_ : std::numeric_limits<double>::quiet_NaN());
 }
 
-bool PlaceGraph::updateTrack(const FeatureSet& obs, const Rotation& rot, const RigModel& rig) {
+bool PlaceGraph::updateTrack(const FeatureSet& obs, double t_s, const Rotation& rot,
+                             const RigModel& rig) {
   const bool strong = rot.confident();
   bool stepped = false;
   if (track_valid_ && prev_obs_.size() > 0) {
     const Rotation d = frameRotation(rig, obs, prev_obs_, static_cast<float>(t_.features.ratio),
                                      t_.features.track_cone_deg, track_matches_);
-    if (d.valid) {
+    const double dt = std::max(t_s - prev_t_s_, 0.02);
+    if (d.valid && std::fabs(d.gamma_deg) <= t_.features.max_turn_rate_deg_s * dt) {
       track_deg_ = wrapDeg(track_deg_ + d.gamma_deg);
       stepped = true;
     }
@@ -138,6 +141,7 @@ bool PlaceGraph::updateTrack(const FeatureSet& obs, const Rotation& rot, const R
     track_deg_ = wrapDeg(track_deg_ + t_.guide.gamma_gain * wrapDeg(rot.gamma_deg - track_deg_));
   }
   prev_obs_.assign(obs);
+  prev_t_s_ = t_s;
   ++frames_since_node_;
   return track_valid_;
 }

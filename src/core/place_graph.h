@@ -107,7 +107,8 @@ class PlaceGraph {
   std::vector<Match> track_matches_;
   double track_deg_ = 0;
   bool track_valid_ = false;
-  bool updateTrack(const FeatureSet& obs, const Rotation& rot, const RigModel& rig);
+  bool updateTrack(const FeatureSet& obs, double t_s, const Rotation& rot, const RigModel& rig);
+  double prev_t_s_ = 0;  // the time of prev_obs_
   // Adds a node made from `obs`, linked both ways to the last one (frame rotation `frame_rot`,
   // tracked when `known`).
   uint32_t addLinkedNode(const FeatureSet& obs, double t_s, bool known, double frame_rot);
