@@ -50,9 +50,11 @@ guide:
                           # belief this long and its parallax has not improved for as long (in
                           # a small room the person circles the spot); 0: off [0, 600]
   arrive_dwell_factor: 3  # [1, 20]
-  arrive_pass_factor: 2   # ... or walking past it: the least parallax of the visit within this
+  arrive_pass_factor: 0   # ... or walking past it: the least parallax of the visit within this
                           # factor of arrive_parallax_deg, then risen again by
-                          # arrive_pass_rise_deg or the estimate moved on; 0: off [0, 20]
+                          # arrive_pass_rise_deg or the estimate moved on; 0: off. At 2: home
+                          # point-to-point seeds 100-103 0 -> 4 of 4, but "arrived" 3.9 and
+                          # 14 m short in office-loop and atrium replays (seeds 1-3) [0, 20]
   arrive_pass_rise_deg: 3 # [0.5, 90]
   ahead_gain: 1           # path following: the cue turns by this share of (rotation on the
                           # landmarks ahead − tracked rotation), the parallax of drifting

@@ -68,7 +68,7 @@ struct Tuning {
     double arrive_dwell_factor = 3;
     // ... or passing it: the least parallax of a visit within this factor of the gate, and the
     // parallax risen again by arrive_pass_rise_deg (or the estimate moved on); 0: off.
-    double arrive_pass_factor = 2;
+    double arrive_pass_factor = 0;
     double arrive_pass_rise_deg = 3;
     // Path following: the cue is turned by this share of the difference between the rotation
     // measured on the landmarks ahead (within ahead_cone_deg of the way to go) and the tracked
