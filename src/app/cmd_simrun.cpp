@@ -323,11 +323,14 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       }
       // Frame k's estimate comes (k + 1)·dt after the start; right from the frame after the
       // last wrong one. Wrong on the last frame counts as never (the whole window).
+      auto rightAfter = [&](long wrong) {
+        return wrong + 1 >= frame ? window_s : static_cast<double>(wrong + 2) * dt;
+      };
       const bool never = last_wrong + 1 >= frame;
-      const double sec = never ? window_s : static_cast<double>(last_wrong + 2) * dt;
+      const double sec = rightAfter(last_wrong);
       secs.add(sec);
       if (!never && sec <= 3.0 + 1e-9) ++within;
-      if (last_wrong_strict + 1 < frame && (last_wrong_strict + 2) * dt <= 3.0 + 1e-9)
+      if (last_wrong_strict + 1 < frame && rightAfter(last_wrong_strict) <= 3.0 + 1e-9)
         ++within_strict;
       nav.stop();
       if (!spec.quiet)

@@ -165,9 +165,8 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   Rotation d;
   if (prev_obs_.size() > 0)
     d = frameRotation(rig_, obs, prev_obs_, static_cast<float>(t_.features.ratio),
-                      t_.features.track_cone_deg, vo_matches_);
-  if (d.valid && std::fabs(d.gamma_deg) > t_.features.max_turn_rate_deg_s * std::max(dt_s, 0.02))
-    d.valid = false;
+                      t_.features.track_cone_deg,
+                      t_.features.max_turn_rate_deg_s * std::max(dt_s, 0.02), vo_matches_);
   if (d.valid) turned_deg_ = wrapDeg(turned_deg_ + d.gamma_deg);
   if (track_valid_ && prev_obs_.size() > 0) {
     if (d.valid) {
@@ -226,6 +225,7 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   Homing goal_view;
   if (est.node == goal_ && t_.guide.arrive_parallax_deg > 0)
     goal_view = homingTo(obs, goal_, filter_.mapMatches());
+  const double pass_gate = t_.guide.arrive_pass_factor * t_.guide.arrive_parallax_deg;
   if (est.node == goal_) {
     // Arrived only when the goal node itself (not its neighbourhood) holds the belief, and (when
     // measured) the view is that of the goal's own spot — or as near to it as the person gets:
@@ -251,7 +251,6 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     // the nearest point; once it has been within arrive_pass_factor of the gate in this visit
     // and has risen again by arrive_pass_rise_deg, or the estimate has moved on, the spot is
     // just behind.
-    const double pass_gate = t_.guide.arrive_pass_factor * t_.guide.arrive_parallax_deg;
     if (goal_view.valid && held) {
       visit_best_ =
           visit_best_ < 0 ? goal_view.parallax_deg : std::min(visit_best_, goal_view.parallax_deg);
@@ -265,8 +264,7 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
       return out;
     }
   } else {
-    const bool passed = visit_frames_ >= 2 && visit_best_ >= 0 &&
-                        visit_best_ <= t_.guide.arrive_pass_factor * t_.guide.arrive_parallax_deg;
+    const bool passed = visit_frames_ >= 2 && visit_best_ >= 0 && visit_best_ <= pass_gate;
     arrive_frames_ = 0;
     goal_held_s_ = 0;
     visit_frames_ = 0;

@@ -74,7 +74,7 @@ struct GuideStep {
   double raw_direction_deg = 0;  // before smoothing
   double confidence = 0;
   double goal_parallax_deg = -1;  // median parallax against the goal's view (-1: not measured)
-  double lateral_deg = 0;  // rotation ahead − all round: a sideways offset's parallax (0: none)
+  double lateral_deg = 0;  // rotation ahead − tracked: a sideways offset's parallax (0: none)
   int ahead_votes = -1;    // matches that voted for the rotation ahead (-1: not measured)
 };
 

@@ -229,10 +229,11 @@ Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const Feat
 }
 
 Rotation frameRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& prev,
-                       float ratio, double axis_cone_deg, std::vector<Match>& scratch) {
+                       float ratio, double axis_cone_deg, double max_abs_deg,
+                       std::vector<Match>& scratch) {
   matchFeatures(now, prev, ratio, scratch);
   Rotation d = relativeRotation(rig, now, prev, scratch, 2.0, axis_cone_deg);
-  if (d.votes < 8) d.valid = false;
+  if (d.votes < 8 || std::fabs(d.gamma_deg) > max_abs_deg) d.valid = false;
   return d;
 }
 

@@ -62,8 +62,11 @@ Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const Feat
 
 // The rotation since the previous frame, which tracking integrates (many matches, little
 // parallax): `now` matched against `prev` into `scratch`, voted along the walk's axis; invalid
-// unless at least 8 matches agree. One definition for recording and guidance.
+// unless at least 8 matches agree, and invalid beyond max_abs_deg (a turn faster than a person
+// turns is a wrong peak: cameras 90° apart, a room's walls alike). One definition for recording
+// and guidance.
 Rotation frameRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& prev,
-                       float ratio, double axis_cone_deg, std::vector<Match>& scratch);
+                       float ratio, double axis_cone_deg, double max_abs_deg,
+                       std::vector<Match>& scratch);
 
 }  // namespace bodynav::core
