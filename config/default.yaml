@@ -50,12 +50,21 @@ guide:
                           # belief this long and its parallax has not improved for as long (in
                           # a small room the person circles the spot); 0: off [0, 600]
   arrive_dwell_factor: 3  # [1, 20]
-  arrive_pass_factor: 0   # ... or walking past it: the least parallax of the visit within this
-                          # factor of arrive_parallax_deg, then risen again by
-                          # arrive_pass_rise_deg or the estimate moved on; 0: off. At 2: home
-                          # point-to-point seeds 100-103 0 -> 4 of 4, but "arrived" 3.9 and
-                          # 14 m short in office-loop and atrium replays (seeds 1-3) [0, 20]
+  arrive_pass_factor: 1   # ... or walking past it: within one visit of the goal, the running
+                          # median of the parallax (arrive_pass_frames) fell to within this
+                          # factor of arrive_parallax_deg and rose again by arrive_pass_rise_deg;
+                          # 0: off [0, 20]
   arrive_pass_rise_deg: 3 # [0.5, 90]
+  arrive_pass_frames: 3   # frames in the running median (one frame's parallax is noisy) [1, 9]
+  blocked_s: 2            # blocked: the view has not moved (against the view this long
+                          # before: parallax at most blocked_parallax_deg, at least
+                          # blocked_share of it matched again) while the belt said go: lead
+                          # back to the current node's spot for up to retreat_s; 0: off. Home
+                          # seeds 100-103: 4 -> 7 of 12; atrium, office-loop 100-101: the same
+                          # 10 of 12 [0, 60]
+  blocked_parallax_deg: 2 # [0, 45]
+  blocked_share: 0.2      # [0, 1]
+  retreat_s: 6            # [0, 60]
   ahead_gain: 1           # path following: the cue turns by this share of (rotation on the
                           # landmarks ahead − tracked rotation), the parallax of drifting
                           # sideways, which steers back onto the taught path; 0: off [0, 5]

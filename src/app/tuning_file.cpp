@@ -68,6 +68,13 @@ core::Tuning read(config::Reader& r) {
     t.guide.arrive_pass_factor = s->number("arrive_pass_factor", 0, 20, t.guide.arrive_pass_factor);
     t.guide.arrive_pass_rise_deg =
         s->number("arrive_pass_rise_deg", 0.5, 90, t.guide.arrive_pass_rise_deg);
+    t.guide.arrive_pass_frames =
+        static_cast<int>(s->integer("arrive_pass_frames", 1, 9, t.guide.arrive_pass_frames));
+    t.guide.blocked_s = s->number("blocked_s", 0, 60, t.guide.blocked_s);
+    t.guide.blocked_parallax_deg =
+        s->number("blocked_parallax_deg", 0, 45, t.guide.blocked_parallax_deg);
+    t.guide.blocked_share = s->number("blocked_share", 0, 1, t.guide.blocked_share);
+    t.guide.retreat_s = s->number("retreat_s", 0, 60, t.guide.retreat_s);
     t.guide.ahead_gain = s->number("ahead_gain", 0, 5, t.guide.ahead_gain);
     t.guide.ahead_cone_deg = s->number("ahead_cone_deg", 10, 180, t.guide.ahead_cone_deg);
     t.guide.track_jump_hops =

@@ -131,6 +131,7 @@ void Guide::setGoal(uint32_t goal) {
 
 void Guide::start(uint32_t from, uint32_t goal) {
   setGoal(goal);
+  still_ref_at_s_ = retreat_until_s_ = -1;
   track_valid_ = false;
   filter_.reset(from);
   have_dir_ = false;
@@ -139,6 +140,7 @@ void Guide::start(uint32_t from, uint32_t goal) {
 
 void Guide::startLost(uint32_t goal) {
   setGoal(goal);
+  still_ref_at_s_ = retreat_until_s_ = -1;
   track_valid_ = false;
   filter_.resetUniform();
   have_dir_ = false;
@@ -248,31 +250,30 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     }
     // ... or walking past it: a person who walks on at full pace holds the goal for under a
     // second (home: 0.1 m from it, 5 frames short). The parallax passes through its least at
-    // the nearest point; once it has been within arrive_pass_factor of the gate in this visit
-    // and has risen again by arrive_pass_rise_deg, or the estimate has moved on, the spot is
-    // just behind.
-    if (goal_view.valid && held) {
-      visit_best_ =
-          visit_best_ < 0 ? goal_view.parallax_deg : std::min(visit_best_, goal_view.parallax_deg);
-      ++visit_frames_;
+    // the nearest point; once its running median has been within arrive_pass_factor of the
+    // gate in this visit and has risen again by arrive_pass_rise_deg, the spot is just behind.
+    bool passed = false;
+    if (pass_gate > 0 && goal_view.valid && held) {
+      const int k = std::clamp(t_.guide.arrive_pass_frames, 1, kMaxPassFrames);
+      visit_par_[visit_frames_++ % k] = goal_view.parallax_deg;
+      if (visit_frames_ >= k) {
+        double last[kMaxPassFrames];
+        std::copy(visit_par_, visit_par_ + k, last);
+        std::nth_element(last, last + k / 2, last + k);
+        const double median = last[k / 2];
+        visit_best_ = visit_best_ < 0 ? median : std::min(visit_best_, median);
+        passed = visit_best_ <= pass_gate && median >= visit_best_ + t_.guide.arrive_pass_rise_deg;
+      }
     }
-    const bool passed = pass_gate > 0 && held && goal_view.valid && visit_best_ >= 0 &&
-                        visit_best_ <= pass_gate &&
-                        goal_view.parallax_deg >= visit_best_ + t_.guide.arrive_pass_rise_deg;
     if ((held && on_spot && ++arrive_frames_ >= 5) || passed) {
       out.cue.kind = CueKind::Arrived;
       return out;
     }
   } else {
-    const bool passed = visit_frames_ >= 2 && visit_best_ >= 0 && visit_best_ <= pass_gate;
     arrive_frames_ = 0;
     goal_held_s_ = 0;
     visit_frames_ = 0;
     visit_best_ = -1;
-    if (passed) {
-      out.cue.kind = CueKind::Arrived;
-      return out;
-    }
   }
   // Next via point: the node after this one on the shortest path to the goal.
   const auto path = g_.path(est.node, goal_);
@@ -297,7 +298,47 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     return out;
   }
   double raw = wrapDeg(dep - rot.gamma_deg);
-  if (goal_view.valid && goal_view.consistency >= t_.guide.homing_min_consistency) {
+  if (t_.guide.blocked_s > 0) {
+    // Blocked: the view blocked_s ago against this one, the turning taken out. A person held
+    // by a wall beside a door (a step beside the taught path, the way on pointing through the
+    // wall) sees the same view while the belt says go (home: 20 s at the kitchen door).
+    if (still_ref_at_s_ < 0 || !have_dir_) {
+      still_ref_.assign(obs);
+      still_ref_at_s_ = clock_s_;
+    } else if (clock_s_ - still_ref_at_s_ >= t_.guide.blocked_s - 1e-9) {
+      matchFeatures(obs, still_ref_, static_cast<float>(t_.features.ratio), homing_matches_);
+      const Homing mv = homingDirection(rig_, obs, still_ref_, homing_matches_);
+      out.moved_share = static_cast<double>(homing_matches_.size()) /
+                        static_cast<double>(std::max<size_t>(1, obs.size()));
+      if (mv.landmarks >= 4) {
+        out.moved_deg = mv.parallax_deg;
+        // Both: the matches favour the landmarks that changed least (far ones), so the
+        // parallax alone stays under a degree over a metre walked; the share matched again
+        // alone is high wherever the view is far.
+        if (mv.parallax_deg <= t_.guide.blocked_parallax_deg &&
+            out.moved_share >= t_.guide.blocked_share && retreat_until_s_ < clock_s_) {
+          retreat_node_ = est.node;
+          retreat_until_s_ = clock_s_ + t_.guide.retreat_s;
+        }
+      }
+      still_ref_.assign(obs);
+      still_ref_at_s_ = clock_s_;
+    }
+    if (clock_s_ < retreat_until_s_ && est.node == retreat_node_) {
+      const Homing back = homingTo(obs, est.node, filter_.mapMatches());
+      if (back.valid && back.parallax_deg <= t_.guide.arrive_parallax_deg) {
+        retreat_until_s_ = -1;  // back on the spot: on again
+      } else if (back.valid && back.consistency >= t_.guide.homing_min_consistency) {
+        raw = back.direction_deg;
+        out.retreat = true;
+      }
+    } else {
+      retreat_until_s_ = -1;  // timed out, or the estimate moved on
+    }
+  }
+  if (out.retreat) {
+    // Leading back to the node's spot (above).
+  } else if (goal_view.valid && goal_view.consistency >= t_.guide.homing_min_consistency) {
     raw = goal_view.direction_deg;  // the last metres: toward the goal's own spot
   } else {
     if (t_.guide.ahead_gain > 0 && meas.valid) {

@@ -74,8 +74,11 @@ struct GuideStep {
   double raw_direction_deg = 0;  // before smoothing
   double confidence = 0;
   double goal_parallax_deg = -1;  // median parallax against the goal's view (-1: not measured)
-  double lateral_deg = 0;  // rotation ahead − tracked: a sideways offset's parallax (0: none)
-  int ahead_votes = -1;    // matches that voted for the rotation ahead (-1: not measured)
+  double lateral_deg = 0;   // rotation ahead − tracked: a sideways offset's parallax (0: none)
+  int ahead_votes = -1;     // matches that voted for the rotation ahead (-1: not measured)
+  double moved_deg = -1;    // parallax against the view blocked_s ago (-1: not measured now)
+  bool retreat = false;     // blocked: leading back to the node's own spot
+  double moved_share = -1;  // share of the view matched again in the view blocked_s ago
 };
 
 // Reactive heading (Şahin, design notes): from matched features seen now and in a target view,
@@ -120,8 +123,12 @@ class Guide {
   double clock_s_ = 0;      // time guided so far
   double goal_held_s_ = 0;  // how long the goal node has held the belief
   double goal_best_parallax_ = -1, goal_best_at_s_ = 0;  // least parallax at the goal, and when
-  double visit_best_ = -1;  // least parallax while the goal has held the belief, this visit
-  int visit_frames_ = 0;    // frames of this visit with the parallax measured
+  // This visit of the goal (while it holds the belief): the last parallaxes measured (a ring),
+  // how many, and the least of their running median.
+  static constexpr int kMaxPassFrames = 9;
+  double visit_par_[kMaxPassFrames] = {};
+  int visit_frames_ = 0;
+  double visit_best_ = -1;
   void setGoal(uint32_t goal);
   int lost_frames_ = 0;
   // γ tracking: the rotation since the previous frame (many matches, little parallax) predicts γ;
@@ -130,6 +137,11 @@ class Guide {
   // The reactive heading toward `node`'s view from obs's `matches` with it (none: too few).
   Homing homingTo(const FeatureSet& obs, uint32_t node, const std::vector<Match>& matches) const;
   std::vector<Match> vo_matches_, homing_matches_, ahead_matches_;
+  // Blocked (guide.blocked_s): the view to compare with, when it was taken, and the retreat.
+  FeatureSet still_ref_;
+  double still_ref_at_s_ = -1;
+  double retreat_until_s_ = -1;
+  uint32_t retreat_node_ = kNoNode;
   bool track_valid_ = false;
   double track_gamma_deg_ = 0;
   uint32_t track_node_ = kNoNode;

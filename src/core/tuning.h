@@ -66,10 +66,23 @@ struct Tuning {
     // circles round the spot without reaching it); 0: no dwell rule.
     double arrive_dwell_s = 5;
     double arrive_dwell_factor = 3;
-    // ... or passing it: the least parallax of a visit within this factor of the gate, and the
-    // parallax risen again by arrive_pass_rise_deg (or the estimate moved on); 0: off.
-    double arrive_pass_factor = 0;
+    // ... or passing it: within one visit (the goal holding the belief), the parallax's running
+    // median over arrive_pass_frames measured frames fell to within this factor of the gate
+    // and rose again by arrive_pass_rise_deg; 0: off. (The median: one frame's parallax jumps
+    // by 10° and more at a few metres, and a single low frame said "arrived" 3.8 m away.)
+    double arrive_pass_factor = 1;
     double arrive_pass_rise_deg = 3;
+    int arrive_pass_frames = 3;
+    // Blocked: when the view has not moved (against the view blocked_s earlier: parallax, the
+    // body's turning taken out, at most blocked_parallax_deg, and at least blocked_share of it
+    // matched again) while the belt said go, the
+    // person is held by a wall (beside a door, the cue pointing through it): the belt leads
+    // back to the current node's own spot (reactive heading) for up to retreat_s, or until
+    // the parallax to it is within arrive_parallax_deg, then on again. 0: off.
+    double blocked_s = 2;
+    double blocked_parallax_deg = 2;
+    double blocked_share = 0.2;
+    double retreat_s = 6;
     // Path following: the cue is turned by this share of the difference between the rotation
     // measured on the landmarks ahead (within ahead_cone_deg of the way to go) and the tracked
     // one (free of parallax), which steers a walker who has drifted sideways back onto the

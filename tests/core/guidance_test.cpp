@@ -245,18 +245,31 @@ TEST_F(ChainGraph, OneNodePerPlaceWithDepartureBearings) {
   }
 }
 
+// Graphs recorded from scratch: one place seen for four frames (one node), then whatever the
+// test walks next.
+class PlaceGraphEdges : public ::testing::Test {
+ protected:
+  // Starts `graph` on a place of its own (seeded), its first node made.
+  void startAt(size_t per_camera, unsigned seed) {
+    tuning.graph.max_nodes = 16;
+    tuning.features.per_camera = per_camera;
+    rng.seed(seed);
+    p = place(rng);
+    graph = std::make_unique<PlaceGraph>(tuning, DescriptorKind::Orb);
+    for (int k = 0; k < 4; ++k) graph->observe(revisit(p, rng, 0.95), k * 0.1, rig);
+    ASSERT_EQ(graph->size(), 1u);
+  }
+  Tuning tuning;
+  std::mt19937 rng;
+  FeatureSet p{DescriptorKind::Orb, 0};
+  const RigModel rig = flatRig();
+  std::unique_ptr<PlaceGraph> graph;
+};
+
 // A turn on the spot between two nodes: the way back from the new node is not straight behind but
 // turned by the rotation between the two nodes' frames.
-TEST(PlaceGraphEdges, WayBackAfterACornerIsTurned) {
-  Tuning tuning;
-  tuning.graph.max_nodes = 16;
-  tuning.features.per_camera = 50;
-  std::mt19937 rng(11);
-  const FeatureSet p = place(rng);
-  const RigModel rig = flatRig();
-  PlaceGraph graph(tuning, DescriptorKind::Orb);
-  for (int k = 0; k < 4; ++k) graph.observe(revisit(p, rng, 0.95), k * 0.1, rig);
-  ASSERT_EQ(graph.size(), 1u);
+TEST_F(PlaceGraphEdges, WayBackAfterACornerIsTurned) {
+  ASSERT_NO_FATAL_FAILURE(startAt(50, 11));
   // The body turned left by 90°: what camera c saw is now seen by the camera 90° to its right.
   FeatureSet turned = revisit(p, rng, 0.3);
   FeatureSet view(DescriptorKind::Orb, turned.size());
@@ -265,10 +278,10 @@ TEST(PlaceGraphEdges, WayBackAfterACornerIsTurned) {
     f.camera = static_cast<uint8_t>((f.camera + 3) % 4);  // 0 → -90°, 90° → 0, ...
     view.push(f, turned.descriptor(i));
   }
-  graph.observe(view, 0.5, rig);
-  ASSERT_EQ(graph.size(), 2u) << "the turned, thinner view makes a new node";
-  const Edge* fwd = graph.edge(0, 1);
-  const Edge* back = graph.edge(1, 0);
+  graph->observe(view, 0.5, rig);
+  ASSERT_EQ(graph->size(), 2u) << "the turned, thinner view makes a new node";
+  const Edge* fwd = graph->edge(0, 1);
+  const Edge* back = graph->edge(1, 0);
   ASSERT_TRUE(fwd && back);
   ASSERT_TRUE(std::isfinite(fwd->frame_rotation_deg));
   EXPECT_NEAR(fwd->frame_rotation_deg, 90.0, 3.0);
@@ -280,32 +293,25 @@ TEST(PlaceGraphEdges, WayBackAfterACornerIsTurned) {
 // The frame that makes a new node has little left in common with the last node, so its own
 // rotation against it is weak; the rotation between the two nodes' frames is tracked frame to
 // frame instead (here the body keeps turning in that last frame: only the tracking knows).
-TEST(PlaceGraphEdges, FrameRotationIsTrackedFrameToFrame) {
-  Tuning tuning;
-  tuning.graph.max_nodes = 16;
-  tuning.features.per_camera = 100;
-  std::mt19937 rng(12);
-  const FeatureSet p = place(rng), q = place(rng);  // the place, and what comes into view
-  const RigModel rig = flatRig();
-  PlaceGraph graph(tuning, DescriptorKind::Orb);
-  for (int k = 0; k < 4; ++k) graph.observe(revisit(p, rng, 0.95), k * 0.1, rig);
-  ASSERT_EQ(graph.size(), 1u);
+TEST_F(PlaceGraphEdges, FrameRotationIsTrackedFrameToFrame) {
+  ASSERT_NO_FATAL_FAILURE(startAt(100, 12));
+  const FeatureSet q = place(rng);  // what comes into view
   // Turn left on the spot, 15° a frame, while the next place comes into view.
   for (int k = 1; k <= 6; ++k) {
     FeatureSet view(DescriptorKind::Orb, p.size() + q.size());
     addTurned(revisit(p, rng, 0.95), 15.0 * k, view);
     addTurned(revisit(q, rng, 0.15 * k), 15.0 * k, view);
-    graph.observe(view, 0.4 + 0.1 * k, rig);
-    ASSERT_EQ(graph.size(), 1u) << "frame " << k;
+    graph->observe(view, 0.4 + 0.1 * k, rig);
+    ASSERT_EQ(graph->size(), 1u) << "frame " << k;
   }
   // One more 15°, and the old place is all but gone: a new node.
   FeatureSet view(DescriptorKind::Orb, p.size() + q.size());
   addTurned(revisit(p, rng, 0.03), 105.0, view);
   addTurned(revisit(q, rng, 0.95), 105.0, view);
-  graph.observe(view, 1.1, rig);
-  ASSERT_EQ(graph.size(), 2u);
-  const Edge* fwd = graph.edge(0, 1);
-  const Edge* back = graph.edge(1, 0);
+  graph->observe(view, 1.1, rig);
+  ASSERT_EQ(graph->size(), 2u);
+  const Edge* fwd = graph->edge(0, 1);
+  const Edge* back = graph->edge(1, 0);
   ASSERT_TRUE(fwd && back);
   EXPECT_NEAR(fwd->frame_rotation_deg, 105.0, 3.0);
   EXPECT_NEAR(back->frame_rotation_deg, -105.0, 3.0);
@@ -316,28 +322,21 @@ TEST(PlaceGraphEdges, FrameRotationIsTrackedFrameToFrame) {
 
 // Where the recording stops is where the user stands when they ask for the way home: it becomes
 // a node of its own, linked to the last one with the rotation tracked since.
-TEST(PlaceGraphEdges, TheEndOfARecordingIsANodeOfItsOwn) {
-  Tuning tuning;
-  tuning.graph.max_nodes = 16;
-  tuning.features.per_camera = 100;
-  std::mt19937 rng(14);
-  const FeatureSet p = place(rng);
-  const RigModel rig = flatRig();
-  PlaceGraph graph(tuning, DescriptorKind::Orb);
-  for (int k = 0; k < 4; ++k) graph.observe(revisit(p, rng, 0.95), k * 0.1, rig);
+TEST_F(PlaceGraphEdges, TheEndOfARecordingIsANodeOfItsOwn) {
+  ASSERT_NO_FATAL_FAILURE(startAt(100, 14));
   for (int k = 1; k <= 3; ++k) {  // turning left on the spot, 10° a frame
     FeatureSet view(DescriptorKind::Orb, p.size());
     addTurned(revisit(p, rng, 0.95), 10.0 * k, view);
-    graph.observe(view, 0.3 + 0.1 * k, rig);
+    graph->observe(view, 0.3 + 0.1 * k, rig);
   }
-  ASSERT_EQ(graph.size(), 1u) << "still the same place";
-  EXPECT_EQ(graph.finish(0.7), 1u);
-  ASSERT_EQ(graph.size(), 2u);
-  EXPECT_EQ(graph.last(), 1u);
-  const Edge* fwd = graph.edge(0, 1);
-  ASSERT_TRUE(fwd && graph.edge(1, 0));
+  ASSERT_EQ(graph->size(), 1u) << "still the same place";
+  EXPECT_EQ(graph->finish(0.7), 1u);
+  ASSERT_EQ(graph->size(), 2u);
+  EXPECT_EQ(graph->last(), 1u);
+  const Edge* fwd = graph->edge(0, 1);
+  ASSERT_TRUE(fwd && graph->edge(1, 0));
   EXPECT_NEAR(fwd->frame_rotation_deg, 30.0, 3.0);
-  EXPECT_EQ(graph.finish(0.8), kNoNode) << "nothing walked since the last node";
+  EXPECT_EQ(graph->finish(0.8), kNoNode) << "nothing walked since the last node";
   // A recording that stops right after making a node adds nothing.
   tuning.graph.finish_min_frames = 3;
   PlaceGraph fresh(tuning, DescriptorKind::Orb);
@@ -345,6 +344,52 @@ TEST(PlaceGraphEdges, TheEndOfARecordingIsANodeOfItsOwn) {
   fresh.observe(revisit(p, rng, 0.95), 0.1, rig);
   EXPECT_EQ(fresh.finish(0.2), kNoNode);
   EXPECT_EQ(fresh.size(), 1u);
+}
+
+// A person held by a wall (a step beside the taught path, the way on pointing through the wall)
+// sees the same view while the belt says go: after guide.blocked_s the belt leads back to the
+// node's own spot instead of on into the wall.
+TEST_F(ChainGraph, LeadsBackToTheNodesSpotWhenBlocked) {
+  // Place 3 seen from a step ahead of where its node was made: each landmark's bearing grows
+  // by 12°·sin(bearing) (those abeam fall behind); flatRig: 0.15°/px, bearing falls with x.
+  auto ahead = [this](std::mt19937& rng) {
+    const FeatureSet v = revisit(places[3], rng, 0.8);
+    FeatureSet out(DescriptorKind::Orb, v.size());
+    for (size_t i = 0; i < v.size(); ++i) {
+      Feature f = v.feature(i);
+      const double b = rig.cameras[f.camera].bearingDeg(f.x) * M_PI / 180;
+      f.x -= static_cast<float>(12.0 * std::sin(b) / 0.15);
+      out.push(f, v.descriptor(i));
+    }
+    return out;
+  };
+  for (const double blocked_s : {2.0, 0.0}) {
+    tuning.guide.blocked_s = blocked_s;
+    std::mt19937 rng(17);
+    Guide g(*graph, rig, tuning);
+    g.start(0, 11);
+    for (uint32_t n : {0u, 1u, 2u, 3u})
+      for (int k = 0; k < 4; ++k) g.step(revisit(places[n], rng, 0.8), 0.1);
+    GuideStep s;
+    for (int k = 0; k < 15; ++k) s = g.step(ahead(rng), 0.1);  // held there 1.5 s
+    ASSERT_EQ(s.node, 3u);
+    ASSERT_EQ(s.cue.kind, CueKind::Go);
+    EXPECT_FALSE(s.retreat);
+    EXPECT_NEAR(s.cue.direction_body_deg, 0.0, 15.0) << "on along the chain";
+    bool retreated = false;
+    for (int k = 0; k < 25; ++k) {  // 4 s in all
+      s = g.step(ahead(rng), 0.1);
+      retreated = retreated || s.retreat;
+    }
+    EXPECT_EQ(retreated, blocked_s > 0) << "blocked_s " << blocked_s;
+    if (blocked_s > 0) {
+      EXPECT_EQ(s.cue.kind, CueKind::TurnAround) << "back to the node's spot, behind";
+      EXPECT_GT(std::fabs(s.cue.direction_body_deg), 150.0);
+    } else {
+      EXPECT_EQ(s.cue.kind, CueKind::Go);
+      EXPECT_NEAR(s.cue.direction_body_deg, 0.0, 15.0);
+    }
+  }
 }
 
 TEST_F(ChainGraph, PlannerFindsShortestPaths) {
@@ -419,35 +464,46 @@ TEST_F(ChainGraph, TheCueHoldsItsDirectionWhileTheBodyTurns) {
 }
 
 // A person who walks on past the goal at full pace holds it for a moment only: the unit says
-// "arrived" as the view of the goal's spot passes by (parallax least, then the estimate moves
-// on), not only after five frames standing on it.
+// "arrived" as the view of the goal's spot passes by (the parallax falls to its least and rises
+// again), not only after five frames standing on it. One low frame among high ones is noise.
 TEST_F(ChainGraph, ArrivesWhenWalkingPastTheGoal) {
-  // The views jitter by a pixel or two (a view identical to the node's has no parallax to
-  // measure at all, and arrives by the belief alone).
-  auto jittered = [](const FeatureSet& v, std::mt19937& rng) {
+  // The goal's view from a step to the side: each landmark's bearing moves by p·sin(bearing)
+  // (none ahead and behind, most abeam), the parallax of a sideways offset; plus a pixel or two
+  // of jitter (a view identical to the node's has no parallax to measure at all).
+  auto offset = [this](double p, std::mt19937& rng) {
+    const FeatureSet v = revisit(places[8], rng, 0.7);
     std::uniform_real_distribution<float> U(-2.0f, 2.0f);
     FeatureSet out(DescriptorKind::Orb, v.size());
     for (size_t i = 0; i < v.size(); ++i) {
       Feature f = v.feature(i);
-      f.x += U(rng);
+      const double b = rig.cameras[f.camera].bearingDeg(f.x) * M_PI / 180;
+      f.x += static_cast<float>(p * std::sin(b) / 0.15) + U(rng);  // flatRig: 0.15°/px
       out.push(f, v.descriptor(i));
     }
     return out;
   };
-  for (const double pass : {2.0, 0.0}) {
-    tuning.guide.arrive_pass_factor = pass;
+  auto walk = [&](const std::vector<double>& parallaxes) {
     std::mt19937 rng(16);
     Guide g(*graph, rig, tuning);
     g.start(11, 8);
-    bool arrived = false;
-    double parallax = -1;
-    for (uint32_t n : {11u, 10u, 9u, 8u, 7u, 6u})
-      for (int k = 0; k < (n == 8u ? 3 : 5) && !arrived; ++k) {
-        const GuideStep st = g.step(jittered(revisit(places[n], rng, 0.7), rng), 0.1);
-        if (st.node == 8u && st.goal_parallax_deg >= 0) parallax = st.goal_parallax_deg;
-        arrived = st.cue.kind == CueKind::Arrived;
-      }
-    EXPECT_GE(parallax, 0.0) << "the goal's parallax was measured";
-    EXPECT_EQ(arrived, pass > 0) << "arrive_pass_factor " << pass;
+    for (uint32_t n : {11u, 10u, 9u})
+      for (int k = 0; k < 5; ++k)
+        if (g.step(revisit(places[n], rng, 0.7), 0.1).cue.kind == CueKind::Arrived) return true;
+    double least = 1e9;
+    for (const double p : parallaxes) {
+      const GuideStep st = g.step(offset(p, rng), 0.1);
+      EXPECT_EQ(st.node, 8u);
+      if (st.goal_parallax_deg >= 0) least = std::min(least, st.goal_parallax_deg);
+      if (st.cue.kind == CueKind::Arrived) return true;
+    }
+    EXPECT_LT(least, 1e9) << "the goal's parallax was measured";
+    return false;
+  };
+  const std::vector<double> passing = {12, 8, 4, 2, 4, 8, 12, 16};
+  const std::vector<double> noisy = {16, 12, 2, 12, 16, 12, 16, 20};  // one low frame
+  for (const double pass : {1.0, 0.0}) {
+    tuning.guide.arrive_pass_factor = pass;
+    EXPECT_EQ(walk(passing), pass > 0) << "arrive_pass_factor " << pass;
+    EXPECT_FALSE(walk(noisy)) << "arrive_pass_factor " << pass;
   }
 }
