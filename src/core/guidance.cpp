@@ -298,46 +298,9 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     return out;
   }
   double raw = wrapDeg(dep - rot.gamma_deg);
-  if (t_.guide.blocked_s > 0) {
-    // Blocked: the view blocked_s ago against this one, the turning taken out. A person held
-    // by a wall beside a door (a step beside the taught path, the way on pointing through the
-    // wall) sees the same view while the belt says go (home: 20 s at the kitchen door).
-    if (still_ref_at_s_ < 0 || !have_dir_) {
-      still_ref_.assign(obs);
-      still_ref_at_s_ = clock_s_;
-    } else if (clock_s_ - still_ref_at_s_ >= t_.guide.blocked_s - 1e-9) {
-      matchFeatures(obs, still_ref_, static_cast<float>(t_.features.ratio), homing_matches_);
-      const Homing mv = homingDirection(rig_, obs, still_ref_, homing_matches_);
-      out.moved_share = static_cast<double>(homing_matches_.size()) /
-                        static_cast<double>(std::max<size_t>(1, obs.size()));
-      if (mv.landmarks >= 4) {
-        out.moved_deg = mv.parallax_deg;
-        // Both: the matches favour the landmarks that changed least (far ones), so the
-        // parallax alone stays under a degree over a metre walked; the share matched again
-        // alone is high wherever the view is far.
-        if (mv.parallax_deg <= t_.guide.blocked_parallax_deg &&
-            out.moved_share >= t_.guide.blocked_share && retreat_until_s_ < clock_s_) {
-          retreat_node_ = est.node;
-          retreat_until_s_ = clock_s_ + t_.guide.retreat_s;
-        }
-      }
-      still_ref_.assign(obs);
-      still_ref_at_s_ = clock_s_;
-    }
-    if (clock_s_ < retreat_until_s_ && est.node == retreat_node_) {
-      const Homing back = homingTo(obs, est.node, filter_.mapMatches());
-      if (back.valid && back.parallax_deg <= t_.guide.arrive_parallax_deg) {
-        retreat_until_s_ = -1;  // back on the spot: on again
-      } else if (back.valid && back.consistency >= t_.guide.homing_min_consistency) {
-        raw = back.direction_deg;
-        out.retreat = true;
-      }
-    } else {
-      retreat_until_s_ = -1;  // timed out, or the estimate moved on
-    }
-  }
+  if (t_.guide.blocked_s > 0) checkBlocked(obs, est.node, out, raw);
   if (out.retreat) {
-    // Leading back to the node's spot (above).
+    // Leading back to the node's spot (checkBlocked).
   } else if (goal_view.valid && goal_view.consistency >= t_.guide.homing_min_consistency) {
     raw = goal_view.direction_deg;  // the last metres: toward the goal's own spot
   } else {
@@ -400,6 +363,45 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   out.cue.kind = std::fabs(out.cue.direction_body_deg) > 135.0 ? CueKind::TurnAround : CueKind::Go;
   out.cue.strength = std::clamp(est.confidence, 0.3, 1.0);
   return out;
+}
+
+void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, double& raw) {
+  // Blocked: the view blocked_s ago against this one, the turning taken out. A person held
+  // by a wall beside a door (a step beside the taught path, the way on pointing through the
+  // wall) sees the same view while the belt says go (home: 20 s at the kitchen door).
+  if (still_ref_at_s_ < 0 || !have_dir_) {
+    still_ref_.assign(obs);
+    still_ref_at_s_ = clock_s_;
+  } else if (clock_s_ - still_ref_at_s_ >= t_.guide.blocked_s - 1e-9) {
+    matchFeatures(obs, still_ref_, static_cast<float>(t_.features.ratio), homing_matches_);
+    const Homing mv = homingDirection(rig_, obs, still_ref_, homing_matches_);
+    out.moved_share = static_cast<double>(homing_matches_.size()) /
+                      static_cast<double>(std::max<size_t>(1, obs.size()));
+    if (mv.landmarks >= 4) {
+      out.moved_deg = mv.parallax_deg;
+      // Both: the matches favour the landmarks that changed least (far ones), so the
+      // parallax alone was under a degree on some frames a metre apart (home); the share
+      // matched again alone is high wherever the view is far.
+      if (mv.parallax_deg <= t_.guide.blocked_parallax_deg &&
+          out.moved_share >= t_.guide.blocked_share && retreat_until_s_ < clock_s_) {
+        retreat_node_ = node;
+        retreat_until_s_ = clock_s_ + t_.guide.retreat_s;
+      }
+    }
+    still_ref_.assign(obs);
+    still_ref_at_s_ = clock_s_;
+  }
+  if (clock_s_ < retreat_until_s_ && node == retreat_node_) {
+    const Homing back = homingTo(obs, node, filter_.mapMatches());
+    if (back.valid && back.parallax_deg <= t_.guide.arrive_parallax_deg) {
+      retreat_until_s_ = -1;  // back on the spot: on again
+    } else if (back.valid && back.consistency >= t_.guide.homing_min_consistency) {
+      raw = back.direction_deg;
+      out.retreat = true;
+    }
+  } else {
+    retreat_until_s_ = -1;  // timed out, or the estimate moved on
+  }
 }
 
 Homing Guide::homingTo(const FeatureSet& obs, uint32_t node,

@@ -137,7 +137,10 @@ class Guide {
   // The reactive heading toward `node`'s view from obs's `matches` with it (none: too few).
   Homing homingTo(const FeatureSet& obs, uint32_t node, const std::vector<Match>& matches) const;
   std::vector<Match> vo_matches_, homing_matches_, ahead_matches_;
-  // Blocked (guide.blocked_s): the view to compare with, when it was taken, and the retreat.
+  // Blocked (guide.blocked_s): compares the view with the one blocked_s ago; while blocked at
+  // `node`, sets out.retreat and `raw` to the way back to the node's own spot.
+  void checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, double& raw);
+  // The view to compare with, when it was taken, and the retreat.
   FeatureSet still_ref_;
   double still_ref_at_s_ = -1;
   double retreat_until_s_ = -1;
