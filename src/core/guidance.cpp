@@ -369,7 +369,11 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
   // Blocked: the view blocked_s ago against this one, the turning taken out. A person held
   // by a wall beside a door (a step beside the taught path, the way on pointing through the
   // wall) sees the same view while the belt says go (home: 20 s at the kitchen door).
-  if (still_ref_at_s_ < 0 || !have_dir_) {
+  // A fresh reference after a pause in the cue (lost, the rotation unknown): a person told to
+  // stand still while lost is not blocked when the way is found again.
+  const bool paused = clock_s_ - blocked_seen_s_ > 0.5;
+  blocked_seen_s_ = clock_s_;
+  if (still_ref_at_s_ < 0 || !have_dir_ || paused) {
     still_ref_.assign(obs);
     still_ref_at_s_ = clock_s_;
   } else if (clock_s_ - still_ref_at_s_ >= t_.guide.blocked_s - 1e-9) {

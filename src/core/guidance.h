@@ -143,6 +143,7 @@ class Guide {
   // The view to compare with, when it was taken, and the retreat.
   FeatureSet still_ref_;
   double still_ref_at_s_ = -1;
+  double blocked_seen_s_ = -1;  // when the check last ran
   double retreat_until_s_ = -1;
   uint32_t retreat_node_ = kNoNode;
   bool track_valid_ = false;

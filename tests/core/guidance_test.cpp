@@ -69,6 +69,19 @@ void addTurned(const FeatureSet& src, double deg, FeatureSet& out) {
   }
 }
 
+// A view from a step ahead of where `v` was seen: each landmark's bearing grows by
+// 12°·sin(bearing) (those abeam fall behind); flatRig: 0.15°/px, bearing falls with x.
+FeatureSet seenFromAhead(const FeatureSet& v, const RigModel& rig) {
+  FeatureSet out(DescriptorKind::Orb, v.size());
+  for (size_t i = 0; i < v.size(); ++i) {
+    Feature f = v.feature(i);
+    const double b = rig.cameras[f.camera].bearingDeg(f.x) * M_PI / 180;
+    f.x -= static_cast<float>(12.0 * std::sin(b) / 0.15);
+    out.push(f, v.descriptor(i));
+  }
+  return out;
+}
+
 }  // namespace
 
 TEST(BeltMapping, EightMotors) {
@@ -350,18 +363,9 @@ TEST_F(PlaceGraphEdges, TheEndOfARecordingIsANodeOfItsOwn) {
 // sees the same view while the belt says go: after guide.blocked_s the belt leads back to the
 // node's own spot instead of on into the wall.
 TEST_F(ChainGraph, LeadsBackToTheNodesSpotWhenBlocked) {
-  // Place 3 seen from a step ahead of where its node was made: each landmark's bearing grows
-  // by 12°·sin(bearing) (those abeam fall behind); flatRig: 0.15°/px, bearing falls with x.
+  // Place 3 seen from a step ahead of where its node was made.
   auto ahead = [this](std::mt19937& rng) {
-    const FeatureSet v = revisit(places[3], rng, 0.8);
-    FeatureSet out(DescriptorKind::Orb, v.size());
-    for (size_t i = 0; i < v.size(); ++i) {
-      Feature f = v.feature(i);
-      const double b = rig.cameras[f.camera].bearingDeg(f.x) * M_PI / 180;
-      f.x -= static_cast<float>(12.0 * std::sin(b) / 0.15);
-      out.push(f, v.descriptor(i));
-    }
-    return out;
+    return seenFromAhead(revisit(places[3], rng, 0.8), rig);
   };
   for (const double blocked_s : {2.0, 0.0}) {
     tuning.guide.blocked_s = blocked_s;
@@ -390,6 +394,29 @@ TEST_F(ChainGraph, LeadsBackToTheNodesSpotWhenBlocked) {
       EXPECT_NEAR(s.cue.direction_body_deg, 0.0, 15.0);
     }
   }
+}
+
+// A pause in the cue (the rotation unknown, then lost: the person is told to stand still) starts
+// the blocked check afresh: standing still through it is not being blocked, until the person
+// stands for blocked_s with the belt saying go again.
+TEST_F(ChainGraph, BlockedCheckStartsAfreshAfterAPause) {
+  auto ahead = [this](std::mt19937& rng) {
+    return seenFromAhead(revisit(places[3], rng, 0.8), rig);
+  };
+  tuning.guide.blocked_s = 2.0;
+  std::mt19937 rng(18);
+  Guide g(*graph, rig, tuning);
+  g.start(0, 11);
+  for (uint32_t n : {0u, 1u, 2u, 3u})
+    for (int k = 0; k < 4; ++k) g.step(revisit(places[n], rng, 0.8), 0.1);
+  for (int k = 0; k < 15; ++k) ASSERT_FALSE(g.step(ahead(rng), 0.1).retreat);
+  const FeatureSet nothing(DescriptorKind::Orb, 0);  // the cameras see nothing for a second
+  for (int k = 0; k < 10; ++k) ASSERT_NE(g.step(nothing, 0.1).cue.kind, CueKind::Arrived);
+  for (int k = 0; k < 15; ++k)
+    ASSERT_FALSE(g.step(ahead(rng), 0.1).retreat) << "frame " << k << " after the pause";
+  bool retreated = false;
+  for (int k = 0; k < 10; ++k) retreated = g.step(ahead(rng), 0.1).retreat || retreated;
+  EXPECT_TRUE(retreated) << "still held there 2 s after the pause";
 }
 
 TEST_F(ChainGraph, PlannerFindsShortestPaths) {
