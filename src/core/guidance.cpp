@@ -127,24 +127,20 @@ void Guide::setGoal(uint32_t goal) {
   visit_best_ = -1;
   visit_frames_ = 0;
   goal_best_at_s_ = 0;
+  still_ref_at_s_ = retreat_until_s_ = -1;
+  track_valid_ = false;
+  have_dir_ = false;
+  arrive_frames_ = lost_frames_ = 0;
 }
 
 void Guide::start(uint32_t from, uint32_t goal) {
   setGoal(goal);
-  still_ref_at_s_ = retreat_until_s_ = -1;
-  track_valid_ = false;
   filter_.reset(from);
-  have_dir_ = false;
-  arrive_frames_ = lost_frames_ = 0;
 }
 
 void Guide::startLost(uint32_t goal) {
   setGoal(goal);
-  still_ref_at_s_ = retreat_until_s_ = -1;
-  track_valid_ = false;
   filter_.resetUniform();
-  have_dir_ = false;
-  arrive_frames_ = lost_frames_ = 0;
 }
 
 GuideStep Guide::step(const FeatureSet& obs, double dt_s) {

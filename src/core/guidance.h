@@ -129,6 +129,7 @@ class Guide {
   double visit_par_[kMaxPassFrames] = {};
   int visit_frames_ = 0;
   double visit_best_ = -1;
+  // A new walk to goal: clears what start and startLost share (clock, arrival, blocked, tracking).
   void setGoal(uint32_t goal);
   int lost_frames_ = 0;
   // γ tracking: the rotation since the previous frame (many matches, little parallax) predicts γ;

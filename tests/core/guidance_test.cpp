@@ -69,17 +69,25 @@ void addTurned(const FeatureSet& src, double deg, FeatureSet& out) {
   }
 }
 
-// A view from a step ahead of where `v` was seen: each landmark's bearing grows by
-// 12°·sin(bearing) (those abeam fall behind); flatRig: 0.15°/px, bearing falls with x.
-FeatureSet seenFromAhead(const FeatureSet& v, const RigModel& rig) {
+// `v` seen from a step away: each landmark's bearing grows by p·sin(bearing), none ahead and
+// behind, most abeam (p = 12: a step ahead, those abeam fall behind); flatRig: 0.15°/px, bearing
+// falls with x. With rng, a pixel or two of jitter (a view identical to a node's has no parallax).
+FeatureSet parallaxed(const FeatureSet& v, const RigModel& rig, double p_deg,
+                      std::mt19937* rng = nullptr) {
+  std::uniform_real_distribution<float> U(-2.0f, 2.0f);
   FeatureSet out(DescriptorKind::Orb, v.size());
   for (size_t i = 0; i < v.size(); ++i) {
     Feature f = v.feature(i);
     const double b = rig.cameras[f.camera].bearingDeg(f.x) * M_PI / 180;
-    f.x -= static_cast<float>(12.0 * std::sin(b) / 0.15);
+    f.x -= static_cast<float>(p_deg * std::sin(b) / 0.15);
+    if (rng) f.x += U(*rng);
     out.push(f, v.descriptor(i));
   }
   return out;
+}
+
+FeatureSet seenFromAhead(const FeatureSet& v, const RigModel& rig) {
+  return parallaxed(v, rig, 12);
 }
 
 }  // namespace
@@ -494,20 +502,9 @@ TEST_F(ChainGraph, TheCueHoldsItsDirectionWhileTheBodyTurns) {
 // "arrived" as the view of the goal's spot passes by (the parallax falls to its least and rises
 // again), not only after five frames standing on it. One low frame among high ones is noise.
 TEST_F(ChainGraph, ArrivesWhenWalkingPastTheGoal) {
-  // The goal's view from a step to the side: each landmark's bearing moves by p·sin(bearing)
-  // (none ahead and behind, most abeam), the parallax of a sideways offset; plus a pixel or two
-  // of jitter (a view identical to the node's has no parallax to measure at all).
+  // The goal's view from a step to the side, with jitter.
   auto offset = [this](double p, std::mt19937& rng) {
-    const FeatureSet v = revisit(places[8], rng, 0.7);
-    std::uniform_real_distribution<float> U(-2.0f, 2.0f);
-    FeatureSet out(DescriptorKind::Orb, v.size());
-    for (size_t i = 0; i < v.size(); ++i) {
-      Feature f = v.feature(i);
-      const double b = rig.cameras[f.camera].bearingDeg(f.x) * M_PI / 180;
-      f.x += static_cast<float>(p * std::sin(b) / 0.15) + U(rng);  // flatRig: 0.15°/px
-      out.push(f, v.descriptor(i));
-    }
-    return out;
+    return parallaxed(revisit(places[8], rng, 0.7), rig, -p, &rng);
   };
   auto walk = [&](const std::vector<double>& parallaxes) {
     std::mt19937 rng(16);
