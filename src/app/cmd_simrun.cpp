@@ -468,17 +468,20 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       std::fprintf(
           stderr,
           "t %.1f pos %.2f,%.2f yaw %.0f | node %u (true %u) conf %.2f next %u gamma %.1f (true "
-          "%.1f) dir %.0f kind %d goal %.1f m par %.1f lat %.1f av %d mv %.1f rt %d share %.2f\n",
+          "%.1f) dir %.0f kind %d goal %.1f m par %.1f lat %.1f av %d mv %.1f rt %d share %.2f bp "
+          "%.1f\n",
           t, p.x_m, p.y_m, yaw_deg, gs.node, nearest, gs.confidence, gs.next, gs.gamma_deg,
           gs.node != core::kNoNode ? core::wrapDeg(yaw_deg - node_pose[gs.node].yaw_deg) : 0.0,
           gs.cue.direction_body_deg, static_cast<int>(gs.cue.kind),
           std::hypot(goal_pose.x - p.x_m, goal_pose.y - p.y_m), gs.goal_parallax_deg,
-          gs.lateral_deg, gs.ahead_votes, gs.moved_deg, gs.retreat ? 1 : 0, gs.moved_share);
+          gs.lateral_deg, gs.ahead_votes, gs.moved_deg, gs.retreat ? 1 : 0, gs.moved_share,
+          gs.retreat_parallax_deg);
     if (trace && nav.guide())
       for (const auto& sc : nav.guide()->filter().lastScores())
-        std::fprintf(stderr, "    node %u (%.1f m away): %d matches, psi %.1f, lik %.1f\n", sc.node,
+        std::fprintf(stderr, "    node %u (%.1f m away): %d matches of %zu, psi %.1f, lik %.1f\n",
+                     sc.node,
                      std::hypot(node_pose[sc.node].x - p.x_m, node_pose[sc.node].y - p.y_m),
-                     sc.matches, sc.psi, sc.likelihood);
+                     sc.matches, nav.graph().node(sc.node).features.size(), sc.psi, sc.likelihood);
     person.feel(t, readBelt(*st, belt_az));
     if (gs.cue.kind == core::CueKind::Arrived) {
       arrived = true;

@@ -393,6 +393,7 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
   }
   if (clock_s_ < retreat_until_s_ && node == retreat_node_) {
     const Homing back = homingTo(obs, node, filter_.mapMatches());
+    if (back.valid) out.retreat_parallax_deg = back.parallax_deg;
     if (back.valid && back.parallax_deg <= t_.guide.arrive_parallax_deg) {
       retreat_until_s_ = -1;  // back on the spot: on again
     } else if (back.valid && back.consistency >= t_.guide.homing_min_consistency) {

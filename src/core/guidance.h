@@ -74,11 +74,12 @@ struct GuideStep {
   double raw_direction_deg = 0;  // before smoothing
   double confidence = 0;
   double goal_parallax_deg = -1;  // median parallax against the goal's view (-1: not measured)
-  double lateral_deg = 0;   // rotation ahead − tracked: a sideways offset's parallax (0: none)
-  int ahead_votes = -1;     // matches that voted for the rotation ahead (-1: not measured)
-  double moved_deg = -1;    // parallax against the view blocked_s ago (-1: not measured now)
-  bool retreat = false;     // blocked: leading back to the node's own spot
-  double moved_share = -1;  // share of the view matched again in the view blocked_s ago
+  double lateral_deg = 0;  // rotation ahead − tracked: a sideways offset's parallax (0: none)
+  int ahead_votes = -1;    // matches that voted for the rotation ahead (-1: not measured)
+  double moved_deg = -1;   // parallax against the view blocked_s ago (-1: not measured now)
+  bool retreat = false;    // blocked: leading back to the node's own spot
+  double retreat_parallax_deg = -1;  // ... the parallax to that spot (-1: not measured)
+  double moved_share = -1;           // share of the view matched again in the view blocked_s ago
 };
 
 // Reactive heading (Şahin, design notes): from matched features seen now and in a target view,
