@@ -22,6 +22,10 @@ graph:
                           # become a node of its own (where homing starts) [0, 1000]
   back_turn_deg: 20       # an edge's way back is turned by the tracked rotation only when it
                           # is more than this off the way walked; else straight behind [0, 180]
+  max_node_interval_s: 0  # a new node at least this often (s) however little the view changed
+                          # (open halls: nodes 7-16 m apart, a turn's node took over metres
+                          # early); 0: off. 2 s, tuning seeds: atrium 7 -> 8 of 9, office-loop
+                          # 5 of 6 either way, home 7 -> 5 of 12: not adopted [0, 600]
 filter:
   neighbourhood_hops: 4   # the filter's local window [1, 50]
   transition_sigma_hops: 1.0

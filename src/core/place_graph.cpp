@@ -16,6 +16,7 @@ uint32_t PlaceGraph::addNode(const FeatureSet& obs, double t_s) {
   Node n;
   n.id = static_cast<uint32_t>(nodes_.size());
   n.created_s = t_s;
+  last_made_s_ = t_s;
   // Keep the strongest features per camera, up to features_per_node each.
   std::vector<uint32_t> idx(obs.size());
   for (uint32_t i = 0; i < idx.size(); ++i) idx[i] = i;
@@ -60,7 +61,10 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
   // The view has moved on: its overlap with the last node fell below a share of what it was
   // right after the node was made (the absolute level depends on how textured the place is).
   const bool moved_on = r.sim.matches < t_.graph.new_node_overlap * ref_matches_;
-  if ((r.sim.psi > t_.graph.new_node_similarity || unrelated || moved_on) && !full()) {
+  const bool long_since =
+      t_.graph.max_node_interval_s > 0 && t_s - last_made_s_ >= t_.graph.max_node_interval_s;
+  if ((r.sim.psi > t_.graph.new_node_similarity || unrelated || moved_on || long_since) &&
+      !full()) {
     // The rotation between the two frames: the tracked one, else this frame's own (weak) one.
     const bool known = updateTrack(obs, t_s, rot, rig);
     const double frame_rot = known       ? track_deg_

@@ -113,6 +113,7 @@ class PlaceGraph {
   // tracked when `known`).
   uint32_t addLinkedNode(const FeatureSet& obs, double t_s, bool known, double frame_rot);
   size_t frames_since_node_ = 0;  // frames observed (and tracked) since the last node
+  double last_made_s_ = 0;        // when the last node was made (graph.max_node_interval_s)
   int ref_matches_ = -1;          // matches of the first frame after the last node was made
 };
 

@@ -32,6 +32,11 @@ struct Tuning {
     // Frames walked since the last node for the end of a recording to become a node of its
     // own (PlaceGraph::finish); 0: always.
     size_t finish_min_frames = 3;
+    // A new node at least this often while recording (s), however little the view changed: in
+    // open spaces the view changes slowly and nodes fell 7-16 m apart (atrium, mezzanine), so
+    // the estimate moved to a turn's node, and its turn was taken, metres early. 0: off (not
+    // yet adopted: home was worse with it; see config/default.yaml).
+    double max_node_interval_s = 0;
     // The way back along an edge is turned by the tracked frame rotation only when that is
     // more than this off the way walked (a clear turn); else it is straight behind.
     double back_turn_deg = 20;

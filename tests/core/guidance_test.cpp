@@ -367,6 +367,20 @@ TEST_F(PlaceGraphEdges, TheEndOfARecordingIsANodeOfItsOwn) {
   EXPECT_EQ(fresh.size(), 1u);
 }
 
+// In an open hall the view changes slowly: without a bound, nodes fell 7-16 m apart. With
+// graph.max_node_interval_s, a view that has barely changed still makes a node that often.
+TEST_F(PlaceGraphEdges, ANodeAtLeastEveryIntervalWhileTheViewChangesLittle) {
+  for (const double interval : {0.0, 1.0}) {
+    tuning.graph.max_node_interval_s = interval;
+    ASSERT_NO_FATAL_FAILURE(startAt(100, 15));
+    for (int k = 4; k < 40; ++k) graph->observe(revisit(p, rng, 0.95), k * 0.1, rig);
+    // 3.9 s of the same place: one node, or one at 0 s and one a second after each.
+    EXPECT_EQ(graph->size(), interval > 0 ? 4u : 1u) << "interval " << interval;
+    for (uint32_t i = 1; i < graph->size(); ++i)
+      EXPECT_NEAR(graph->node(i).created_s - graph->node(i - 1).created_s, 1.0, 0.05);
+  }
+}
+
 // A person held by a wall (a step beside the taught path, the way on pointing through the wall)
 // sees the same view while the belt says go: after guide.blocked_s the belt leads back to the
 // node's own spot instead of on into the wall.
