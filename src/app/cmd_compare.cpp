@@ -36,9 +36,10 @@ const char* kCompareHelp =
     "  shift_px     horizontal displacement of B's content relative to A (> 0: moved right),\n"
     "               a histogram vote over mutual matches plus a sub-pixel mean in the peak;\n"
     "               null when fewer than 3 matches agree\n"
-    "  rotation_deg null without --rig; with it, -k_deg_per_px(camera 0) * shift_px (degrees,\n"
-    "               > 0 = the wearer turned left), k scaled when the image width differs from\n"
-    "               camera 0's trained width\n"
+    "  rotation_deg null without --rig; with it, camera 0's bearing change over shift_px about\n"
+    "               its centre (-k_deg_per_px * shift_px for a linear model; degrees, > 0 =\n"
+    "               the wearer turned left), the shift scaled when the image width differs\n"
+    "               from camera 0's trained width\n"
     "  votes        matches inside the winning peak; confidence: in [0, 1], near 0 when the\n"
     "               vote has no clear winner; shift_matches: the mutual matches that voted;\n"
     "               ms: time to load, extract, match and vote (process start not included)\n"
@@ -156,9 +157,11 @@ int cmdCompare(int argc, char** argv, int first) {
   double rotation = NAN;
   if (rig.valid() && est.valid) {
     const core::CameraBearing& c0 = rig.cameras[0];
-    double k = c0.k_deg_per_px;
-    if (c0.width > 0 && ga.cols != c0.width) k *= static_cast<double>(c0.width) / ga.cols;
-    rotation = -k * est.shift_px;
+    // The content shifted about the image centre: the bearing change across that span there
+    // (the lens terms included), scaled when the image is not the rig's size.
+    const double scale = c0.width > 0 ? static_cast<double>(c0.width) / ga.cols : 1.0;
+    const double half = 0.5 * est.shift_px * scale;
+    rotation = c0.bearingDeg(c0.cx_px - half) - c0.bearingDeg(c0.cx_px + half);
   }
 
   std::printf("{\"matches\": %d, ", sim.matches);

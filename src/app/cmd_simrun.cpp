@@ -174,6 +174,21 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         stderr, "sim run %s/%s seed %llu: rig trained (antisymmetry %.2f deg, circular %.2f deg)\n",
         world.name.c_str(), scenario.c_str(), static_cast<unsigned long long>(seed),
         rig.antisymmetry_error_deg, rig.circular_error_deg);
+  if (trace)
+    for (size_t c = 0; c < rig.cameras.size() && c < ss.trueRig().size(); ++c) {
+      // The learned bearing model against the rendered camera (pinhole), across the image.
+      const auto& cb = rig.cameras[c];
+      const auto& tc = ss.trueRig()[c];
+      const double f = (tc.width / 2.0) / std::tan(tc.hfov_deg * M_PI / 360.0);
+      std::fprintf(stderr, "camera %zu: theta %.2f (true %.2f) k %.4f hfov %.1f | error at", c,
+                   cb.theta_deg, tc.yaw_deg, cb.k_deg_per_px, tc.hfov_deg);
+      for (int q = 0; q <= 8; ++q) {
+        const double x = (q / 8.0) * tc.width;
+        const double truth = tc.yaw_deg - std::atan((x - tc.width / 2.0) / f) * 180 / M_PI;
+        std::fprintf(stderr, " %.1f", core::wrapDeg(cb.bearingDeg(x) - truth));
+      }
+      std::fprintf(stderr, "\n");
+    }
 
   // 2. Recording walk; the MARK button is pressed at each named place the route passes.
   if (auto s = nav.startRecording(); !s) return s.error();
@@ -468,10 +483,12 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       std::fprintf(
           stderr,
           "t %.1f pos %.2f,%.2f yaw %.0f | node %u (true %u) conf %.2f next %u gamma %.1f (true "
-          "%.1f) dir %.0f kind %d goal %.1f m par %.1f lat %.1f av %d mv %.1f rt %d share %.2f bp "
+          "%.1f) src %d meas %.1f/%d vo %.1f dir %.0f kind %d goal %.1f m par %.1f lat %.1f av %d "
+          "mv %.1f rt %d share %.2f bp "
           "%.1f\n",
           t, p.x_m, p.y_m, yaw_deg, gs.node, nearest, gs.confidence, gs.next, gs.gamma_deg,
           gs.node != core::kNoNode ? core::wrapDeg(yaw_deg - node_pose[gs.node].yaw_deg) : 0.0,
+          gs.gamma_source, gs.meas_gamma_deg, gs.meas_votes, gs.turned_deg,
           gs.cue.direction_body_deg, static_cast<int>(gs.cue.kind),
           std::hypot(goal_pose.x - p.x_m, goal_pose.y - p.y_m), gs.goal_parallax_deg,
           gs.lateral_deg, gs.ahead_votes, gs.moved_deg, gs.retreat ? 1 : 0, gs.moved_share,

@@ -1,4 +1,5 @@
 // bodynav train: learn the rig model from a rotate-in-place recording.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -93,8 +94,11 @@ int cmdTrain(int argc, char** argv, int first) {
       rig->circular_error_deg);
   for (size_t c = 0; c < rig->cameras.size(); ++c) {
     const auto& b = rig->cameras[c];
-    std::printf("  camera %zu: theta %.2f deg, %.4f deg/px (hfov %.1f deg)\n", c, b.theta_deg,
-                b.k_deg_per_px, -b.k_deg_per_px * b.width);
+    std::printf(
+        "  camera %zu: theta %.2f deg, %.4f deg/px at the centre, lens terms %.2f %.2f %.2f %.2f "
+        "deg (hfov %.1f deg)\n",
+        c, b.theta_deg, b.slopeDegPerPx(b.cx_px), b.lens_deg[0], b.lens_deg[1], b.lens_deg[2],
+        b.lens_deg[3], b.bearingDeg(0) - b.bearingDeg(b.width));
   }
   if (a.has("truth")) {
     // Evaluation only: compare with the simulator's drawn rig.
@@ -106,10 +110,20 @@ int cmdTrain(int argc, char** argv, int first) {
         const double yaw = cams_t[c].number("yaw_deg", -400, 400);
         const double hfov = cams_t[c].number("hfov_deg", 1, 360);
         const double w = cams_t[c].number("width", 1, 1e5);
-        std::printf("  truth %zu: theta %.2f deg (error %.2f), hfov %.1f deg (fit %.1f)\n", c,
-                    core::wrapDeg(yaw - yaw0),
-                    core::wrapDeg(rig->cameras[c].theta_deg - (yaw - yaw0)), hfov,
-                    -rig->cameras[c].k_deg_per_px * w);
+        // The simulator's cameras are pinholes: bearing = yaw − atan((x − w/2) / f).
+        const auto& b = rig->cameras[c];
+        const double f = (w / 2) / std::tan(hfov * M_PI / 360);
+        double worst = 0;
+        for (int q = 0; q <= 16; ++q) {
+          const double x = w * q / 16.0;
+          const double truth = yaw - yaw0 - std::atan((x - w / 2) / f) * 180 / M_PI;
+          worst = std::max(worst, std::fabs(core::wrapDeg(b.bearingDeg(x) - truth)));
+        }
+        std::printf(
+            "  truth %zu: theta %.2f deg (error %.2f), hfov %.1f deg (fit %.1f), bearing error "
+            "at most %.2f deg across the image\n",
+            c, core::wrapDeg(yaw - yaw0), core::wrapDeg(b.theta_deg - (yaw - yaw0)), hfov,
+            b.bearingDeg(0) - b.bearingDeg(w), worst);
       }
     } catch (const config::ConfigError& e) {
       return fail(e.what());

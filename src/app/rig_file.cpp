@@ -1,5 +1,6 @@
 #include "rig_file.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -24,6 +25,10 @@ Result<core::RigModel> loadRigFile(const std::string& path) {
       b.cx_px = c.number("cx_px", 0, 10000);
       b.width = static_cast<int>(c.integer("width", 16, 8192));
       b.height = static_cast<int>(c.integer("height", 16, 8192));
+      if (c.has("lens_deg")) {  // absent: a linear model (rig files before the lens terms)
+        const auto l = c.numbers("lens_deg", 4, -90, 90);
+        std::copy(l.begin(), l.end(), b.lens_deg);
+      }
       rig.cameras.push_back(b);
     }
     if (rig.cameras.empty()) r.fail("cameras", "the list is empty");
@@ -58,10 +63,11 @@ Status saveRigFile(const std::string& path, const core::RigModel& rig) {
                   rig.antisymmetry_error_deg, rig.circular_error_deg, rig.matches_used);
     f << buf << "cameras:\n";
     for (const auto& c : rig.cameras) {
-      std::snprintf(
-          buf, sizeof buf,
-          "  - {theta_deg: %.4f, k_deg_per_px: %.7f, cx_px: %.2f, width: %d, height: %d}\n",
-          c.theta_deg, c.k_deg_per_px, c.cx_px, c.width, c.height);
+      std::snprintf(buf, sizeof buf,
+                    "  - {theta_deg: %.4f, k_deg_per_px: %.7f, cx_px: %.2f, width: %d, height: %d, "
+                    "lens_deg: [%.4f, %.4f, %.4f, %.4f]}\n",
+                    c.theta_deg, c.k_deg_per_px, c.cx_px, c.width, c.height, c.lens_deg[0],
+                    c.lens_deg[1], c.lens_deg[2], c.lens_deg[3]);
       f << buf;
     }
     f << "H_deg:   # H[i][j]: rotation when a feature now on camera i matches one before on camera "

@@ -166,6 +166,7 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
                       t_.features.track_cone_deg,
                       t_.features.max_turn_rate_deg_s * std::max(dt_s, 0.02), vo_matches_);
   if (d.valid) turned_deg_ = wrapDeg(turned_deg_ + d.gamma_deg);
+  out.turned_deg = turned_deg_;
   if (track_valid_ && prev_obs_.size() > 0) {
     if (d.valid) {
       pred = track_gamma_deg_ + d.gamma_deg;
@@ -184,6 +185,7 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     }
   }
   const bool meas_ok = meas.valid && meas.votes >= 5;
+  if (meas.valid) out.meas_gamma_deg = meas.gamma_deg, out.meas_votes = meas.votes;
   const bool meas_strong = meas.confident();
   double gamma = 0;
   bool gamma_ok = false;
@@ -192,15 +194,18 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     gamma = wrapDeg(pred + t_.guide.gamma_gain * wrapDeg(meas.gamma_deg - pred));
     gamma_ok = true;
     rejected_ = 0;
+    out.gamma_source = 1;
   } else if (predicted && (rejected_ < 30 || !meas_ok)) {
     // The node disagrees (parallax, a wrong peak): trust the prediction for a while.
     gamma = wrapDeg(pred);
     gamma_ok = true;
     ++rejected_;
+    out.gamma_source = 2;
   } else if (meas_ok) {
     gamma = meas.gamma_deg;
     gamma_ok = true;
     rejected_ = 0;
+    out.gamma_source = 3;
   }
   track_valid_ = gamma_ok;
   track_gamma_deg_ = gamma;

@@ -80,6 +80,12 @@ struct GuideStep {
   bool retreat = false;    // blocked: leading back to the node's own spot
   double retreat_parallax_deg = -1;  // ... the parallax to that spot (-1: not measured)
   double moved_share = -1;           // share of the view matched again in the view blocked_s ago
+  // Where γ came from: 0 none, 1 the tracked prediction corrected by the node, 2 the prediction
+  // alone, 3 the node's measurement alone.
+  int gamma_source = 0;
+  double meas_gamma_deg = 0;  // the node's own measurement of γ (meas_votes 0: none)
+  int meas_votes = 0;
+  double turned_deg = 0;  // the body's turning since the walk began, frame to frame
 };
 
 // Reactive heading (Şahin, design notes): from matched features seen now and in a target view,

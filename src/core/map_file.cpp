@@ -238,7 +238,7 @@ MapLimits MapLimits::fromTuning(const Tuning& t) {
 
 namespace {
 
-constexpr uint32_t kTuneVersion = 1, kRigVersion = 1, kGraphVersion = 2, kTruthVersion = 1;
+constexpr uint32_t kTuneVersion = 1, kRigVersion = 2, kGraphVersion = 2, kTruthVersion = 1;
 
 size_t descriptorBytes(DescriptorKind k) {
   return k == DescriptorKind::Orb ? FeatureSet::kOrbBytes : FeatureSet::kSiftDims * 4;
@@ -287,6 +287,7 @@ SectionFile encodeMap(const MapView& m) {
       w.f64(c.cx_px);
       w.u32(static_cast<uint32_t>(c.width));
       w.u32(static_cast<uint32_t>(c.height));
+      for (double l : c.lens_deg) w.f64(l);  // version 2: the lens terms
     }
     w.u32(static_cast<uint32_t>(rig.H.size()));
     for (const auto& row : rig.H) {
@@ -414,6 +415,12 @@ Result<MapData> decodeMap(const SectionFile& file, const std::string& name,
       if (!r.failed() &&
           !(std::isfinite(c.theta_deg) && std::isfinite(c.k_deg_per_px) && std::isfinite(c.cx_px)))
         r.fail("camera " + std::to_string(i) + " has a non-finite bearing model");
+      if (rigs.value()->version >= 2)
+        for (double& l : c.lens_deg) {
+          l = r.f64();
+          if (!r.failed() && !(std::isfinite(l) && std::fabs(l) <= 90))
+            r.fail("camera " + std::to_string(i) + " has lens terms out of range");
+        }
       c.width = static_cast<int>(w);
       c.height = static_cast<int>(h);
       m.rig.cameras.push_back(c);

@@ -211,7 +211,7 @@ void PlaceGraph::merge(uint32_t from, uint32_t into, double gamma_deg,
       double bd = 1e9;
       for (size_t c = 0; c < rig.cameras.size(); ++c) {
         const CameraBearing& cb = rig.cameras[c];
-        const double x = cb.cx_px + wrapDeg(b - cb.theta_deg) / cb.k_deg_per_px;
+        const double x = cb.columnOf(b);
         const double off = std::fabs(x - 0.5 * cb.width);
         if (x >= 0 && x < cb.width && off < bd) bd = off, best = static_cast<int>(c);
       }
@@ -219,7 +219,7 @@ void PlaceGraph::merge(uint32_t from, uint32_t into, double gamma_deg,
       const CameraBearing& cb = rig.cameras[static_cast<size_t>(best)];
       Feature moved = ft;
       moved.camera = static_cast<uint8_t>(best);
-      moved.x = static_cast<float>(cb.cx_px + wrapDeg(b - cb.theta_deg) / cb.k_deg_per_px);
+      moved.x = static_cast<float>(cb.columnOf(b));
       ++per_cam[static_cast<size_t>(best)];
       add.push_back({moved, i});
     }

@@ -8,14 +8,62 @@
 
 namespace bodynav::core {
 
+inline double wrapDeg(double a) {
+  a = std::fmod(a + 180.0, 360.0);
+  if (a < 0) a += 360.0;
+  return a - 180.0;
+}
+
 // Bearing of a pixel column in the body frame, degrees, counter-clockwise (left) positive:
-// bearing = theta_deg + k_deg_per_px · (x − cx_px). k is negative (x grows to the right).
+// bearing = theta_deg + k_deg_per_px · (x − cx_px) + lens(s), s = (x − cx_px) / (width / 2),
+// lens(s) = c2 s² + c3 s³ + c4 s⁴ + c5 s⁵ (degrees; all 0: linear, as a 360° or an equidistant
+// fisheye camera is). k is negative (x grows to the right). A rectilinear lens is not linear: a
+// 90° pinhole camera's bearing is atan(s) — fitted by a line, 5° off at the edges and its
+// rotations between frames up to 30% too large there, so the rotation tracked while walking
+// drifted with every turn (office-loop: 70° in 15 s of a person swaying ±9° a frame).
 struct CameraBearing {
   double theta_deg = 0;
   double k_deg_per_px = 0;
   double cx_px = 0;
   int width = 0, height = 0;
-  double bearingDeg(double x) const { return theta_deg + k_deg_per_px * (x - cx_px); }
+  double lens_deg[4] = {0, 0, 0, 0};  // c2, c3, c4, c5
+  bool linear() const {
+    return lens_deg[0] == 0 && lens_deg[1] == 0 && lens_deg[2] == 0 && lens_deg[3] == 0;
+  }
+  double bearingDeg(double x) const {
+    const double u = x - cx_px;
+    double b = theta_deg + k_deg_per_px * u;
+    if (width > 0 && !linear()) {
+      const double q = u / (0.5 * width);
+      b += q * q * (lens_deg[0] + q * (lens_deg[1] + q * (lens_deg[2] + q * lens_deg[3])));
+    }
+    return b;
+  }
+  // d bearing / dx at column x (deg per pixel).
+  double slopeDegPerPx(double x) const {
+    double d = k_deg_per_px;
+    if (width > 0 && !linear()) {
+      const double h = 0.5 * width, q = (x - cx_px) / h;
+      d += q *
+           (2 * lens_deg[0] + q * (3 * lens_deg[1] + q * (4 * lens_deg[2] + q * 5 * lens_deg[3]))) /
+           h;
+    }
+    return d;
+  }
+  // The column that sees `bearing_deg` (the inverse; may fall outside the image).
+  double columnOf(double bearing_deg) const {
+    double x = cx_px + wrapDeg(bearing_deg - theta_deg) / k_deg_per_px;
+    // Newton from the linear guess, only near the image (the polynomial holds only on it).
+    if (linear() || x < -0.25 * width || x > 1.25 * width) return x;
+    for (int it = 0; it < 6; ++it) {
+      const double d = slopeDegPerPx(x);
+      if (!(d < 0)) break;  // left the monotonic part
+      const double step = wrapDeg(bearingDeg(x) - bearing_deg) / d;
+      x -= step;
+      if (std::fabs(step) < 1e-3) break;
+    }
+    return x;
+  }
 };
 
 struct RigModel {
@@ -28,11 +76,5 @@ struct RigModel {
   size_t matches_used = 0;
   bool valid() const { return !cameras.empty(); }
 };
-
-inline double wrapDeg(double a) {
-  a = std::fmod(a + 180.0, 360.0);
-  if (a < 0) a += 360.0;
-  return a - 180.0;
-}
 
 }  // namespace bodynav::core

@@ -118,60 +118,103 @@ Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& pr
   }
   rig.circular_error_deg = circ_ok ? std::fabs(wrapDeg(circ)) : -1;
 
-  // Fine model: θ_c (c ≥ 1) and k_c by robust linear least squares.
-  // Start from the coarse H along camera 0 and a 90° field of view guess.
+  // Fine model: θ_c (c ≥ 1), k_c and the lens terms c2..c5 of each camera (rig_model.h) by
+  // robust linear least squares. Start from the coarse H along camera 0 and a 90° field of view
+  // guess. k is solved as K = k · width/2 (degrees at the image edge), so that every unknown's
+  // column is of order 1. Where the lens terms make a camera's model fold over (not monotonic
+  // across its image: too few features at its edges), the fit is redone linear.
   for (size_t c = 0; c < N; ++c) {
     auto& cb = rig.cameras[c];
     cb.cx_px = cb.width / 2.0;
     if (cb.k_deg_per_px == 0) cb.k_deg_per_px = -90.0 / std::max(1, cb.width);
     if (c > 0 && rig.H[0][c] > -999) cb.theta_deg = rig.H[0][c];
+    std::fill(std::begin(cb.lens_deg), std::end(cb.lens_deg), 0.0);
   }
   rig.cameras[0].theta_deg = 0;
-  const int U = static_cast<int>(2 * N - 1);  // θ_1..θ_{N-1}, k_0..k_{N-1}
-  std::vector<char> inlier(obs.size(), 1);
+  const std::vector<CameraBearing> start = rig.cameras;
+  constexpr int kLens = 4;
   size_t used = 0;
-  for (int iter = 0; iter < 6; ++iter) {
-    cv::Mat A = cv::Mat::zeros(U, U, CV_64F), bvec = cv::Mat::zeros(U, 1, CV_64F);
-    const double tol = iter < 2 ? 30.0 : p_.outlier_deg;
-    used = 0;
-    for (size_t q = 0; q < obs.size(); ++q) {
-      const Obs& o = obs[q];
-      const auto& cs = rig.cameras[o.s];
-      const auto& cr = rig.cameras[o.r];
-      const double pred = cs.bearingDeg(o.xa) - cr.bearingDeg(o.xb);
-      const double res = wrapDeg(o.eta_deg - pred);
-      inlier[q] = std::fabs(res) <= tol;
-      if (!inlier[q]) continue;
-      const double target = pred + res;  // η unwrapped next to the prediction
-      // target = θ_s − θ_r + k_s (xa − cx_s) − k_r (xb − cx_r)
-      double row[64] = {0};
-      if (o.s > 0) row[o.s - 1] += 1;
-      if (o.r > 0) row[o.r - 1] -= 1;
-      row[N - 1 + o.s] += o.xa - cs.cx_px;
-      row[N - 1 + o.r] -= o.xb - cr.cx_px;
-      for (int i = 0; i < U; ++i) {
-        if (row[i] == 0) continue;
-        for (int j = 0; j < U; ++j) A.at<double>(i, j) += row[i] * row[j];
-        bvec.at<double>(i) += row[i] * target;
+  std::vector<char> inlier(obs.size(), 1);
+  for (int lens = p_.lens ? 1 : 0; lens >= 0; --lens) {
+    rig.cameras = start;
+    const int per = lens ? 1 + kLens : 1;  // unknowns per camera besides θ
+    const int U = static_cast<int>(N) - 1 + per * static_cast<int>(N);
+    std::vector<double> row(static_cast<size_t>(U));
+    std::vector<int> nz;
+    for (int iter = 0; iter < 6; ++iter) {
+      cv::Mat A = cv::Mat::zeros(U, U, CV_64F), bvec = cv::Mat::zeros(U, 1, CV_64F);
+      const double tol = iter < 2 ? 30.0 : p_.outlier_deg;
+      used = 0;
+      for (size_t q = 0; q < obs.size(); ++q) {
+        const Obs& o = obs[q];
+        const auto& cs = rig.cameras[o.s];
+        const auto& cr = rig.cameras[o.r];
+        const double pred = cs.bearingDeg(o.xa) - cr.bearingDeg(o.xb);
+        const double res = wrapDeg(o.eta_deg - pred);
+        inlier[q] = std::fabs(res) <= tol;
+        if (!inlier[q]) continue;
+        const double target = pred + res;  // η unwrapped next to the prediction
+        // target = θ_s − θ_r + bearing_s(xa) − θ_s − (bearing_r(xb) − θ_r): linear in the unknowns
+        nz.clear();
+        auto add = [&](int i, double v) {
+          if (row[static_cast<size_t>(i)] == 0) nz.push_back(i);
+          row[static_cast<size_t>(i)] += v;
+        };
+        if (o.s > 0) add(o.s - 1, 1);
+        if (o.r > 0) add(o.r - 1, -1);
+        auto camera = [&](int c, double x, const CameraBearing& cb, double sign) {
+          const double qx = (x - cb.cx_px) / (0.5 * cb.width);
+          const int base = static_cast<int>(N) - 1 + per * c;
+          add(base, sign * qx);
+          double pw = qx;
+          for (int l = 0; l < per - 1; ++l) add(base + 1 + l, sign * (pw *= qx));
+        };
+        camera(o.s, o.xa, cs, 1);
+        camera(o.r, o.xb, cr, -1);
+        for (int i : nz) {
+          const double ri = row[static_cast<size_t>(i)];
+          if (ri != 0) {
+            for (int j : nz) A.at<double>(i, j) += ri * row[static_cast<size_t>(j)];
+            bvec.at<double>(i) += ri * target;
+          }
+        }
+        for (int i : nz) row[static_cast<size_t>(i)] = 0;
+        ++used;
       }
-      ++used;
+      // A weak prior keeps unobserved parameters at their start values (the lens terms at 0).
+      for (int i = 0; i < U; ++i) {
+        double w = 1e-3, at = 0;
+        if (i < static_cast<int>(N) - 1) {
+          at = rig.cameras[static_cast<size_t>(i) + 1].theta_deg;
+        } else {
+          const int c = (i - static_cast<int>(N) + 1) / per,
+                    l = (i - static_cast<int>(N) + 1) % per;
+          const auto& cb = rig.cameras[static_cast<size_t>(c)];
+          if (l == 0)
+            at = cb.k_deg_per_px * 0.5 * cb.width;
+          else
+            w = 1.0;
+        }
+        A.at<double>(i, i) += w;
+        bvec.at<double>(i) += w * at;
+      }
+      cv::Mat x;
+      if (!cv::solve(A, bvec, x, cv::DECOMP_CHOLESKY))
+        return makeError("rig training: the fit is singular");
+      for (size_t c = 1; c < N; ++c)
+        rig.cameras[c].theta_deg = wrapDeg(x.at<double>(static_cast<int>(c) - 1));
+      for (size_t c = 0; c < N; ++c) {
+        auto& cb = rig.cameras[c];
+        const int base = static_cast<int>(N) - 1 + per * static_cast<int>(c);
+        cb.k_deg_per_px = x.at<double>(base) / (0.5 * cb.width);
+        for (int l = 0; l < per - 1; ++l) cb.lens_deg[l] = x.at<double>(base + 1 + l);
+      }
     }
-    // A weak prior keeps unobserved parameters at their start values.
-    for (int i = 0; i < U; ++i) {
-      const double w = i < static_cast<int>(N) - 1 ? 1e-3 : 1e2;
-      const double start = i < static_cast<int>(N) - 1
-                               ? rig.cameras[static_cast<size_t>(i) + 1].theta_deg
-                               : rig.cameras[static_cast<size_t>(i) - N + 1].k_deg_per_px;
-      A.at<double>(i, i) += w;
-      bvec.at<double>(i) += w * start;
-    }
-    cv::Mat x;
-    if (!cv::solve(A, bvec, x, cv::DECOMP_CHOLESKY))
-      return makeError("rig training: the fit is singular");
-    for (size_t c = 1; c < N; ++c)
-      rig.cameras[c].theta_deg = wrapDeg(x.at<double>(static_cast<int>(c) - 1));
-    for (size_t c = 0; c < N; ++c)
-      rig.cameras[c].k_deg_per_px = x.at<double>(static_cast<int>(N - 1 + c));
+    bool monotonic = true;
+    for (const auto& cb : rig.cameras)
+      for (int q = 0; q <= 32; ++q)
+        if (!(cb.slopeDegPerPx(cb.width * q / 32.0) < 0)) monotonic = false;
+    if (monotonic) break;
   }
   rig.matches_used = used;
   for (const auto& c : rig.cameras)

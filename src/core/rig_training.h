@@ -23,6 +23,7 @@ struct TrainingParams {
   float ratio = 0.8f;
   size_t pair_stride = 0;  // frame gap step between compared frames; 0 = about 1/20 turn
   double outlier_deg = 6.0;
+  bool lens = true;  // fit the lens terms of the bearing model (rig_model.h); false: linear
 };
 
 class RigTrainer {

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+
+#include "rig_file.h"
 #include "tuning_file.h"
 
 using bodynav::app::loadTuning;
@@ -23,4 +26,40 @@ TEST(Tuning, ErrorsNameFileLineKeyAndRange) {
   auto v = loadTuningFromString("graph: 3\n", "c.yaml");
   ASSERT_FALSE(v.ok());
   EXPECT_NE(v.message().find("graph: '3' is not a section"), std::string::npos) << v.message();
+}
+
+// The rig file keeps the bearing model's lens terms; one written before them loads as linear.
+TEST(RigFile, RoundTripKeepsTheLensTermsAndOlderFilesAreLinear) {
+  const std::string dir = ::testing::TempDir();
+  bodynav::core::RigModel rig;
+  for (double yaw : {0.0, 180.0}) {
+    bodynav::core::CameraBearing c{yaw, -0.1875, 320, 640, 480};
+    c.lens_deg[1] = -6.125, c.lens_deg[3] = 0.5;
+    rig.cameras.push_back(c);
+  }
+  rig.H = {{0, 180}, {180, 0}};
+  const std::string path = dir + "/rig-lens.yaml";
+  ASSERT_TRUE(bodynav::app::saveRigFile(path, rig).ok());
+  auto back = bodynav::app::loadRigFile(path);
+  ASSERT_TRUE(back.ok()) << back.message();
+  ASSERT_EQ(back->cameras.size(), 2u);
+  for (size_t c = 0; c < 2; ++c)
+    for (int l = 0; l < 4; ++l)
+      EXPECT_DOUBLE_EQ(back->cameras[c].lens_deg[l], rig.cameras[c].lens_deg[l]);
+  EXPECT_NEAR(back->cameras[1].bearingDeg(20), rig.cameras[1].bearingDeg(20), 1e-3);
+
+  auto old =
+      bodynav::app::loadRigFile(std::string(BODYNAV_SOURCE_DIR) + "/tests/data/rig-ctl.yaml");
+  ASSERT_TRUE(old.ok()) << old.message();
+  for (const auto& c : old->cameras) EXPECT_TRUE(c.linear());
+
+  {
+    std::ofstream f(dir + "/rig-bad.yaml");
+    f << "format: bodynav-rig-1\ncameras:\n  - {theta_deg: 0, k_deg_per_px: -0.2, cx_px: 320, "
+         "width: 640, height: 480, lens_deg: [0, 400, 0, 0]}\nH_deg:\n  - [0]\n";
+  }
+  auto bad = bodynav::app::loadRigFile(dir + "/rig-bad.yaml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.message().find("lens_deg"), std::string::npos) << bad.message();
+  EXPECT_NE(bad.message().find("rig-bad.yaml:3"), std::string::npos) << bad.message();
 }

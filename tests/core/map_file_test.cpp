@@ -29,8 +29,11 @@ MapData sampleMap(DescriptorKind kind, size_t nodes, uint32_t seed) {
   m.cameras = 4;
   m.features_per_node = 20;
   m.max_nodes = 50;
-  for (double yaw : {0.0, 90.0, 180.0, -90.0})
+  for (double yaw : {0.0, 90.0, 180.0, -90.0}) {
     m.rig.cameras.push_back({yaw, -0.5625, 80, 160, 120});
+    auto& lens = m.rig.cameras.back().lens_deg;
+    lens[0] = yaw / 360, lens[1] = -3.25, lens[2] = 0.125, lens[3] = 0.75 + yaw / 1000;
+  }
   m.rig.H = {{0, 90, 180, -90}, {-90, 0, 90, 180}, {180, -90, 0, 90}, {90, 180, -1000, 0}};
   m.rig.antisymmetry_error_deg = 3.25;
   m.rig.circular_error_deg = 0.5;
@@ -93,6 +96,8 @@ void expectSame(const MapData& a, const MapData& b) {
   ASSERT_EQ(a.rig.cameras.size(), b.rig.cameras.size());
   for (size_t c = 0; c < a.rig.cameras.size(); ++c) {
     EXPECT_TRUE(sameBits(a.rig.cameras[c].k_deg_per_px, b.rig.cameras[c].k_deg_per_px));
+    for (int l = 0; l < 4; ++l)
+      EXPECT_TRUE(sameBits(a.rig.cameras[c].lens_deg[l], b.rig.cameras[c].lens_deg[l]));
     EXPECT_EQ(a.rig.cameras[c].width, b.rig.cameras[c].width);
   }
   for (size_t i = 0; i < a.nodes.size(); ++i) {
@@ -151,6 +156,42 @@ TEST(MapFile, RoundTripKeepsEveryFieldAndReencodesToTheSameBytes) {
     expectSame(m, back.value());
     EXPECT_EQ(bytesOf(back.value()), bytes);
   }
+}
+
+// A map saved before the bearing model had lens terms (RIGM version 1: θ, k, cx, width and
+// height per camera) loads with a linear model, as it was recorded.
+TEST(MapFile, RigVersion1LoadsAsALinearBearingModel) {
+  const MapData m = sampleMap(DescriptorKind::Orb, 4, 5);
+  const SectionFile now = encodeMap(m.view());
+  SectionFile old;
+  for (const auto& s : now.sections()) {
+    std::vector<uint8_t> p = s.payload;
+    uint32_t version = s.version;
+    if (s.tagName() == "RIGM") {
+      ASSERT_EQ(version, 2u);
+      const size_t nc = p[0] | p[1] << 8 | p[2] << 16 | static_cast<size_t>(p[3]) << 24;
+      std::vector<uint8_t> v1(p.begin(), p.begin() + 4);
+      size_t at = 4;
+      for (size_t c = 0; c < nc; ++c, at += 64)  // 3 f64 and 2 u32, then the 4 lens terms
+        v1.insert(v1.end(), p.begin() + static_cast<long>(at),
+                  p.begin() + static_cast<long>(at + 32));
+      v1.insert(v1.end(), p.begin() + static_cast<long>(at), p.end());
+      p = std::move(v1);
+      version = 1;
+    }
+    old.add(s.tagName(), version, (s.flags & kSectionRequired) != 0, std::move(p));
+  }
+  auto back = decodeMapBytes(old.encode(), kName, limits());
+  ASSERT_TRUE(back) << back.message();
+  ASSERT_EQ(back.value().rig.cameras.size(), 4u);
+  for (size_t c = 0; c < 4; ++c) {
+    const auto& cb = back.value().rig.cameras[c];
+    EXPECT_TRUE(cb.linear());
+    EXPECT_TRUE(sameBits(cb.k_deg_per_px, m.rig.cameras[c].k_deg_per_px));
+    EXPECT_TRUE(sameBits(cb.theta_deg, m.rig.cameras[c].theta_deg));
+  }
+  EXPECT_EQ(back.value().rig.H, m.rig.H);
+  EXPECT_EQ(back.value().nodes.size(), m.nodes.size());
 }
 
 TEST(MapFile, LittleEndianHeaderLayout) {

@@ -2,6 +2,7 @@
 // circle around the person, each with its own descriptor; the person turns twice at constant speed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -53,6 +54,31 @@ std::vector<Landmark> landmarks(int n, std::mt19937& rng) {
   return out;
 }
 
+// The largest error of a learned bearing model against the 90° pinhole it should describe.
+double pinholeError(const CameraBearing& cb, double yaw_deg) {
+  const double f = (kW / 2.0) / std::tan(M_PI / 4);
+  double worst = 0;
+  for (int q = 0; q <= 32; ++q) {
+    const double x = kW * q / 32.0;
+    const double truth = yaw_deg - std::atan((x - kW / 2.0) / f) * 180 / M_PI;
+    worst = std::max(worst, std::fabs(wrapDeg(cb.bearingDeg(x) - truth)));
+  }
+  return worst;
+}
+
+RigTrainer spinRecording(const std::vector<Landmark>& lms, const TrainingParams& p,
+                         std::mt19937& rng) {
+  std::vector<CameraBearing> init(4);
+  for (auto& c : init) c.width = kW, c.height = kH;
+  RigTrainer trainer(init, p);
+  const int frames = 160;
+  for (int i = 0; i < frames; ++i) {
+    const double t = i * 0.1;
+    trainer.add(observe(lms, 720.0 * t / ((frames - 1) * 0.1), rng), t);
+  }
+  return trainer;
+}
+
 }  // namespace
 
 TEST(RigTraining, PerfectRigGivesH0) {
@@ -83,10 +109,11 @@ TEST(RigTraining, PerfectRigGivesH0) {
   EXPECT_LT(rig->circular_error_deg, 2.0);
   for (int c = 0; c < 4; ++c) {
     EXPECT_NEAR(wrapDeg(rig->cameras[static_cast<size_t>(c)].theta_deg - kYaw[c]), 0.0, 1.0) << c;
-    // The linear bearing model's slope lies between the pinhole's centre and average slopes.
-    const double k = -rig->cameras[static_cast<size_t>(c)].k_deg_per_px;
-    EXPECT_GT(k, 90.0 / kW * 0.95);
-    EXPECT_LT(k, 57.2958 / (kW / 2.0) * 1.05);
+    // The bearing model is the pinhole's across the image, lens terms and all.
+    EXPECT_LT(pinholeError(rig->cameras[static_cast<size_t>(c)], kYaw[c]), 0.5) << c;
+    EXPECT_NEAR(-rig->cameras[static_cast<size_t>(c)].slopeDegPerPx(kW / 2.0), 57.2958 / (kW / 2.0),
+                0.03 * 57.2958 / (kW / 2.0))
+        << c;
   }
   // Relative rotation through the learned model: the same place seen 37° later.
   const FeatureSet a = observe(lms, 10, rng), b = observe(lms, 47, rng);
@@ -101,6 +128,29 @@ TEST(RigTraining, PerfectRigGivesH0) {
   const Rotation r2 = relativeRotation(rig.value(), c, a, m);
   ASSERT_TRUE(r2.valid);
   EXPECT_NEAR(std::fabs(wrapDeg(r2.gamma_deg - 180.0)), 0.0, 2.0);
+}
+
+// Without the lens terms the same recording gives a line through the pinhole's atan: degrees
+// off at the image edges, which the rotation between frames inherits (and the test above
+// would catch).
+TEST(RigTraining, ALinearModelMissesTheLensAndTheLensTermsFindIt) {
+  std::mt19937 rng(5);
+  const auto lms = landmarks(240, rng);
+  TrainingParams p;
+  p.lens = false;
+  auto linear = spinRecording(lms, p, rng).train();
+  ASSERT_TRUE(linear.ok()) << linear.message();
+  p.lens = true;
+  auto lens = spinRecording(lms, p, rng).train();
+  ASSERT_TRUE(lens.ok()) << lens.message();
+  for (size_t c = 0; c < 4; ++c) {
+    EXPECT_TRUE(linear->cameras[c].linear());
+    EXPECT_GT(pinholeError(linear->cameras[c], kYaw[c]), 3.0) << c;
+    EXPECT_LT(pinholeError(lens->cameras[c], kYaw[c]), 0.5) << c;
+    // The inverse finds the column again.
+    for (double x : {3.0, 100.0, 320.0, 600.0})
+      EXPECT_NEAR(lens->cameras[c].columnOf(lens->cameras[c].bearingDeg(x)), x, 0.01) << c;
+  }
 }
 
 TEST(RigTraining, TooFewFramesIsAnError) {
