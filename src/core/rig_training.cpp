@@ -140,6 +140,7 @@ Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& pr
     const int per = lens ? 1 + kLens : 1;  // unknowns per camera besides θ
     const int U = static_cast<int>(N) - 1 + per * static_cast<int>(N);
     std::vector<double> row(static_cast<size_t>(U));
+    std::vector<char> in_row(static_cast<size_t>(U), 0);
     std::vector<int> nz;
     for (int iter = 0; iter < 6; ++iter) {
       cv::Mat A = cv::Mat::zeros(U, U, CV_64F), bvec = cv::Mat::zeros(U, 1, CV_64F);
@@ -154,10 +155,11 @@ Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& pr
         inlier[q] = std::fabs(res) <= tol;
         if (!inlier[q]) continue;
         const double target = pred + res;  // η unwrapped next to the prediction
-        // target = θ_s − θ_r + bearing_s(xa) − θ_s − (bearing_r(xb) − θ_r): linear in the unknowns
+        // target = bearing_s(xa) − bearing_r(xb), each θ + K·q + c2·q² + … + c5·q⁵ (θ_0 = 0):
+        // linear in the unknowns
         nz.clear();
         auto add = [&](int i, double v) {
-          if (row[static_cast<size_t>(i)] == 0) nz.push_back(i);
+          if (!in_row[static_cast<size_t>(i)]) in_row[static_cast<size_t>(i)] = 1, nz.push_back(i);
           row[static_cast<size_t>(i)] += v;
         };
         if (o.s > 0) add(o.s - 1, 1);
@@ -178,7 +180,7 @@ Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& pr
             bvec.at<double>(i) += ri * target;
           }
         }
-        for (int i : nz) row[static_cast<size_t>(i)] = 0;
+        for (int i : nz) row[static_cast<size_t>(i)] = 0, in_row[static_cast<size_t>(i)] = 0;
         ++used;
       }
       // A weak prior keeps unobserved parameters at their start values (the lens terms at 0).
