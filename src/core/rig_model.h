@@ -18,9 +18,10 @@ inline double wrapDeg(double a) {
 // bearing = theta_deg + k_deg_per_px · (x − cx_px) + lens(s), s = (x − cx_px) / (width / 2),
 // lens(s) = c2 s² + c3 s³ + c4 s⁴ + c5 s⁵ (degrees; all 0: linear, as a 360° or an equidistant
 // fisheye camera is). k is negative (x grows to the right). A rectilinear lens is not linear: a
-// 90° pinhole camera's bearing is atan(s) — fitted by a line, 5° off at the edges and its
-// rotations between frames up to 30% too large there, so the rotation tracked while walking
-// drifted with every turn (office-loop: 70° in 15 s of a person swaying ±9° a frame).
+// 90° pinhole camera's bearing is atan(s). A line fitted to it was 5° off at the edges, and the
+// rotations it measured between frames were 10% too small at the centre and up to 70% too large
+// at the edges, so the rotation tracked while walking drifted with every turn (office-loop: 70°
+// in 15 s of a person swaying ±9° a frame).
 struct CameraBearing {
   double theta_deg = 0;
   double k_deg_per_px = 0;
