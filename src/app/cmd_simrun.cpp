@@ -179,13 +179,11 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       // The learned bearing model against the rendered camera (pinhole), across the image.
       const auto& cb = rig.cameras[c];
       const auto& tc = ss.trueRig()[c];
-      const double f = (tc.width / 2.0) / std::tan(tc.hfov_deg * M_PI / 360.0);
       std::fprintf(stderr, "camera %zu: theta %.2f (true %.2f) k %.4f hfov %.1f | error at", c,
                    cb.theta_deg, tc.yaw_deg, cb.k_deg_per_px, tc.hfov_deg);
       for (int q = 0; q <= 8; ++q) {
         const double x = (q / 8.0) * tc.width;
-        const double truth = tc.yaw_deg - std::atan((x - tc.width / 2.0) / f) * 180 / M_PI;
-        std::fprintf(stderr, " %.1f", core::wrapDeg(cb.bearingDeg(x) - truth));
+        std::fprintf(stderr, " %.1f", core::wrapDeg(cb.bearingDeg(x) - tc.bearingDeg(x)));
       }
       std::fprintf(stderr, "\n");
     }

@@ -12,6 +12,7 @@
 #include "core/rig_training.h"
 #include "replay/replay.h"
 #include "rig_file.h"
+#include "sim/renderer.h"
 #include "tuning_file.h"
 
 namespace fs = std::filesystem;
@@ -110,14 +111,17 @@ int cmdTrain(int argc, char** argv, int first) {
         const double yaw = cams_t[c].number("yaw_deg", -400, 400);
         const double hfov = cams_t[c].number("hfov_deg", 1, 360);
         const double w = cams_t[c].number("width", 1, 1e5);
-        // The simulator's cameras are pinholes: bearing = yaw − atan((x − w/2) / f).
+        // The simulator's cameras are pinholes (sim::CameraModel::bearingDeg), in the frame of
+        // camera 0 as the learned model is.
         const auto& b = rig->cameras[c];
-        const double f = (w / 2) / std::tan(hfov * M_PI / 360);
+        sim::CameraModel truth;
+        truth.width = static_cast<int>(w);
+        truth.hfov_deg = hfov;
+        truth.yaw_deg = yaw - yaw0;
         double worst = 0;
         for (int q = 0; q <= 16; ++q) {
           const double x = w * q / 16.0;
-          const double truth = yaw - yaw0 - std::atan((x - w / 2) / f) * 180 / M_PI;
-          worst = std::max(worst, std::fabs(core::wrapDeg(b.bearingDeg(x) - truth)));
+          worst = std::max(worst, std::fabs(core::wrapDeg(b.bearingDeg(x) - truth.bearingDeg(x))));
         }
         std::printf(
             "  truth %zu: theta %.2f deg (error %.2f), hfov %.1f deg (fit %.1f), bearing error "

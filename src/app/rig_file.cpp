@@ -26,7 +26,8 @@ Result<core::RigModel> loadRigFile(const std::string& path) {
       b.width = static_cast<int>(c.integer("width", 16, 8192));
       b.height = static_cast<int>(c.integer("height", 16, 8192));
       if (c.has("lens_deg")) {  // absent: a linear model (rig files before the lens terms)
-        const auto l = c.numbers("lens_deg", 4, -90, 90);
+        const auto l = c.numbers("lens_deg", 4, -core::CameraBearing::kMaxLensDeg,
+                                 core::CameraBearing::kMaxLensDeg);
         std::copy(l.begin(), l.end(), b.lens_deg);
       }
       rig.cameras.push_back(b);

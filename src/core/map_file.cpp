@@ -418,7 +418,7 @@ Result<MapData> decodeMap(const SectionFile& file, const std::string& name,
       if (rigs.value()->version >= 2)
         for (double& l : c.lens_deg) {
           l = r.f64();
-          if (!r.failed() && !(std::isfinite(l) && std::fabs(l) <= 90))
+          if (!r.failed() && !(std::isfinite(l) && std::fabs(l) <= CameraBearing::kMaxLensDeg))
             r.fail("camera " + std::to_string(i) + " has lens terms out of range");
         }
       c.width = static_cast<int>(w);

@@ -23,6 +23,7 @@ inline double wrapDeg(double a) {
 // at the edges, so the rotation tracked while walking drifted with every turn (office-loop: 70°
 // in 15 s of a person swaying ±9° a frame).
 struct CameraBearing {
+  static constexpr double kMaxLensDeg = 90;  // what a rig or map file may hold per lens term
   double theta_deg = 0;
   double k_deg_per_px = 0;
   double cx_px = 0;

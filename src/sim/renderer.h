@@ -7,6 +7,7 @@
 // texture levels are tabulated once per camera model, so a frame does no trigonometry per pixel.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -25,6 +26,13 @@ struct CameraModel {
   double pitch_deg = 0;   // positive = looking up
   double roll_deg = 0;    // positive = clockwise seen from behind the camera
   double height_m = 1.4;  // above the floor
+  // The body bearing (degrees, left positive) that pixel column x sees on the horizon, pitch
+  // and roll left out: the pinhole's yaw − atan((x − width/2) / f). Ground truth for the
+  // learned bearing model (core::CameraBearing), for evaluation only.
+  double bearingDeg(double x) const {
+    const double f = (width / 2.0) / std::tan(hfov_deg * M_PI / 360.0);
+    return yaw_deg - std::atan((x - width / 2.0) / f) * 180.0 / M_PI;
+  }
 };
 
 // Where the body is: position, heading (counter-clockwise from world +x) and a vertical bob.
