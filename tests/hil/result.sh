@@ -8,7 +8,7 @@ if [ ! -f "$work/results/$name.rc" ]; then
     exit 77
   fi
   echo "no result for '$name' in $work/results (did hil.vm run and boot?)"
-  [ -f "$work/console.log" ] && tail -n 40 "$work/console.log"
+  [ -f "$work/console.txt" ] && tail -n 40 "$work/console.txt"
   exit 1
 fi
 cat "$work/results/$name.log" 2>/dev/null

@@ -8,8 +8,9 @@
 # The kernel, its modules and headers and the kernel source come from Debian packages (apt-get
 # download, unpacked, never installed) into a cache built once: $BODYNAV_CACHE, else .cache/hil in
 # the source tree. gpio-sim is not built in Debian's kernel, so it is built there out of tree.
-# Results: WORK/results/<test>.rc and .log, read by tests/hil/result.sh; the console in
-# WORK/console.log. Exits 77 (skipped) when a tool the suite needs is missing.
+# Results: WORK/results/<test>.rc and .log, read by tests/hil/result.sh; each boot's console in
+# WORK/console.N.txt, all of them in WORK/console.txt. Exits 77 (skipped) when a tool the suite needs
+# is missing.
 set -euo pipefail
 work="$1" hil_bin="$2" bodynav_bin="${3:-}"
 src="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -168,25 +169,74 @@ chmod +x "$ir/init"
 echo "hil: initramfs $(du -m "$work/initramfs.cpio" | cut -f1) MB (${#want[@]} modules) in $((SECONDS - t0)) s"
 
 # ------------------------------------------------------------------------------------------ boot
-t0=$SECONDS
-set +e
-timeout 900 qemu-system-x86_64 -accel tcg -cpu max -smp 2 -m 2048 -nographic -no-reboot \
-  -kernel "$kroot/boot/vmlinuz-$kver" -initrd "$work/initramfs.cpio" \
-  -append "console=ttyS0 quiet panic=-1" </dev/null > "$work/console.log" 2>&1
-qrc=$?
-set -e
-echo "hil: VM ran $((SECONDS - t0)) s (qemu exit $qrc)"
-tr -d '\r' < "$work/console.log" > "$work/console.txt"
-awk -v dir="$work/results" '
-  /^HIL-BEGIN / { name = $2; lf = dir "/" name ".log"; printf "" > lf; next }
-  /^HIL-RESULT / { print $3 > (dir "/" $2 ".rc"); close(dir "/" $2 ".rc"); close(lf); name = ""; next }
-  name != "" { print > lf }
-' "$work/console.txt"
+# The emulated kernel can lock up (CI once saw a soft lockup on one vCPU, with the other's timers
+# stopped, 600 s into belt-stuck; the same test passes in well under a second on every other
+# run). softlockup_panic turns such a lock-up into a panic, which ends the VM at once
+# (-no-reboot), and loglevel=5 puts the lock-up's stack trace on the console. The suite then boots
+# again and runs only the tests without a result: the test the VM stopped in is rerun once, and its
+# log says so; a test that stops the VM twice fails.
+# BODYNAV_HIL_CRASH=TEST crashes the kernel (sysrq c) when TEST starts on the first boot: it
+# exercises this path.
+max_boots=3
+stopped_once=" "
+skip=""
+: > "$work/console.txt"
+boot=1
+while :; do
+  t0=$SECONDS
+  extra=""
+  [ $boot -eq 1 ] && [ -n "${BODYNAV_HIL_CRASH:-}" ] && extra=" hil.crash=$BODYNAV_HIL_CRASH"
+  set +e
+  timeout 450 qemu-system-x86_64 -accel tcg -cpu max -smp 2 -m 2048 -nographic -no-reboot \
+    -kernel "$kroot/boot/vmlinuz-$kver" -initrd "$work/initramfs.cpio" \
+    -append "console=ttyS0 quiet loglevel=5 panic=-1 softlockup_panic=1 hil.skip=${skip:-none}$extra" \
+    </dev/null > "$work/console.$boot.log" 2>&1
+  qrc=$?
+  set -e
+  echo "hil: boot $boot: VM ran $((SECONDS - t0)) s (qemu exit $qrc)"
+  tr -d '\r' < "$work/console.$boot.log" > "$work/console.$boot.txt"
+  cat "$work/console.$boot.txt" >> "$work/console.txt"
+  awk -v dir="$work/results" '
+    /^HIL-BEGIN / { name = $2; lf = dir "/" name ".log"; printf "" > lf; next }
+    /^HIL-RESULT / { print $3 > (dir "/" $2 ".rc"); close(dir "/" $2 ".rc"); close(lf); name = ""; next }
+    name != "" { print > lf }
+  ' "$work/console.$boot.txt"
+  grep -E '^HIL-(RESULT|BOOT)' "$work/console.$boot.txt" || true
+  grep -q '^HIL-DONE' "$work/console.$boot.txt" && break
+  stopped_in="$(awk '/^HIL-BEGIN /{n=$2} /^HIL-RESULT /{n=""} END{print n}' "$work/console.$boot.txt")"
+  echo "hil: boot $boot did not finish its tests; it stopped in '${stopped_in:-(before the first test)}'; console tail:"
+  tail -n 60 "$work/console.$boot.txt"
+  if [ -n "$stopped_in" ]; then
+    mv "$work/results/$stopped_in.log" "$work/results/$stopped_in.boot$boot.log" 2>/dev/null || true
+    if [[ "$stopped_once" == *" $stopped_in "* ]]; then
+      # A second stop in the same test: it fails, with both boots' output.
+      { echo "the emulated machine stopped in this test on two boots; output of each:"
+        cat "$work/results/$stopped_in".boot*.log; } > "$work/results/$stopped_in.log"
+      echo 124 > "$work/results/$stopped_in.rc"
+    fi
+    stopped_once="$stopped_once$stopped_in "
+  fi
+  boot=$((boot + 1))
+  if [ $boot -gt $max_boots ]; then
+    echo "hil: the VM stopped $max_boots times; giving up"
+    exit 1
+  fi
+  skip="$(cd "$work/results" && ls -- *.rc 2>/dev/null | sed 's/\.rc$//' | paste -sd, -)"
+  echo "hil: boot $boot runs the tests without a result (done: ${skip:-none})"
+done
+# A test rerun after the machine stopped in it says so at the top of its log.
+for f in "$work/results"/*.boot*.log; do
+  [ -e "$f" ] || continue
+  name="$(basename "$f")"; name="${name%%.boot*}"
+  b="${f##*.boot}"; b="${b%.log}"
+  [ -f "$work/results/$name.rc" ] && [ "$(cat "$work/results/$name.rc")" != 124 ] || continue
+  { echo "note: the emulated machine stopped (kernel lock-up or crash) while this test ran on boot $b;"
+    echo "this result is from a fresh boot. Output of boot $b:"
+    sed 's/^/  | /' "$f"
+    echo "Output of the rerun:"
+    cat "$work/results/$name.log"; } > "$work/results/$name.log.new"
+  mv "$work/results/$name.log.new" "$work/results/$name.log"
+  echo "hil: $name was rerun on a fresh boot after the machine stopped in it on boot $b"
+done
 n=$(ls "$work/results"/*.rc 2>/dev/null | wc -l)
-grep -E '^HIL-(RESULT|BOOT)' "$work/console.txt" || true
-if ! grep -q '^HIL-DONE' "$work/console.txt"; then
-  echo "hil: the VM did not finish its tests; console tail:"
-  tail -n 40 "$work/console.txt"
-  exit 1
-fi
-echo "hil: $n results"
+echo "hil: $n results in $boot boot(s)"

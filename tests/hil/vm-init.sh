@@ -32,10 +32,19 @@ btn_chip=$(cat /sys/kernel/config/gpio-sim/buttons/bank0/chip_name)
 btn_sim=/sys/devices/platform/$(cat /sys/kernel/config/gpio-sim/buttons/dev_name)/$btn_chip
 echo "HIL-SETUP belt $belt_chip ($belt_sim), buttons $btn_chip, video: $(ls /dev/video* | tr '\n' ' ')"
 
+# hil.skip=A,B: tests that have a result from an earlier boot (tests/hil/run-vm.sh boots again
+# after the machine stops); hil.crash=TEST: crash the kernel when TEST starts (tests that path).
+skip=" $(sed -n 's/.*hil\.skip=\([^ ]*\).*/\1/p' /proc/cmdline | tr ',' ' ') "
+crash=$(sed -n 's/.*hil\.crash=\([^ ]*\).*/\1/p' /proc/cmdline)
 run() {
   name=$1
   shift
+  case "$skip" in *" $name "*) return 0 ;; esac
   echo "HIL-BEGIN $name"
+  if [ "$name" = "$crash" ]; then
+    echo "hil.crash: crashing the kernel now"
+    echo c > /proc/sysrq-trigger
+  fi
   "$@" 2>&1
   rc=$?
   echo "HIL-RESULT $name $rc"
