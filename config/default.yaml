@@ -9,6 +9,9 @@ features:
   track_cone_deg: 35      # the rotation since the last frame is voted by the matches within
                           # this of straight ahead or behind (camera 0 faces ahead), which
                           # walking moves least; 90: all [5, 90]
+  track_axis_search: false  # ... about the walk's own axis, where the features ahead and behind
+                          # agree (walking at an angle to where one faces: sliding along a
+                          # wall, turned in a doorway), not the body's
   max_turn_rate_deg_s: 360  # a rotation since the last frame faster than this is a wrong peak
                           # (cameras 90° apart, walls alike), not a turn [30, 3600]
 graph:
@@ -60,6 +63,9 @@ guide:
                           # 0: off [0, 20]
   arrive_pass_rise_deg: 3 # [0.5, 90]
   arrive_pass_frames: 3   # frames in the running median (one frame's parallax is noisy) [1, 9]
+  arrive_near_gap_s: 1.5  # the goal's close neighbours: made within this of it while
+                          # recording; the goal holds the belief with them, and a frame on one
+                          # does not break the run of frames at the spot [0, 60]
   blocked_s: 2            # blocked: the view has not moved (against the view this long
                           # before: parallax at most blocked_parallax_deg, at least
                           # blocked_share of it matched again) while the belt said go: lead

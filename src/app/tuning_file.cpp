@@ -22,6 +22,7 @@ core::Tuning read(config::Reader& r) {
     t.features.min_matches =
         static_cast<int>(s->integer("min_matches", 4, 200, t.features.min_matches));
     t.features.track_cone_deg = s->number("track_cone_deg", 5, 90, t.features.track_cone_deg);
+    t.features.track_axis_search = s->boolean("track_axis_search", t.features.track_axis_search);
     t.features.max_turn_rate_deg_s =
         s->number("max_turn_rate_deg_s", 30, 3600, t.features.max_turn_rate_deg_s);
   }
@@ -72,6 +73,7 @@ core::Tuning read(config::Reader& r) {
         s->number("arrive_pass_rise_deg", 0.5, 90, t.guide.arrive_pass_rise_deg);
     t.guide.arrive_pass_frames =
         static_cast<int>(s->integer("arrive_pass_frames", 1, 9, t.guide.arrive_pass_frames));
+    t.guide.arrive_near_gap_s = s->number("arrive_near_gap_s", 0, 60, t.guide.arrive_near_gap_s);
     t.guide.blocked_s = s->number("blocked_s", 0, 60, t.guide.blocked_s);
     t.guide.blocked_parallax_deg =
         s->number("blocked_parallax_deg", 0, 45, t.guide.blocked_parallax_deg);

@@ -127,10 +127,17 @@ void Guide::setGoal(uint32_t goal) {
   visit_best_ = -1;
   visit_frames_ = 0;
   goal_best_at_s_ = 0;
+  near_.clear();
+  if (goal < g_.size()) {
+    const Node& n = g_.node(goal);
+    for (const Edge& e : n.edges)
+      if (std::fabs(g_.node(e.to).created_s - n.created_s) <= t_.guide.arrive_near_gap_s)
+        near_.push_back(e.to);
+  }
   still_ref_at_s_ = retreat_until_s_ = -1;
   track_valid_ = false;
   have_dir_ = false;
-  arrive_frames_ = lost_frames_ = 0;
+  arrive_frames_ = beside_frames_ = lost_frames_ = 0;
 }
 
 void Guide::start(uint32_t from, uint32_t goal) {
@@ -164,7 +171,8 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   if (prev_obs_.size() > 0)
     d = frameRotation(rig_, obs, prev_obs_, static_cast<float>(t_.features.ratio),
                       t_.features.track_cone_deg,
-                      t_.features.max_turn_rate_deg_s * std::max(dt_s, 0.02), vo_matches_);
+                      t_.features.max_turn_rate_deg_s * std::max(dt_s, 0.02), vo_matches_,
+                      t_.features.track_axis_search);
   if (d.valid) turned_deg_ = wrapDeg(turned_deg_ + d.gamma_deg);
   out.turned_deg = turned_deg_;
   if (track_valid_ && prev_obs_.size() > 0) {
@@ -229,14 +237,20 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   if (est.node == goal_ && t_.guide.arrive_parallax_deg > 0)
     goal_view = homingTo(obs, goal_, filter_.mapMatches());
   const double pass_gate = t_.guide.arrive_pass_factor * t_.guide.arrive_parallax_deg;
+  // Around the goal: the belief on it and its close neighbours.
+  double near_mass = goal_ < g_.size() ? filter_.belief()[goal_] : 0;
+  for (uint32_t n : near_) near_mass += filter_.belief()[n];
+  const bool around = near_mass >= t_.guide.arrive_confidence;
   if (est.node == goal_) {
-    // Arrived only when the goal node itself (not its neighbourhood) holds the belief, and (when
-    // measured) the view is that of the goal's own spot — or as near to it as the person gets:
-    // the goal has held the belief for arrive_dwell_s, its parallax has not improved for as long
-    // (standing at it, or circling round it), and it is within arrive_dwell_factor of the gate.
-    const bool held = filter_.belief()[goal_] >= t_.guide.arrive_confidence;
+    // Arrived only when the goal is the MAP node and holds the belief (with its close neighbours
+    // only, which share it beside the spot: atrium replay 102, seven frames 0.8-1.0 m from the
+    // goal within the gate, the goal alone under arrive_confidence), and (when measured) the
+    // view is that of the goal's own spot — or as near to it as the person gets: the goal has
+    // held the belief for arrive_dwell_s, its parallax has not improved for as long (standing
+    // at it, or circling round it), and it is within arrive_dwell_factor of the gate.
+    const bool held = around;
     goal_held_s_ = held ? goal_held_s_ + dt_s : 0;
-    bool on_spot = !goal_view.valid;
+    bool on_spot = !goal_view.valid;  // a view that cannot be compared does not hold it back
     if (goal_view.valid) {
       out.goal_parallax_deg = goal_view.parallax_deg;
       on_spot = goal_view.parallax_deg <= t_.guide.arrive_parallax_deg;
@@ -266,12 +280,26 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
         passed = visit_best_ <= pass_gate && median >= visit_best_ + t_.guide.arrive_pass_rise_deg;
       }
     }
-    if ((held && on_spot && ++arrive_frames_ >= 5) || passed) {
+    // Five frames at the spot, in a run that a view of the goal outside the gate breaks (they
+    // were counted over the whole visit: in atrium replay 101 the parallax 3.3 m from the goal
+    // dipped under the gate now and then, and the unit said "arrived" there).
+    if (held && on_spot)
+      ++arrive_frames_;
+    else
+      arrive_frames_ = beside_frames_ = 0;
+    if (arrive_frames_ >= 5 || passed) {
       out.cue.kind = CueKind::Arrived;
       return out;
     }
   } else {
-    arrive_frames_ = 0;
+    // A frame on a close neighbour while the belief stays around the goal does not break the
+    // run, as long as the goal has most of the run's frames: beside the spot the estimate moves
+    // between the goal and its neighbour every few frames (atrium replay 102: 0.7-1.1 m from
+    // the goal, parallax 0.6-2.5°). Walking away from the goal along a corridor, the neighbour
+    // has most, and the goal's view stays within the gate well over 2 m off (office-loop replay
+    // 100: 1.0° at 2.7 m).
+    const bool beside = around && std::find(near_.begin(), near_.end(), est.node) != near_.end();
+    if (!beside || ++beside_frames_ > arrive_frames_) arrive_frames_ = beside_frames_ = 0;
     goal_held_s_ = 0;
     visit_frames_ = 0;
     visit_best_ = -1;

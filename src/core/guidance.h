@@ -126,9 +126,9 @@ class Guide {
   double shown_deg_ = 0;   // in the ground-fixed frame of turned_deg_
   double turned_deg_ = 0;  // the body's rotation since the start, summed frame to frame
   bool have_dir_ = false;
-  int arrive_frames_ = 0;
-  double clock_s_ = 0;      // time guided so far
-  double goal_held_s_ = 0;  // how long the goal node has held the belief
+  int arrive_frames_ = 0, beside_frames_ = 0;  // this run's frames at the spot, beside it
+  double clock_s_ = 0;                         // time guided so far
+  double goal_held_s_ = 0;                     // how long the goal node has held the belief
   double goal_best_parallax_ = -1, goal_best_at_s_ = 0;  // least parallax at the goal, and when
   // This visit of the goal (while it holds the belief): the last parallaxes measured (a ring),
   // how many, and the least of their running median.
@@ -136,6 +136,7 @@ class Guide {
   double visit_par_[kMaxPassFrames] = {};
   int visit_frames_ = 0;
   double visit_best_ = -1;
+  std::vector<uint32_t> near_;  // the goal's close neighbours (guide.arrive_near_gap_s)
   // A new walk to goal: clears what start and startLost share (clock, arrival, blocked, tracking).
   void setGoal(uint32_t goal);
   int lost_frames_ = 0;

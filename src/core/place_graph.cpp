@@ -131,7 +131,8 @@ bool PlaceGraph::updateTrack(const FeatureSet& obs, double t_s, const Rotation& 
   if (track_valid_ && prev_obs_.size() > 0) {
     const Rotation d = frameRotation(
         rig, obs, prev_obs_, static_cast<float>(t_.features.ratio), t_.features.track_cone_deg,
-        t_.features.max_turn_rate_deg_s * std::max(t_s - prev_t_s_, 0.02), track_matches_);
+        t_.features.max_turn_rate_deg_s * std::max(t_s - prev_t_s_, 0.02), track_matches_,
+        t_.features.track_axis_search);
     if (d.valid) {
       track_deg_ = wrapDeg(track_deg_ + d.gamma_deg);
       stepped = true;

@@ -273,11 +273,56 @@ Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const Feat
   return r;
 }
 
+Rotation walkAxisRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
+                          const std::vector<Match>& matches, double axis_cone_deg) {
+  Rotation d = relativeRotation(rig, now, then, matches, 2.0, axis_cone_deg);
+  if (axis_cone_deg >= 90.0 || !d.valid) return d;
+  // Along the walk the features ahead and those behind both keep their bearing, so the two ends
+  // of the axis agree on the rotation; across it, one side's parallax is positive and the
+  // other's negative (a near wall beside the walk shifts uniformly, which a spread or a peak
+  // cannot tell from a turn). Each end's median residual against the body axis's vote.
+  thread_local std::vector<double> bn, res, end_a, end_b;
+  bn.clear(), res.clear();
+  for (const auto& m : matches) {
+    const Feature& fn = now.feature(m.a);
+    const Feature& ft = then.feature(m.b);
+    const double b = rig.cameras[fn.camera].bearingDeg(fn.x);
+    const double e = wrapDeg(rig.cameras[ft.camera].bearingDeg(ft.x) - b - d.gamma_deg);
+    if (std::fabs(e) > 10.0) continue;  // a wrong match, or far more parallax than a step gives
+    bn.push_back(b), res.push_back(e);
+  }
+  auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  constexpr double kStepDeg = 15, kClearlyDeg = 0.3;
+  constexpr size_t kMinEnd = 6;
+  double body_gap = -1, best_gap = 1e9, best_shift = 0;
+  for (double axis = 0; axis < 180.0 - 1e-9; axis += kStepDeg) {
+    end_a.clear(), end_b.clear();
+    for (size_t i = 0; i < bn.size(); ++i) {
+      const double a = wrapDeg(bn[i] - axis);
+      if (std::fabs(a) <= axis_cone_deg) end_a.push_back(res[i]);
+      if (std::fabs(a) >= 180.0 - axis_cone_deg) end_b.push_back(res[i]);
+    }
+    if (end_a.size() < kMinEnd || end_b.size() < kMinEnd) continue;
+    const double ma = median(end_a), mb = median(end_b), gap = std::fabs(ma - mb);
+    if (axis == 0) body_gap = gap;
+    if (gap < best_gap) best_gap = gap, best_shift = 0.5 * (ma + mb);
+  }
+  // Another axis only when its ends agree clearly better than the body's (or the body's cannot
+  // be compared, one end seeing too little).
+  if (best_gap < 1e9 && (body_gap < 0 || best_gap < body_gap - kClearlyDeg))
+    d.gamma_deg = wrapDeg(d.gamma_deg + best_shift);
+  return d;
+}
+
 Rotation frameRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& prev,
                        float ratio, double axis_cone_deg, double max_abs_deg,
-                       std::vector<Match>& scratch) {
+                       std::vector<Match>& scratch, bool search_axis) {
   matchFeatures(now, prev, ratio, scratch);
-  Rotation d = relativeRotation(rig, now, prev, scratch, 2.0, axis_cone_deg);
+  Rotation d = search_axis ? walkAxisRotation(rig, now, prev, scratch, axis_cone_deg)
+                           : relativeRotation(rig, now, prev, scratch, 2.0, axis_cone_deg);
   if (d.votes < 8 || std::fabs(d.gamma_deg) > max_abs_deg) d.valid = false;
   return d;
 }

@@ -65,9 +65,18 @@ Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const Feat
 // parallax): `now` matched against `prev` into `scratch`, voted along the walk's axis; invalid
 // unless at least 8 matches agree, and invalid beyond max_abs_deg (a turn faster than a person
 // turns is a wrong peak: cameras 90° apart, a room's walls alike). One definition for recording
-// and guidance.
+// and guidance. With search_axis the walk's axis is found as walkAxisRotation does.
+// relativeRotation along the walk's axis, not taken to be the body's: a person sliding along a
+// wall, or turned while stepping through a door, walks at an angle to where they face, and the
+// features straight ahead then move with every step (office-loop replay 102: 1° a frame too far
+// left for 6 s through a door, 45° in all). The axes 15° apart are tried; along the walk the
+// features ahead and behind agree on the rotation, so the axis whose two ends agree clearly
+// better than the body's corrects the body axis's vote.
+Rotation walkAxisRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
+                          const std::vector<Match>& matches, double axis_cone_deg);
+
 Rotation frameRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& prev,
                        float ratio, double axis_cone_deg, double max_abs_deg,
-                       std::vector<Match>& scratch);
+                       std::vector<Match>& scratch, bool search_axis = false);
 
 }  // namespace bodynav::core

@@ -19,6 +19,8 @@ struct Tuning {
     // Frame-to-frame rotation (tracking): only matches within this of straight ahead or behind
     // vote, where walking moves them least (90: all).
     double track_cone_deg = 35;
+    // ... about the axis the walk's parallax shows (see frameRotation), not the body's.
+    bool track_axis_search = false;
     // A rotation since the last frame faster than this is a wrong peak (the rig's cameras are
     // 90° apart and a room's walls look alike: home, 94° in one frame of a 9° turn), not a turn.
     double max_turn_rate_deg_s = 360;
@@ -78,6 +80,11 @@ struct Tuning {
     double arrive_pass_factor = 1;
     double arrive_pass_rise_deg = 3;
     int arrive_pass_frames = 3;
+    // The goal's close neighbours: those made within arrive_near_gap_s of it while recording (a
+    // walking second is about a metre). They share the belief beside the spot: the goal holds
+    // it when the belief on the goal and them is at arrive_confidence, and a frame on one of
+    // them does not break the run of frames at the spot.
+    double arrive_near_gap_s = 1.5;
     // Blocked: when the view has not moved (against the view blocked_s earlier: parallax, the
     // body's turning taken out, at most blocked_parallax_deg, and at least blocked_share of it
     // matched again) while the belt said go, the

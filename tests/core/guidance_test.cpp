@@ -249,6 +249,15 @@ class ChainGraph : public ::testing::Test {
         graph->observe(revisit(places[static_cast<size_t>(i)], rng, 0.9), i * 3.0 + k, rig);
     }
   }
+  // Guides from node 11 to node 8, walking five frames at each of 11, 10 and 9; true when it
+  // said "arrived" on the way.
+  bool approachGoal8(Guide& g, std::mt19937& rng) {
+    g.start(11, 8);
+    for (uint32_t n : {11u, 10u, 9u})
+      for (int k = 0; k < 5; ++k)
+        if (g.step(revisit(places[n], rng, 0.7), 0.1).cue.kind == CueKind::Arrived) return true;
+    return false;
+  }
   Tuning tuning;
   RigModel rig = flatRig();
   std::vector<FeatureSet> places;
@@ -523,10 +532,7 @@ TEST_F(ChainGraph, ArrivesWhenWalkingPastTheGoal) {
   auto walk = [&](const std::vector<double>& parallaxes) {
     std::mt19937 rng(16);
     Guide g(*graph, rig, tuning);
-    g.start(11, 8);
-    for (uint32_t n : {11u, 10u, 9u})
-      for (int k = 0; k < 5; ++k)
-        if (g.step(revisit(places[n], rng, 0.7), 0.1).cue.kind == CueKind::Arrived) return true;
+    if (approachGoal8(g, rng)) return true;
     double least = 1e9;
     for (const double p : parallaxes) {
       const GuideStep st = g.step(offset(p, rng), 0.1);
@@ -544,4 +550,57 @@ TEST_F(ChainGraph, ArrivesWhenWalkingPastTheGoal) {
     EXPECT_EQ(walk(passing), pass > 0) << "arrive_pass_factor " << pass;
     EXPECT_FALSE(walk(noisy)) << "arrive_pass_factor " << pass;
   }
+}
+
+// "Arrived" at the spot takes five frames in a row with the view within the parallax gate: a
+// view that dips under it now and then (from a few metres off, in an open hall) is not there.
+TEST_F(ChainGraph, ArrivesOnlyAfterFiveFramesInARowAtTheSpot) {
+  tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
+  auto at = [this](double p, std::mt19937& rng) {
+    return parallaxed(revisit(places[8], rng, 0.7), rig, -p, &rng);
+  };
+  auto walk = [&](const std::vector<double>& parallaxes) {
+    std::mt19937 rng(17);
+    Guide g(*graph, rig, tuning);
+    if (approachGoal8(g, rng)) return -1;
+    for (size_t i = 0; i < parallaxes.size(); ++i) {
+      const GuideStep st = g.step(at(parallaxes[i], rng), 0.1);
+      EXPECT_EQ(st.node, 8u);
+      EXPECT_GE(st.goal_parallax_deg, 0) << "frame " << i << ": the goal's view was compared";
+      if (st.cue.kind == CueKind::Arrived) return static_cast<int>(i);
+    }
+    return -2;
+  };
+  // Under the gate (4°) on six frames of twelve, never five in a row.
+  EXPECT_EQ(walk({1, 12, 1, 1, 12, 1, 1, 12, 1, 12, 1, 12}), -2);
+  // Five in a row: arrived on the fifth.
+  EXPECT_EQ(walk({12, 12, 1, 1, 1, 1, 1, 12}), 6);
+}
+
+// Beside the spot the estimate moves between the goal and a close neighbour every few frames:
+// a frame on a neighbour made within arrive_near_gap_s of the goal while recording does not
+// break the run of frames at the spot while the goal has most of the run; one farther off does.
+TEST_F(ChainGraph, AFrameOnACloseNeighbourDoesNotBreakTheRunAtTheSpot) {
+  tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
+  tuning.guide.arrive_dwell_s = 0;
+  auto walk = [&](double gap_s, const std::vector<uint32_t>& cycle_nodes) {
+    tuning.guide.arrive_near_gap_s = gap_s;
+    std::mt19937 rng(18);
+    Guide g(*graph, rig, tuning);
+    if (approachGoal8(g, rng)) return -1;
+    int frame = 0, on_neighbour = 0;
+    for (int cycle = 0; cycle < 6; ++cycle)
+      for (const uint32_t n : cycle_nodes) {
+        const GuideStep st = g.step(revisit(places[n], rng, 0.7), 0.1);
+        on_neighbour += st.node == 9u;
+        ++frame;
+        if (st.cue.kind == CueKind::Arrived) return frame;
+      }
+    EXPECT_GT(on_neighbour, 4) << "the estimate must move to the neighbour in this test";
+    return 0;
+  };
+  // The nodes were made 3 s apart.
+  EXPECT_GT(walk(3.5, {8, 8, 9, 9}), 0) << "arrived, the neighbour's frames between the goal's";
+  EXPECT_EQ(walk(1.0, {8, 8, 9, 9}), 0) << "the neighbour is not close: its frames break the run";
+  EXPECT_EQ(walk(3.5, {8, 9, 9, 9}), 0) << "the neighbour has most of the frames: not there";
 }

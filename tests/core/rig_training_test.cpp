@@ -211,4 +211,18 @@ TEST(RelativeRotation, AlongTheWalkIgnoresTheParallaxBeside) {
   ASSERT_TRUE(all.valid);
   EXPECT_NEAR(along.gamma_deg, 1.0, 0.2);
   EXPECT_GT(std::fabs(all.gamma_deg - 1.0), 0.5) << "the case must be one that biases the vote";
+
+  // The same step taken facing 45° to the left of the walk (sliding along the wall, turned in
+  // a doorway): straight ahead is no longer the walk's axis. Searching for the axis finds it.
+  const FeatureSet then45 = observe(0, 0, 45), now45 = observe(0.12, 0, 46.0);
+  const Rotation body = relativeRotation(rig, now45, then45, m, 2.0, 35.0);
+  ASSERT_TRUE(body.valid);
+  EXPECT_GT(std::fabs(body.gamma_deg - 1.0), 0.5) << "the body's axis must be biased here";
+  const Rotation searched = walkAxisRotation(rig, now45, then45, m, 35.0);
+  ASSERT_TRUE(searched.valid);
+  EXPECT_NEAR(searched.gamma_deg, 1.0, 0.3);
+  // Facing along the walk, the search keeps the body's axis.
+  const Rotation ahead = walkAxisRotation(rig, now, then, m, 35.0);
+  ASSERT_TRUE(ahead.valid);
+  EXPECT_NEAR(ahead.gamma_deg, 1.0, 0.2);
 }
