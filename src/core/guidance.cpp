@@ -123,6 +123,7 @@ void Guide::setGoal(uint32_t goal) {
   goal_ = goal;
   clock_s_ = 0;
   goal_held_s_ = 0;
+  dwell_frames_ = 0;
   goal_best_parallax_ = -1;
   visit_best_ = -1;
   visit_frames_ = 0;
@@ -250,7 +251,9 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     // at it, or circling round it), and it is within arrive_dwell_factor of the gate.
     const bool held = around;
     goal_held_s_ = held ? goal_held_s_ + dt_s : 0;
+    if (!held) dwell_frames_ = 0;
     bool on_spot = !goal_view.valid;  // a view that cannot be compared does not hold it back
+    bool dwelt = false;
     if (goal_view.valid) {
       out.goal_parallax_deg = goal_view.parallax_deg;
       on_spot = goal_view.parallax_deg <= t_.guide.arrive_parallax_deg;
@@ -259,9 +262,11 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
         goal_best_at_s_ = clock_s_;
       }
       const double dwell = t_.guide.arrive_dwell_s;
+      // (Counted over the stay, not in a row: in a small room one frame's parallax swings
+      // between 10° and 20° half a metre from the spot; home replay 103.)
       if (dwell > 0 && goal_held_s_ >= dwell && clock_s_ - goal_best_at_s_ >= dwell &&
           goal_view.parallax_deg <= t_.guide.arrive_dwell_factor * t_.guide.arrive_parallax_deg)
-        on_spot = true;
+        dwelt = ++dwell_frames_ >= 5;
     }
     // ... or walking past it: a person who walks on at full pace holds the goal for under a
     // second (home: 0.1 m from it, 5 frames short). The parallax passes through its least at
@@ -287,7 +292,7 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
       ++arrive_frames_;
     else
       arrive_frames_ = beside_frames_ = 0;
-    if (arrive_frames_ >= 5 || passed) {
+    if (arrive_frames_ >= 5 || dwelt || passed) {
       out.cue.kind = CueKind::Arrived;
       return out;
     }
@@ -301,6 +306,7 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     const bool beside = around && std::find(near_.begin(), near_.end(), est.node) != near_.end();
     if (!beside || ++beside_frames_ > arrive_frames_) arrive_frames_ = beside_frames_ = 0;
     goal_held_s_ = 0;
+    dwell_frames_ = 0;
     visit_frames_ = 0;
     visit_best_ = -1;
   }

@@ -127,6 +127,7 @@ class Guide {
   double turned_deg_ = 0;  // the body's rotation since the start, summed frame to frame
   bool have_dir_ = false;
   int arrive_frames_ = 0, beside_frames_ = 0;  // this run's frames at the spot, beside it
+  int dwell_frames_ = 0;                       // this stay's frames near enough (dwell rule)
   double clock_s_ = 0;                         // time guided so far
   double goal_held_s_ = 0;                     // how long the goal node has held the belief
   double goal_best_parallax_ = -1, goal_best_at_s_ = 0;  // least parallax at the goal, and when
