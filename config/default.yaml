@@ -9,9 +9,10 @@ features:
   track_cone_deg: 35      # the rotation since the last frame is voted by the matches within
                           # this of straight ahead or behind (camera 0 faces ahead), which
                           # walking moves least; 90: all [5, 90]
-  track_axis_search: false  # ... about the walk's own axis, where the features ahead and behind
+  track_axis_search: true   # ... about the walk's own axis, where the features ahead and behind
                           # agree (walking at an angle to where one faces: sliding along a
-                          # wall, turned in a doorway), not the body's
+                          # wall, turned in a doorway), not the body's. Tuning seeds 100-103:
+                          # office-loop 9 -> 10 of 12, home 1 -> 3 of 8; atrium 11 of 12
   max_turn_rate_deg_s: 360  # a rotation since the last frame faster than this is a wrong peak
                           # (cameras 90° apart, walls alike), not a turn [30, 3600]
 graph:

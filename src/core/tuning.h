@@ -19,8 +19,8 @@ struct Tuning {
     // Frame-to-frame rotation (tracking): only matches within this of straight ahead or behind
     // vote, where walking moves them least (90: all).
     double track_cone_deg = 35;
-    // ... about the axis the walk's parallax shows (see frameRotation), not the body's.
-    bool track_axis_search = false;
+    // ... about the walk's own axis (see walkAxisRotation), not the body's.
+    bool track_axis_search = true;
     // A rotation since the last frame faster than this is a wrong peak (the rig's cameras are
     // 90° apart and a room's walls look alike: home, 94° in one frame of a 9° turn), not a turn.
     double max_turn_rate_deg_s = 360;
