@@ -61,11 +61,6 @@ Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const Feat
                           const std::vector<Match>& matches, double bin_deg = 2.0,
                           double axis_cone_deg = 90.0);
 
-// The rotation since the previous frame, which tracking integrates (many matches, little
-// parallax): `now` matched against `prev` into `scratch`, voted along the walk's axis; invalid
-// unless at least 8 matches agree, and invalid beyond max_abs_deg (a turn faster than a person
-// turns is a wrong peak: cameras 90° apart, a room's walls alike). One definition for recording
-// and guidance. With search_axis the walk's axis is found as walkAxisRotation does.
 // relativeRotation along the walk's axis, not taken to be the body's: a person sliding along a
 // wall, or turned while stepping through a door, walks at an angle to where they face, and the
 // features straight ahead then move with every step (office-loop replay 102: 1° a frame too far
@@ -75,6 +70,11 @@ Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const Feat
 Rotation walkAxisRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
                           const std::vector<Match>& matches, double axis_cone_deg);
 
+// The rotation since the previous frame, which tracking integrates (many matches, little
+// parallax): `now` matched against `prev` into `scratch`, voted along the walk's axis; invalid
+// unless at least 8 matches agree, and invalid beyond max_abs_deg (a turn faster than a person
+// turns is a wrong peak: cameras 90° apart, a room's walls alike). One definition for recording
+// and guidance. With search_axis the walk's axis is found as walkAxisRotation does.
 Rotation frameRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& prev,
                        float ratio, double axis_cone_deg, double max_abs_deg,
                        std::vector<Match>& scratch, bool search_axis = false);
