@@ -131,7 +131,11 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
       Check c;
       // One object seen from one side (sector share) is not enough either: at a junction the
       // walk turns off the revisit and the view still holds the corner's poster.
+      // Nor a weak view: at a junction the walk turns off the revisit, and a view a few metres
+      // along the old walk passes the feature check with 40-44 matches (campus seed 100: both
+      // false merges, 3.4 and 4.6 m apart, had 40; true follow merges mostly have 60-300).
       if (verify(g, id, v, rig, c) && c.matches > best_check.matches &&
+          static_cast<size_t>(c.matches) >= t_.closure.follow_min_matches &&
           c.sector_share <= t_.closure.max_sector_share) {
         // The rotation the walk predicts: yaw(id) − yaw(v) along the edges from the new node
         // through the last merge into the map. A pair that disagrees is a look-alike the walk

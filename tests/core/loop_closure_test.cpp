@@ -420,6 +420,15 @@ TEST(LoopCloser, ATurnBackCloseInTimeClosesOnOnePairTheWalkAgreesWith) {
   }
 }
 
+// Twelve places 10 s apart, then places 2..6 again from t = 130 s, straight on: one loop closes,
+// and the walk is being followed (`time` is the last node's).
+void closeOnPlaces2To6(Walk& w, std::mt19937& rng, std::vector<FeatureSet>& places, double& time) {
+  places = w.newPlaces(rng, 12, 10.0);
+  time = 120;
+  for (int p = 2; p <= 6; ++p) w.add(ringRevisit(places[p], rng, 0), time += 10, 0.0);
+  ASSERT_EQ(w.lc.closures(), 1u);
+}
+
 // After a loop closed, the walk is followed node by node; a view that matches the next map node
 // but at a rotation the walk contradicts (the walker turned 90° off the revisited corridor, and a
 // look-alike sits there) is not merged. The same view with a walk that went straight on is.
@@ -427,13 +436,45 @@ TEST(LoopCloser, FollowingRefusesAPairTheWalksRotationContradicts) {
   for (const bool turned : {false, true}) {
     Walk w;
     std::mt19937 rng(12);
-    const std::vector<FeatureSet> places = w.newPlaces(rng, 12, 10.0);
-    double time = 120;
-    for (int p = 2; p <= 6; ++p) w.add(ringRevisit(places[p], rng, 0), time += 10, 0.0);
-    ASSERT_EQ(w.lc.closures(), 1u);
+    std::vector<FeatureSet> places;
+    double time = 0;
+    ASSERT_NO_FATAL_FAILURE(closeOnPlaces2To6(w, rng, places, time));
     const size_t before = w.merged;
     w.add(ringRevisit(places[7], rng, 0), time += 10, turned ? 90.0 : 0.0);
     EXPECT_EQ(w.merged - before, turned ? 0u : 1u) << (turned ? "turned" : "straight");
+  }
+}
+
+// Following a closed loop, a weak view of the next map node (what a view a few metres along the
+// old walk shares with it after the walker turned off at a junction) passes the feature check
+// but is not merged: a follow merge needs closure.follow_min_matches. The same view is merged
+// with that floor lowered to the feature check's, and a full view of the place is merged.
+TEST(LoopCloser, FollowingRefusesAWeakView) {
+  // 0: 44 of the place's features (11 per camera), default floor; 1: the same, floor 40;
+  // 2: 60 of them (15 per camera), default floor
+  for (const int variant : {0, 1, 2}) {
+    Tuning t;
+    if (variant == 1) t.closure.follow_min_matches = t.closure.verify_min_matches;
+    Walk w(t);
+    std::mt19937 rng(14);
+    std::vector<FeatureSet> places;
+    double time = 0;
+    ASSERT_NO_FATAL_FAILURE(closeOnPlaces2To6(w, rng, places, time));
+    const size_t before = w.merged;
+    const size_t per_camera = variant == 2 ? 15 : 11;
+    const FeatureSet seen = ringRevisit(places[7], rng, 0);
+    const FeatureSet other = ringPlace(rng, 45);
+    FeatureSet view(DescriptorKind::Orb, seen.size() + other.size());
+    for (size_t i = 0; i < seen.size(); ++i)
+      if (i % 60 < per_camera) view.push(seen.feature(i), seen.descriptor(i));
+    for (size_t i = 0; i < other.size(); ++i) view.push(other.feature(i), other.descriptor(i));
+    ASSERT_GE(4 * per_camera, t.closure.verify_min_matches) << "the feature check must pass";
+    w.add(view, time += 10, 0.0);
+    EXPECT_EQ(w.merged - before, variant == 0 ? 0u : 1u) << "variant " << variant;
+    if (variant != 0) {
+      ASSERT_FALSE(w.events.empty());
+      EXPECT_EQ(w.events.back().into, 7u);
+    }
   }
 }
 
