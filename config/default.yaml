@@ -99,10 +99,12 @@ closure:                  # loop closure and relocalization (incremental bag of 
   min_score: 3.0          # alignment score needed [0.5, 100]
   exclude_s: 30           # nodes younger than this are not revisits [0, 3600]
   verify_min_matches: 40  # feature matches a merged pair needs [4, 2000]
-  follow_min_matches: 45  # ... and a pair merged while following a closed loop: at a junction
-                          # the walk turns off the revisit and a view a few metres along the old
-                          # walk passes with 40-44 (campus tuning seeds 100-101: 2 of 2 false
-                          # merges, 2 of 533 true follow merges) [4, 2000]
+  follow_resume_matches: 60  # ... and a pair merged while following a closed loop once a node
+                          # has not merged: the walk may have turned off the revisit at a
+                          # junction, and a view a few metres along the old walk passes with
+                          # 40-49 (campus tuning seeds 100-103: all 3 false follow merges came
+                          # after a miss, and ~13 of ~32 true ones had fewer; none of ~1550 merges
+                          # right after a merge was false) [4, 2000]
   verify_min_confidence: 0.3  # share of matches agreeing on the pair's rotation [0, 1]
   max_sector_share: 0.7   # a loop opens only when in at least half its pairs no 60° sector of
                           # bearings holds more of the matches than this (one repeated notice

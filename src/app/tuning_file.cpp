@@ -103,8 +103,8 @@ core::Tuning read(config::Reader& r) {
     c.exclude_s = s->number("exclude_s", 0, 3600, c.exclude_s);
     c.verify_min_matches = static_cast<size_t>(
         s->integer("verify_min_matches", 4, 2000, static_cast<long>(c.verify_min_matches)));
-    c.follow_min_matches = static_cast<size_t>(
-        s->integer("follow_min_matches", 4, 2000, static_cast<long>(c.follow_min_matches)));
+    c.follow_resume_matches = static_cast<size_t>(
+        s->integer("follow_resume_matches", 4, 2000, static_cast<long>(c.follow_resume_matches)));
     c.verify_min_confidence = s->number("verify_min_confidence", 0, 1, c.verify_min_confidence);
     c.max_sector_share = s->number("max_sector_share", 0.1, 1, c.max_sector_share);
     c.max_half_share = s->number("max_half_share", 0.5, 1, c.max_half_share);

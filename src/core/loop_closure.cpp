@@ -131,11 +131,13 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
       Check c;
       // One object seen from one side (sector share) is not enough either: at a junction the
       // walk turns off the revisit and the view still holds the corner's poster.
-      // Nor a weak view: at a junction the walk turns off the revisit, and a view a few metres
-      // along the old walk passes the feature check with 40-44 matches (campus seed 100: both
-      // false merges, 3.4 and 4.6 m apart, had 40; true follow merges mostly have 60-300).
+      // Nor, once a node has not merged, a weak view: the walk may have left the revisit (at a
+      // junction it turns off, and a view a few metres along the old walk still passes the
+      // feature check). Campus tuning seeds 100-103: all 3 false follow merges (3.4-4.6 m apart,
+      // 40-49 matches) came after a miss, none of ~1550 right after a merge.
       if (verify(g, id, v, rig, c) && c.matches > best_check.matches &&
-          static_cast<size_t>(c.matches) >= t_.closure.follow_min_matches &&
+          (follow_misses_ == 0 ||
+           static_cast<size_t>(c.matches) >= t_.closure.follow_resume_matches) &&
           c.sector_share <= t_.closure.max_sector_share) {
         // The rotation the walk predicts: yaw(id) − yaw(v) along the edges from the new node
         // through the last merge into the map. A pair that disagrees is a look-alike the walk

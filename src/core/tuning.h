@@ -120,10 +120,10 @@ struct Tuning {
     double min_score = 3.0;        // Smith–Waterman score needed
     double exclude_s = 30;         // nodes younger than this are not revisits
     size_t verify_min_matches = 40;
-    // Following a closed loop node by node, a pair needs at least this many matches (at a
-    // junction the walk turns off the revisit and a weak view a few metres along the old walk
-    // still passes verify_min_matches).
-    size_t follow_min_matches = 45;
+    // Following a closed loop node by node, after a node that did not merge a pair needs at
+    // least this many matches (the walk may have turned off the revisit at a junction, and a
+    // weak view a few metres along the old walk still passes verify_min_matches).
+    size_t follow_resume_matches = 60;
     double verify_min_confidence = 0.3;
     // A loop opens only when in at least half its pairs no 60° sector of bearings holds more
     // than this share of the matches (one repeated object — a notice board, a sign — matches

@@ -445,24 +445,31 @@ TEST(LoopCloser, FollowingRefusesAPairTheWalksRotationContradicts) {
   }
 }
 
-// Following a closed loop, a weak view of the next map node (what a view a few metres along the
-// old walk shares with it after the walker turned off at a junction) passes the feature check
-// but is not merged: a follow merge needs closure.follow_min_matches. The same view is merged
-// with that floor lowered to the feature check's, and a full view of the place is merged.
-TEST(LoopCloser, FollowingRefusesAWeakView) {
-  // 0: 44 of the place's features (11 per camera), default floor; 1: the same, floor 40;
-  // 2: 60 of them (15 per camera), default floor
-  for (const int variant : {0, 1, 2}) {
+// Following a closed loop, once a node has not merged (the walk may have turned off the revisit
+// at a junction), a weak view of a map node ahead (what a view a few metres along the old walk
+// shares with it) passes the feature check but is not merged: resuming the follow needs
+// closure.follow_resume_matches. The same weak view is merged with that floor lowered to the
+// feature check's, or right after a merge; a fuller view is merged after the miss too.
+TEST(LoopCloser, FollowingResumesAfterAMissOnlyOnAStrongView) {
+  // 0: a miss, then 44 of place 8's features (11 per camera); 1: the same, floor 40;
+  // 2: a miss, then 72 of them (18 per camera); 3: no miss, 44 of place 7's
+  for (const int variant : {0, 1, 2, 3}) {
     Tuning t;
-    if (variant == 1) t.closure.follow_min_matches = t.closure.verify_min_matches;
+    if (variant == 1) t.closure.follow_resume_matches = t.closure.verify_min_matches;
     Walk w(t);
     std::mt19937 rng(14);
     std::vector<FeatureSet> places;
     double time = 0;
     ASSERT_NO_FATAL_FAILURE(closeOnPlaces2To6(w, rng, places, time));
+    if (variant != 3) {
+      const size_t before_miss = w.merged;
+      w.add(ringPlace(rng, 60), time += 10, 0.0);  // somewhere new: no merge
+      ASSERT_EQ(w.merged, before_miss);
+    }
     const size_t before = w.merged;
-    const size_t per_camera = variant == 2 ? 15 : 11;
-    const FeatureSet seen = ringRevisit(places[7], rng, 0);
+    const size_t per_camera = variant == 2 ? 18 : 11;
+    const int place = variant == 3 ? 7 : 8;
+    const FeatureSet seen = ringRevisit(places[place], rng, 0);
     const FeatureSet other = ringPlace(rng, 45);
     FeatureSet view(DescriptorKind::Orb, seen.size() + other.size());
     for (size_t i = 0; i < seen.size(); ++i)
@@ -473,7 +480,7 @@ TEST(LoopCloser, FollowingRefusesAWeakView) {
     EXPECT_EQ(w.merged - before, variant == 0 ? 0u : 1u) << "variant " << variant;
     if (variant != 0) {
       ASSERT_FALSE(w.events.empty());
-      EXPECT_EQ(w.events.back().into, 7u);
+      EXPECT_EQ(w.events.back().into, static_cast<uint32_t>(place)) << "variant " << variant;
     }
   }
 }
