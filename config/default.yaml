@@ -76,6 +76,10 @@ guide:
   blocked_parallax_deg: 2 # [0, 45]
   blocked_share: 0.2      # [0, 1]
   retreat_s: 6            # [0, 60]
+  sidestep_deg: 0         # blocked on the node's spot itself (a door jamb beside the way):
+                          # the cue turns this far to one side for sidestep_s, to the other
+                          # side the next time; 0: off [0, 90]
+  sidestep_s: 1.5         # [0, 10]
   ahead_gain: 1           # path following: the cue turns by this share of (rotation on the
                           # landmarks ahead − tracked rotation), the parallax of drifting
                           # sideways, which steers back onto the taught path; 0: off [0, 5]

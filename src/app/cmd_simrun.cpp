@@ -489,8 +489,11 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           gs.gamma_source, gs.meas_gamma_deg, gs.meas_votes, gs.turned_deg,
           gs.cue.direction_body_deg, static_cast<int>(gs.cue.kind),
           std::hypot(goal_pose.x - p.x_m, goal_pose.y - p.y_m), gs.goal_parallax_deg,
-          gs.lateral_deg, gs.ahead_votes, gs.moved_deg, gs.retreat ? 1 : 0, gs.moved_share,
-          gs.retreat_parallax_deg);
+          gs.lateral_deg, gs.ahead_votes, gs.moved_deg,
+          gs.retreat    ? 1
+          : gs.sidestep ? 2
+                        : 0,
+          gs.moved_share, gs.retreat_parallax_deg);
     if (trace && nav.guide())
       for (const auto& sc : nav.guide()->filter().lastScores())
         std::fprintf(stderr, "    node %u (%.1f m away): %d matches of %zu, psi %.1f, lik %.1f\n",

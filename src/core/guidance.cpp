@@ -135,7 +135,7 @@ void Guide::setGoal(uint32_t goal) {
       if (std::fabs(g_.node(e.to).created_s - n.created_s) <= t_.guide.arrive_near_gap_s)
         near_.push_back(e.to);
   }
-  still_ref_at_s_ = retreat_until_s_ = -1;
+  still_ref_at_s_ = retreat_until_s_ = sidestep_until_s_ = -1;
   track_valid_ = false;
   have_dir_ = false;
   arrive_frames_ = beside_frames_ = lost_frames_ = 0;
@@ -432,15 +432,30 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
   }
   if (clock_s_ < retreat_until_s_ && node == retreat_node_) {
     const Homing back = homingTo(obs, node, filter_.mapMatches());
-    if (back.valid) out.retreat_parallax_deg = back.parallax_deg;
-    if (back.valid && back.parallax_deg <= t_.guide.arrive_parallax_deg) {
+    // (On the spot exactly, no landmark's bearing changed and there is no heading, only the
+    // parallax.)
+    const bool measured = back.valid || back.landmarks >= 4;
+    if (measured) out.retreat_parallax_deg = back.parallax_deg;
+    if (measured && back.parallax_deg <= t_.guide.arrive_parallax_deg) {
       retreat_until_s_ = -1;  // back on the spot: on again
+      // Held on the spot itself (a door jamb beside the way; a wall a metre beside a corridor's
+      // mouth in a hall, where the parallax says "on the spot" 2 m off): a step to one side,
+      // the other side the next time (home: 78 s at the kitchen door; mezzanine: 16 min
+      // against the entrance hall's wall 1 m from the corridor).
+      if (t_.guide.sidestep_deg > 0) {
+        sidestep_sign_ = -sidestep_sign_;
+        sidestep_until_s_ = clock_s_ + t_.guide.sidestep_s;
+      }
     } else if (back.valid && back.consistency >= t_.guide.homing_min_consistency) {
       raw = back.direction_deg;
       out.retreat = true;
     }
   } else {
     retreat_until_s_ = -1;  // timed out, or the estimate moved on
+  }
+  if (!out.retreat && clock_s_ < sidestep_until_s_) {
+    raw = wrapDeg(raw + sidestep_sign_ * t_.guide.sidestep_deg);
+    out.sidestep = true;
   }
 }
 

@@ -78,6 +78,7 @@ struct GuideStep {
   int ahead_votes = -1;    // matches that voted for the rotation ahead (-1: not measured)
   double moved_deg = -1;   // parallax against the view blocked_s ago (-1: not measured now)
   bool retreat = false;    // blocked: leading back to the node's own spot
+  bool sidestep = false;   // blocked on the spot itself: stepping to one side
   double retreat_parallax_deg = -1;  // ... the parallax to that spot (-1: not measured)
   double moved_share = -1;           // share of the view matched again in the view blocked_s ago
   // Where γ came from: 0 none, 1 the tracked prediction corrected by the node, 2 the prediction
@@ -156,6 +157,8 @@ class Guide {
   double blocked_seen_s_ = -1;  // when the check last ran
   double retreat_until_s_ = -1;
   uint32_t retreat_node_ = kNoNode;
+  double sidestep_until_s_ = -1;  // held on the spot: stepping aside until then
+  double sidestep_sign_ = -1;     // which side (+1 left), turned each time
   bool track_valid_ = false;
   double track_gamma_deg_ = 0;
   uint32_t track_node_ = kNoNode;

@@ -95,6 +95,10 @@ struct Tuning {
     double blocked_parallax_deg = 2;
     double blocked_share = 0.2;
     double retreat_s = 6;
+    // Blocked on the node's spot itself (nothing to retreat to): the cue turns this far to one
+    // side for sidestep_s, to the other side the next time; 0: off.
+    double sidestep_deg = 0;
+    double sidestep_s = 1.5;
     // Path following: the cue is turned by this share of the difference between the rotation
     // measured on the landmarks ahead (within ahead_cone_deg of the way to go) and the tracked
     // one (free of parallax), which steers a walker who has drifted sideways back onto the

@@ -249,6 +249,12 @@ class ChainGraph : public ::testing::Test {
         graph->observe(revisit(places[static_cast<size_t>(i)], rng, 0.9), i * 3.0 + k, rig);
     }
   }
+  // Guides from node 0 to node 11, walking four frames at each of 0, 1, 2 and 3.
+  void walkToNode3(Guide& g, std::mt19937& rng) {
+    g.start(0, 11);
+    for (uint32_t n : {0u, 1u, 2u, 3u})
+      for (int k = 0; k < 4; ++k) g.step(revisit(places[n], rng, 0.8), 0.1);
+  }
   // Guides from node 11 to node 8, walking five frames at each of 11, 10 and 9; true when it
   // said "arrived" on the way.
   bool approachGoal8(Guide& g, std::mt19937& rng) {
@@ -402,9 +408,7 @@ TEST_F(ChainGraph, LeadsBackToTheNodesSpotWhenBlocked) {
     tuning.guide.blocked_s = blocked_s;
     std::mt19937 rng(17);
     Guide g(*graph, rig, tuning);
-    g.start(0, 11);
-    for (uint32_t n : {0u, 1u, 2u, 3u})
-      for (int k = 0; k < 4; ++k) g.step(revisit(places[n], rng, 0.8), 0.1);
+    walkToNode3(g, rng);
     GuideStep s;
     for (int k = 0; k < 15; ++k) s = g.step(ahead(rng), 0.1);  // held there 1.5 s
     ASSERT_EQ(s.node, 3u);
@@ -427,6 +431,41 @@ TEST_F(ChainGraph, LeadsBackToTheNodesSpotWhenBlocked) {
   }
 }
 
+// Held on the node's spot itself (a door jamb beside the way): there is no spot to lead back to,
+// so with guide.sidestep_deg the cue turns to one side for sidestep_s, and to the other side
+// the next time it is held; without it the cue keeps saying straight on.
+TEST_F(ChainGraph, StepsAsideWhenHeldOnTheSpotItself) {
+  for (const double sidestep : {60.0, 0.0}) {
+    tuning.guide.blocked_s = 2.0;
+    tuning.guide.sidestep_deg = sidestep;
+    std::mt19937 rng(20);
+    Guide g(*graph, rig, tuning);
+    walkToNode3(g, rng);
+    std::vector<int> sides;  // the side of each sidestep, in order
+    int frames_aside = 0;
+    for (int k = 0; k < 60; ++k) {  // 6 s at node 3's spot, the view not moving
+      const GuideStep s = g.step(revisit(places[3], rng, 0.8), 0.1);
+      ASSERT_EQ(s.node, 3u);
+      EXPECT_FALSE(s.retreat) << "on the spot: nothing to lead back to";
+      if (!s.sidestep) {
+        EXPECT_NEAR(s.raw_direction_deg, 0.0, 10.0) << "frame " << k << ": on along the chain";
+        continue;
+      }
+      ++frames_aside;
+      EXPECT_NEAR(std::fabs(s.raw_direction_deg), sidestep, 10.0) << "frame " << k;
+      const int side = s.raw_direction_deg > 0 ? 1 : -1;
+      if (sides.empty() || sides.back() != side) sides.push_back(side);
+    }
+    if (sidestep > 0) {
+      EXPECT_GE(frames_aside, 20) << "two sidesteps of 1.5 s";
+      ASSERT_GE(sides.size(), 2u);
+      EXPECT_EQ(sides[1], -sides[0]) << "the other side the second time";
+    } else {
+      EXPECT_EQ(frames_aside, 0);
+    }
+  }
+}
+
 // A pause in the cue (the rotation unknown, then lost: the person is told to stand still) starts
 // the blocked check afresh: standing still through it is not being blocked, until the person
 // stands for blocked_s with the belt saying go again.
@@ -437,9 +476,7 @@ TEST_F(ChainGraph, BlockedCheckStartsAfreshAfterAPause) {
   tuning.guide.blocked_s = 2.0;
   std::mt19937 rng(18);
   Guide g(*graph, rig, tuning);
-  g.start(0, 11);
-  for (uint32_t n : {0u, 1u, 2u, 3u})
-    for (int k = 0; k < 4; ++k) g.step(revisit(places[n], rng, 0.8), 0.1);
+  walkToNode3(g, rng);
   for (int k = 0; k < 15; ++k) ASSERT_FALSE(g.step(ahead(rng), 0.1).retreat);
   const FeatureSet nothing(DescriptorKind::Orb, 0);  // the cameras see nothing for a second
   for (int k = 0; k < 10; ++k) ASSERT_NE(g.step(nothing, 0.1).cue.kind, CueKind::Arrived);
