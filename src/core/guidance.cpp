@@ -136,6 +136,8 @@ void Guide::setGoal(uint32_t goal) {
         near_.push_back(e.to);
   }
   still_ref_at_s_ = retreat_until_s_ = sidestep_until_s_ = -1;
+  held_ = false;
+  window_turn_deg_ = 0;
   track_valid_ = false;
   have_dir_ = false;
   arrive_frames_ = beside_frames_ = lost_frames_ = 0;
@@ -408,12 +410,14 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
   // stand still while lost is not blocked when the way is found again.
   const bool paused = clock_s_ - blocked_seen_s_ > 0.5;
   blocked_seen_s_ = clock_s_;
+  window_turn_deg_ = std::max(window_turn_deg_, std::fabs(raw));  // the way, before any step aside
   if (still_ref_at_s_ < 0 || !have_dir_ || paused) {
     still_ref_.assign(obs);
     still_ref_at_s_ = clock_s_;
   } else if (clock_s_ - still_ref_at_s_ >= t_.guide.blocked_s - 1e-9) {
     matchFeatures(obs, still_ref_, static_cast<float>(t_.features.ratio), homing_matches_);
     const Homing mv = homingDirection(rig_, obs, still_ref_, homing_matches_);
+    held_ = false;
     out.moved_share = static_cast<double>(homing_matches_.size()) /
                       static_cast<double>(std::max<size_t>(1, obs.size()));
     if (mv.landmarks >= 4) {
@@ -425,10 +429,16 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
           out.moved_share >= t_.guide.blocked_share && retreat_until_s_ < clock_s_) {
         retreat_node_ = node;
         retreat_until_s_ = clock_s_ + t_.guide.retreat_s;
+        // Held, for a step aside: even the near landmarks (the 80th percentile) did not move,
+        // and the belt said "straight on" all along. Walking a corridor, the far ones barely
+        // move (office-loop point-to-point 101: "blocked" at 1 m/s, and a step aside led into
+        // a side room); turning on the spot to the way at the start is not being held.
+        held_ = mv.parallax_p80_deg <= t_.guide.blocked_parallax_deg && window_turn_deg_ <= 45.0;
       }
     }
     still_ref_.assign(obs);
     still_ref_at_s_ = clock_s_;
+    window_turn_deg_ = 0;
   }
   if (clock_s_ < retreat_until_s_ && node == retreat_node_) {
     const Homing back = homingTo(obs, node, filter_.mapMatches());
@@ -442,9 +452,10 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
       // mouth in a hall, where the parallax says "on the spot" 2 m off): a step to one side,
       // the other side the next time (home: 78 s at the kitchen door; mezzanine: 16 min
       // against the entrance hall's wall 1 m from the corridor).
-      if (t_.guide.sidestep_deg > 0) {
+      if (t_.guide.sidestep_deg > 0 && held_) {
         sidestep_sign_ = -sidestep_sign_;
         sidestep_until_s_ = clock_s_ + t_.guide.sidestep_s;
+        held_ = false;
       }
     } else if (back.valid && back.consistency >= t_.guide.homing_min_consistency) {
       raw = back.direction_deg;
@@ -491,6 +502,8 @@ Homing homingDirection(const RigModel& rig, const FeatureSet& now, const Feature
   if (n < 4) return h;
   std::nth_element(par.begin(), par.begin() + static_cast<long>(n / 2), par.end());
   h.parallax_deg = par[n / 2];
+  std::nth_element(par.begin(), par.begin() + static_cast<long>(n * 4 / 5), par.end());
+  h.parallax_p80_deg = par[n * 4 / 5];
   double hx = 0, hy = 0;
   size_t pairs = 0;
   for (size_t i = 0; i < n; ++i)

@@ -101,6 +101,7 @@ struct Homing {
   double direction_deg = 0;  // body frame, counter-clockwise positive
   double consistency = 0;    // |h| / pairs, 0..1
   double parallax_deg = 0;  // median |bearing change − rotation| of the landmarks: ~0 on the spot
+  double parallax_p80_deg = 0;  // ... its 80th percentile (the near landmarks beside the way)
   int landmarks = 0;
 };
 Homing homingDirection(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
@@ -158,6 +159,8 @@ class Guide {
   double retreat_until_s_ = -1;
   uint32_t retreat_node_ = kNoNode;
   double sidestep_until_s_ = -1;  // held on the spot: stepping aside until then
+  bool held_ = false;             // the last blocked check: nothing in view moved at all
+  double window_turn_deg_ = 0;    // the largest |cue| since the last blocked check
   double sidestep_sign_ = -1;     // which side (+1 left), turned each time
   bool track_valid_ = false;
   double track_gamma_deg_ = 0;

@@ -435,20 +435,41 @@ TEST_F(ChainGraph, LeadsBackToTheNodesSpotWhenBlocked) {
 // so with guide.sidestep_deg the cue turns to one side for sidestep_s, and to the other side
 // the next time it is held; without it the cue keeps saying straight on.
 TEST_F(ChainGraph, StepsAsideWhenHeldOnTheSpotItself) {
-  for (const double sidestep : {60.0, 0.0}) {
+  // 0: held there, sidestep 60°; 1: held there, sidestep off; 2: walking on along a corridor
+  // (the far landmarks, most of them, do not move; the near ones sweep by), sidestep 60°
+  for (const int variant : {0, 1, 2}) {
+    const double sidestep = variant == 1 ? 0.0 : 60.0;
     tuning.guide.blocked_s = 2.0;
     tuning.guide.sidestep_deg = sidestep;
     std::mt19937 rng(20);
     Guide g(*graph, rig, tuning);
     walkToNode3(g, rng);
     std::vector<int> sides;  // the side of each sidestep, in order
-    int frames_aside = 0;
-    for (int k = 0; k < 60; ++k) {  // 6 s at node 3's spot, the view not moving
-      const GuideStep s = g.step(revisit(places[3], rng, 0.8), 0.1);
+    int frames_aside = 0, still_by_median = 0;
+    for (int k = 0; k < 60; ++k) {  // 6 s at node 3's spot
+      FeatureSet view = revisit(places[3], rng, 0.8);
+      if (variant == 2) {
+        // The last 40 % of the landmarks are near: their bearings sweep by 1.5° a frame.
+        const size_t near_from = view.size() * 6 / 10;
+        FeatureSet near(DescriptorKind::Orb, view.size() - near_from);
+        for (size_t i = near_from; i < view.size(); ++i)
+          near.push(view.feature(i), view.descriptor(i));
+        const FeatureSet swept = parallaxed(near, rig, 1.5 * (k + 1));
+        FeatureSet v(DescriptorKind::Orb, view.size());
+        for (size_t i = 0; i < near_from; ++i) v.push(view.feature(i), view.descriptor(i));
+        for (size_t i = 0; i < swept.size(); ++i) v.push(swept.feature(i), swept.descriptor(i));
+        view = std::move(v);
+      }
+      const GuideStep s = g.step(view, 0.1);
       ASSERT_EQ(s.node, 3u);
-      EXPECT_FALSE(s.retreat) << "on the spot: nothing to lead back to";
+      if (s.moved_deg >= 0 && s.moved_deg <= tuning.guide.blocked_parallax_deg) ++still_by_median;
+      if (variant != 2) {
+        EXPECT_FALSE(s.retreat) << "on the spot: nothing to lead back to";
+      }
       if (!s.sidestep) {
-        EXPECT_NEAR(s.raw_direction_deg, 0.0, 10.0) << "frame " << k << ": on along the chain";
+        if (!s.retreat) {
+          EXPECT_NEAR(s.raw_direction_deg, 0.0, 10.0) << "frame " << k;
+        }
         continue;
       }
       ++frames_aside;
@@ -456,13 +477,14 @@ TEST_F(ChainGraph, StepsAsideWhenHeldOnTheSpotItself) {
       const int side = s.raw_direction_deg > 0 ? 1 : -1;
       if (sides.empty() || sides.back() != side) sides.push_back(side);
     }
-    if (sidestep > 0) {
+    if (variant == 0) {
       EXPECT_GE(frames_aside, 20) << "two sidesteps of 1.5 s";
       ASSERT_GE(sides.size(), 2u);
       EXPECT_EQ(sides[1], -sides[0]) << "the other side the second time";
     } else {
-      EXPECT_EQ(frames_aside, 0);
+      EXPECT_EQ(frames_aside, 0) << "variant " << variant;
     }
+    EXPECT_GE(still_by_median, 2) << "variant " << variant << ": the median parallax says still";
   }
 }
 
