@@ -78,7 +78,11 @@ guide:
   retreat_s: 6            # [0, 60]
   sidestep_deg: 0         # blocked on the node's spot itself (a door jamb beside the way):
                           # the cue turns this far to one side for sidestep_s, to the other
-                          # side the next time; 0: off [0, 90]
+                          # side the next time; 0: off. 60, tuning seeds: gets home replay 101
+                          # through the kitchen door, home 5 of 12 either way; but the held
+                          # check also fires walking a corridor (the landmarks that moved are
+                          # the ones no longer matched), office-loop homing 101 stepped into a
+                          # side room: 8 -> 7 of 9 with atrium. Not adopted [0, 90]
   sidestep_s: 1.5         # [0, 10]
   ahead_gain: 1           # path following: the cue turns by this share of (rotation on the
                           # landmarks ahead − tracked rotation), the parallax of drifting
