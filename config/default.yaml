@@ -82,7 +82,7 @@ guide:
                           # through the kitchen door, home 5 of 12 either way; but the held
                           # check also fires walking a corridor (the landmarks that moved are
                           # the ones no longer matched), office-loop homing 101 stepped into a
-                          # side room: 8 -> 7 of 9 with atrium. Not adopted [0, 90]
+                          # side room: 9 -> 8 of 10 with atrium. Not adopted [0, 90]
   sidestep_s: 1.5         # [0, 10]
   ahead_gain: 1           # path following: the cue turns by this share of (rotation on the
                           # landmarks ahead − tracked rotation), the parallax of drifting
