@@ -113,6 +113,12 @@ closure:                  # loop closure and relocalization (incremental bag of 
                           # 40-49 (campus tuning seeds 100-103: all 3 false follow merges came
                           # after a miss, and ~13 of ~32 true ones had fewer; none of ~1550 merges
                           # right after a merge was false) [4, 2000]
+  confirm_nodes: 2        # an opening alignment merges only once one of the next this many
+                          # nodes follows it (a map node within 3 hops of its last pair, at the
+                          # rotation the walk predicts, with follow_resume_matches): a parallel
+                          # corridor with the same posters on one wall aligns (campus seed 4: two
+                          # openings, 8 pairs 16-25 m apart, 41-88 matches), but the walk does not
+                          # go on along it; 0: merged at once [0, 20]
   verify_min_confidence: 0.3  # share of matches agreeing on the pair's rotation [0, 1]
   max_sector_share: 0.7   # a loop opens only when in at least half its pairs no 60° sector of
                           # bearings holds more of the matches than this (one repeated notice

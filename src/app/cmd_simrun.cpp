@@ -212,15 +212,21 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
                        elapsed());
       }
       if (trace)
-        for (const auto& m : r->merges)
+        for (const auto& m : r->merges) {
+          char opening[64] = "";
+          if (m.opening)  // the walk's own rotation between the pair, along the graph
+            std::snprintf(opening, sizeof opening, "; opening, walked %.0f over %d hops",
+                          m.walked_deg, m.walked_hops);
           std::fprintf(stderr,
                        "  merge %u -> %u: gamma %.1f (true %.1f, walk %.1f), %d matches (%.0f "
-                       "%% in a sector, %.0f %% in a half), %.1f m apart\n",
+                       "%% in a sector, %.0f %% in a half), %.1f m apart%s\n",
                        m.from, m.into, m.gamma_deg,
                        core::wrapDeg(node_pose[m.from].yaw_deg - node_pose[m.into].yaw_deg),
                        m.expected_deg, m.matches, 100 * m.sector_share, 100 * m.half_share,
                        std::hypot(node_pose[m.from].x - node_pose[m.into].x,
-                                  node_pose[m.from].y - node_pose[m.into].y));
+                                  node_pose[m.from].y - node_pose[m.into].y),
+                       opening);
+        }
       for (const auto& p : world.places)
         if (std::hypot(p.at.x - ws.pose.x_m, p.at.y - ws.pose.y_m) < 1.2 &&
             std::find(marked.begin(), marked.end(), p.name) == marked.end() &&
@@ -262,14 +268,16 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         ++false_merges;
     }
   }
-  char lc_json[400];
+  char lc_json[480];
   std::snprintf(lc_json, sizeof lc_json,
                 "{\"true_revisits\": %zu, \"merged\": %zu, \"false_merges\": %zu, "
                 "\"merges\": %zu, \"nodes_before\": %zu, \"nodes_after\": %zu, "
-                "\"vocabulary_words\": %zu, \"descriptors_indexed\": %zu}",
+                "\"vocabulary_words\": %zu, \"descriptors_indexed\": %zu, "
+                "\"openings_unconfirmed\": %zu}",
                 true_revisits, revisits_merged, false_merges, graph.merges(), graph.size(),
                 graph.activeCount(), nav.loopCloser() ? nav.loopCloser()->vocabulary().words() : 0,
-                nav.loopCloser() ? nav.loopCloser()->vocabulary().indexed() : 0);
+                nav.loopCloser() ? nav.loopCloser()->vocabulary().indexed() : 0,
+                nav.loopCloser() ? nav.loopCloser()->unconfirmed() : 0);
   // The true nearest map node to a point (merged nodes are no longer in the map).
   auto nearestNode = [&](double x, double y) {
     uint32_t best = 0;

@@ -107,6 +107,8 @@ core::Tuning read(config::Reader& r) {
         s->integer("verify_min_matches", 4, 2000, static_cast<long>(c.verify_min_matches)));
     c.follow_resume_matches = static_cast<size_t>(
         s->integer("follow_resume_matches", 4, 2000, static_cast<long>(c.follow_resume_matches)));
+    c.confirm_nodes =
+        static_cast<size_t>(s->integer("confirm_nodes", 0, 20, static_cast<long>(c.confirm_nodes)));
     c.verify_min_confidence = s->number("verify_min_confidence", 0, 1, c.verify_min_confidence);
     c.max_sector_share = s->number("max_sector_share", 0.1, 1, c.max_sector_share);
     c.max_half_share = s->number("max_half_share", 0.5, 1, c.max_half_share);

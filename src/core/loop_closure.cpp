@@ -118,10 +118,15 @@ void LoopCloser::mergePair(PlaceGraph& g, uint32_t from, uint32_t into, const Ch
 }
 
 bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
-  // The map nodes within 3 hops of the last merge.
+  // The map nodes within 3 hops of the last merge, or of the pending opening's last pair. That
+  // pair is not merged yet, so the rotation the walk predicts runs through it:
+  // yaw(id) − yaw(v) = [yaw(id) − yaw(a)] + γ(a, b) + [yaw(b) − yaw(v)].
+  const bool confirming = !pending_.empty();
+  const uint32_t root = confirming ? pending_.back().b : follow_;
+  const double to_pair = confirming ? g.pathRotation(pending_.back().a, id) : 0.0;
   const double t_new = g.node(id).created_s;
-  std::vector<std::pair<uint32_t, int>> frontier{{follow_, 0}};
-  std::vector<uint32_t> seen{follow_, id};
+  std::vector<std::pair<uint32_t, int>> frontier{{root, 0}};
+  std::vector<uint32_t> seen{root, id};
   uint32_t best = kNoNode;
   Check best_check;
   double best_expected = std::numeric_limits<double>::quiet_NaN();
@@ -134,15 +139,18 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
       // Nor, once a node has not merged, a weak view: the walk may have left the revisit (at a
       // junction it turns off, and a view a few metres along the old walk still passes the
       // feature check). Campus tuning seeds 100-103: all 3 false follow merges (3.4-4.6 m apart,
-      // 40-49 matches) came after a miss, none of ~1550 right after a merge.
+      // 40-49 matches) came after a miss, none of ~1550 right after a merge. Confirming an
+      // opening asks the same strong view.
       if (verify(g, id, v, rig, c) && c.matches > best_check.matches &&
-          (follow_misses_ == 0 ||
+          ((follow_misses_ == 0 && !confirming) ||
            static_cast<size_t>(c.matches) >= t_.closure.follow_resume_matches) &&
           c.sector_share <= t_.closure.max_sector_share) {
         // The rotation the walk predicts: yaw(id) − yaw(v) along the edges from the new node
         // through the last merge into the map. A pair that disagrees is a look-alike the walk
         // has left the revisit for (campus: the next corridor's posters, 90-170° off).
-        const double expected = -g.pathRotation(id, v);
+        const double expected =
+            confirming ? wrapDeg(to_pair + pending_.back().c.gamma - g.pathRotation(root, v))
+                       : -g.pathRotation(id, v);
         if (std::isnan(expected) ||
             std::fabs(wrapDeg(c.gamma - expected)) <= t_.closure.max_rotation_error_deg) {
           best = v, best_check = c, best_expected = expected;
@@ -158,6 +166,14 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
       }
   }
   if (best == kNoNode) return false;
+  if (confirming) {
+    commitPending(g, rig);
+    // Those merges added features to map nodes: the pair's matches are found again.
+    best = g.resolve(best);
+    if (!g.node(id).active() || !g.node(best).active() || best == id) return true;
+    matchFeatures(g.node(id).features, g.node(best).features, static_cast<float>(t_.features.ratio),
+                  best_pair_matches_);
+  }
   mergePair(g, id, best, best_check, best_expected, best_pair_matches_, rig);
   follow_ = best;
   follow_misses_ = 0;
@@ -237,17 +253,34 @@ bool LoopCloser::tryAlign(PlaceGraph& g, double t_s, const RigModel& rig) {
                v.c.half_share <= t_.closure.max_half_share;
       }));
   if (2 * spread_ok < ok.size()) return false;
-  for (const auto& v : ok) {
-    if (!g.node(v.a).active() || !g.node(v.b).active()) continue;
-    matchFeatures(g.node(v.a).features, g.node(v.b).features, static_cast<float>(t_.features.ratio),
-                  scratch_);
-    mergePair(g, v.a, v.b, v.c, std::numeric_limits<double>::quiet_NaN(), scratch_, rig);
-  }
-  ++closures_;
-  follow_ = ok.back().b;
-  follow_misses_ = 0;
+  pending_.clear();
+  for (const auto& v : ok)
+    pending_.push_back(
+        {v.a, v.b, v.c, -g.pathRotation(v.a, v.b), static_cast<int>(g.path(v.a, v.b).size()) - 1});
+  pending_misses_ = 0;
+  follow_ = kNoNode;
   recent_.clear();
+  if (t_.closure.confirm_nodes == 0) {
+    follow_ = pending_.back().b;
+    follow_misses_ = 0;
+    commitPending(g, rig);
+  }
   return true;
+}
+
+void LoopCloser::commitPending(PlaceGraph& g, const RigModel& rig) {
+  for (const Pending& p : pending_) {
+    if (!g.node(p.a).active() || !g.node(p.b).active()) continue;
+    matchFeatures(g.node(p.a).features, g.node(p.b).features, static_cast<float>(t_.features.ratio),
+                  scratch_);
+    mergePair(g, p.a, p.b, p.c, std::numeric_limits<double>::quiet_NaN(), scratch_, rig);
+    events_.back().opening = true;
+    events_.back().walked_deg = p.walked_deg;
+    events_.back().walked_hops = p.walked_hops;
+  }
+  pending_.clear();
+  pending_misses_ = 0;
+  ++closures_;
 }
 
 // A place the walk left a few seconds ago and came back to facing the other way: the nodes made
@@ -320,7 +353,10 @@ const std::vector<MergeEvent>& LoopCloser::onNewNode(PlaceGraph& g, uint32_t id,
              hits.end());
   vocab_.addNode(id, g.node(id).features);
   if (!rig.valid()) return events_;
-  if (follow_ != kNoNode) {
+  if (!pending_.empty()) {
+    if (tryFollow(g, id, rig)) return events_;  // the opening confirmed: it and this node merged
+    if (++pending_misses_ >= t_.closure.confirm_nodes) pending_.clear(), ++unconfirmed_;
+  } else if (follow_ != kNoNode) {
     if (tryFollow(g, id, rig)) return events_;
     if (++follow_misses_ > 2) follow_ = kNoNode;
   }

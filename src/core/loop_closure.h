@@ -29,6 +29,11 @@ struct MergeEvent {
   // γ predicted from the walk since the last merge and the map's edges (NaN: not known, or an
   // opening alignment).
   double expected_deg = std::numeric_limits<double>::quiet_NaN();
+  bool opening = false;  // merged by an opening alignment (else following a loop, or a retrace)
+  // An opening's rotation as the walk tracked it along the graph's shortest path, and the path's
+  // hops (NaN, 0: no path with every rotation known). For the trace.
+  double walked_deg = std::numeric_limits<double>::quiet_NaN();
+  int walked_hops = 0;
 };
 
 class LoopCloser {
@@ -42,6 +47,8 @@ class LoopCloser {
   void index(const PlaceGraph& g, uint32_t id);
   const Vocabulary& vocabulary() const { return vocab_; }
   size_t closures() const { return closures_; }  // alignments that merged
+  // Opening alignments dropped because the walk did not follow them (closure.confirm_nodes).
+  size_t unconfirmed() const { return unconfirmed_; }
 
   // Smith–Waterman over a score matrix (rows: newest nodes in order, columns: map nodes in
   // order), linear gap penalty. Returns the aligned (row, column) pairs of the best local
@@ -58,6 +65,7 @@ class LoopCloser {
   // Feature check of a candidate pair: enough matches agreeing on a rotation. Leaves the
   // matches in scratch_.
   bool verify(const PlaceGraph& g, uint32_t a, uint32_t b, const RigModel& rig, Check& out);
+  // Follows the last merge (or confirms the pending opening and merges it) with node `id`.
   bool tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig);
   bool tryAlign(PlaceGraph& g, double t_s, const RigModel& rig);
   bool tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigModel& rig);
@@ -81,7 +89,18 @@ class LoopCloser {
   std::vector<std::pair<uint32_t, int>> near_;  // BFS scratch
   uint32_t follow_ = kNoNode;                   // map node of the last merge, while following
   int follow_misses_ = 0;
-  size_t closures_ = 0;
+  size_t closures_ = 0, unconfirmed_ = 0;
+  // An opening alignment waiting for the walk to follow it (closure.confirm_nodes): its pairs,
+  // first to last, and how many new nodes have not confirmed it.
+  struct Pending {
+    uint32_t a, b;  // new node, map node
+    Check c;
+    double walked_deg;
+    int walked_hops;
+  };
+  std::vector<Pending> pending_;
+  size_t pending_misses_ = 0;
+  void commitPending(PlaceGraph& g, const RigModel& rig);
 };
 
 }  // namespace bodynav::core

@@ -128,6 +128,11 @@ struct Tuning {
     // least this many matches (the walk may have turned off the revisit at a junction, and a
     // weak view a few metres along the old walk still passes verify_min_matches).
     size_t follow_resume_matches = 60;
+    // An opening alignment is merged only once one of the next confirm_nodes new nodes follows
+    // it (a map node within 3 hops of its last pair, at the rotation the walk predicts, with
+    // follow_resume_matches); 0: merged at once. A look-alike stretch (a parallel corridor
+    // with the same posters on one wall) aligns, but the walk does not go on along it.
+    size_t confirm_nodes = 2;
     double verify_min_confidence = 0.3;
     // A loop opens only when in at least half its pairs no 60° sector of bearings holds more
     // than this share of the matches (one repeated object — a notice board, a sign — matches

@@ -485,6 +485,45 @@ TEST(LoopCloser, FollowingResumesAfterAMissOnlyOnAStrongView) {
   }
 }
 
+// A stretch that looks like places 5..8 (a parallel corridor with the same posters), after which
+// the walk goes on somewhere new: the alignment is found but the walk does not follow it, so
+// nothing is merged (closure.confirm_nodes). Merged at once with confirm_nodes 0; and where the
+// walk does go on along the old places (place 9 next), the opening and the next node merge.
+TEST(LoopCloser, AnOpeningMergesOnlyOnceTheWalkFollowsIt) {
+  // 0: look-alike, confirmation on; 1: the same, confirm_nodes 0; 2: a true revisit of 5..9
+  for (const int variant : {0, 1, 2}) {
+    Tuning t;
+    if (variant == 1) t.closure.confirm_nodes = 0;
+    Walk w(t);
+    std::mt19937 rng(15);
+    const std::vector<FeatureSet> places = w.newPlaces(rng, 20, 10.0);  // nodes 0..19
+    double time = 200;
+    for (int p = 5; p <= 8; ++p) w.add(ringRevisit(places[p], rng, 0), time += 10, 0.0);
+    const size_t after_run = w.merged;
+    if (variant == 2) {
+      w.add(ringRevisit(places[9], rng, 0), time += 10, 0.0);
+      EXPECT_EQ(w.merged, 5u);
+      EXPECT_EQ(w.lc.closures(), 1u);
+      ASSERT_EQ(w.events.size(), 5u);
+      for (size_t i = 0; i < 4; ++i) EXPECT_EQ(w.events[i].into, 5 + i);
+      EXPECT_EQ(w.events[4].into, 9u);
+      EXPECT_TRUE(w.events[0].opening);
+      EXPECT_FALSE(w.events[4].opening);
+      continue;
+    }
+    for (int i = 0; i < 3; ++i) w.add(ringPlace(rng, 60), time += 10, 0.0);
+    if (variant == 0) {
+      EXPECT_EQ(after_run, 0u) << "an opening waits for the walk to follow it";
+      EXPECT_EQ(w.merged, 0u);
+      EXPECT_EQ(w.lc.closures(), 0u);
+      EXPECT_EQ(w.lc.unconfirmed(), 1u);
+    } else {
+      EXPECT_EQ(w.merged, 4u) << "the same run is an alignment that would close";
+      EXPECT_EQ(w.lc.closures(), 1u);
+    }
+  }
+}
+
 // An aligned run whose pairs disagree on the frames' rotation: a pair whose measured rotation the
 // two walks contradict is left out of the merge, the rest close.
 TEST(LoopCloser, AnOpeningAlignmentKeepsOnlyPairsThatAgreeOnTheRotation) {
