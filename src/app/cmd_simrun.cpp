@@ -227,6 +227,21 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
                                   node_pose[m.from].y - node_pose[m.into].y),
                        opening);
         }
+      if (trace && r->record.created && nav.loopCloser()) {
+        const core::FollowMiss& fm = nav.loopCloser()->lastMiss();
+        if (fm.node != core::kNoNode && fm.node + 1 == node_pose.size()) {
+          if (fm.candidate == core::kNoNode)
+            std::fprintf(stderr, "  no follow for node %u: no candidate\n", fm.node);
+          else
+            std::fprintf(stderr,
+                         "  no follow for node %u: best %u (%.1f m away), %d matches, gamma %.1f, "
+                         "walk %.1f, %.0f %% in a sector: %s\n",
+                         fm.node, fm.candidate,
+                         std::hypot(node_pose[fm.node].x - node_pose[fm.candidate].x,
+                                    node_pose[fm.node].y - node_pose[fm.candidate].y),
+                         fm.matches, fm.gamma_deg, fm.expected_deg, 100 * fm.sector_share, fm.why);
+        }
+      }
       for (const auto& p : world.places)
         if (std::hypot(p.at.x - ws.pose.x_m, p.at.y - ws.pose.y_m) < 1.2 &&
             std::find(marked.begin(), marked.end(), p.name) == marked.end() &&

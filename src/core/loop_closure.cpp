@@ -130,6 +130,7 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
   uint32_t best = kNoNode;
   Check best_check;
   double best_expected = std::numeric_limits<double>::quiet_NaN();
+  miss_ = FollowMiss{};
   for (size_t k = 0; k < frontier.size(); ++k) {
     const auto [v, d] = frontier[k];
     if (v != id && g.node(v).created_s < t_new - t_.closure.exclude_s) {
@@ -141,22 +142,37 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
       // feature check). Campus tuning seeds 100-103: all 3 false follow merges (3.4-4.6 m apart,
       // 40-49 matches) came after a miss, none of ~1550 right after a merge. Confirming an
       // opening asks the same strong view.
-      if (verify(g, id, v, rig, c) && c.matches > best_check.matches &&
-          ((follow_misses_ == 0 && !confirming) ||
-           static_cast<size_t>(c.matches) >= t_.closure.follow_resume_matches) &&
-          c.sector_share <= t_.closure.max_sector_share) {
+      const bool checked = verify(g, id, v, rig, c);
+      const char* why = nullptr;  // why v is not the best so far (for the trace)
+      double expected = std::numeric_limits<double>::quiet_NaN();
+      if (!checked)
+        why = "feature check";
+      else if (c.matches <= best_check.matches)
+        why = nullptr;  // a better candidate was found: nothing to report
+      else if (!(follow_misses_ == 0 && !confirming) &&
+               static_cast<size_t>(c.matches) < t_.closure.follow_resume_matches)
+        why = "weak view after a miss";
+      else if (c.sector_share > t_.closure.max_sector_share)
+        why = "one sector";
+      else {
         // The rotation the walk predicts: yaw(id) − yaw(v) along the edges from the new node
         // through the last merge into the map. A pair that disagrees is a look-alike the walk
         // has left the revisit for (campus: the next corridor's posters, 90-170° off).
-        const double expected =
-            confirming ? wrapDeg(to_pair + pending_.back().c.gamma - g.pathRotation(root, v))
-                       : -g.pathRotation(id, v);
+        expected = confirming ? wrapDeg(to_pair + pending_.back().c.gamma - g.pathRotation(root, v))
+                              : -g.pathRotation(id, v);
         if (std::isnan(expected) ||
             std::fabs(wrapDeg(c.gamma - expected)) <= t_.closure.max_rotation_error_deg) {
           best = v, best_check = c, best_expected = expected;
           best_pair_matches_ = scratch_;  // the merge below needs exactly these
+        } else {
+          why = "rotation";
         }
       }
+      if (why && c.matches > miss_.matches)
+        miss_ = {id,        v,
+                 c.matches, checked ? c.gamma : std::numeric_limits<double>::quiet_NaN(),
+                 expected,  c.sector_share,
+                 why};
     }
     if (d >= 3) continue;
     for (const auto& e : g.node(v).edges)
@@ -165,7 +181,11 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
         frontier.push_back({e.to, d + 1});
       }
   }
-  if (best == kNoNode) return false;
+  if (best == kNoNode) {
+    if (miss_.node == kNoNode) miss_.node = id;  // no candidate at all
+    return false;
+  }
+  miss_ = FollowMiss{};
   if (confirming) {
     commitPending(g, rig);
     // Those merges added features to map nodes: the pair's matches are found again.
@@ -341,6 +361,7 @@ bool LoopCloser::tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigMod
 const std::vector<MergeEvent>& LoopCloser::onNewNode(PlaceGraph& g, uint32_t id, double t_s,
                                                      const RigModel& rig) {
   events_.clear();
+  miss_ = FollowMiss{};
   if (id >= g.size() || !g.node(id).active()) return events_;
   std::vector<Vocabulary::Hit> hits;
   vocab_.query(g.node(id).features, t_.closure.candidates, hits);

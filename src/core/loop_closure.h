@@ -36,6 +36,18 @@ struct MergeEvent {
   int walked_hops = 0;
 };
 
+// Why the last new node did not follow the last merge (or confirm the pending opening): the
+// candidate with the most matches and what refused it. For the trace.
+struct FollowMiss {
+  uint32_t node = kNoNode;       // the new node (kNoNode: it followed, or was not tried)
+  uint32_t candidate = kNoNode;  // kNoNode: no map node near enough to try
+  int matches = 0;
+  double gamma_deg = std::numeric_limits<double>::quiet_NaN();
+  double expected_deg = std::numeric_limits<double>::quiet_NaN();
+  double sector_share = 0;
+  const char* why = "";
+};
+
 class LoopCloser {
  public:
   LoopCloser(const Tuning& t, DescriptorKind kind);
@@ -49,6 +61,7 @@ class LoopCloser {
   size_t closures() const { return closures_; }  // alignments that merged
   // Opening alignments dropped because the walk did not follow them (closure.confirm_nodes).
   size_t unconfirmed() const { return unconfirmed_; }
+  const FollowMiss& lastMiss() const { return miss_; }
 
   // Smith–Waterman over a score matrix (rows: newest nodes in order, columns: map nodes in
   // order), linear gap penalty. Returns the aligned (row, column) pairs of the best local
@@ -90,6 +103,7 @@ class LoopCloser {
   uint32_t follow_ = kNoNode;                   // map node of the last merge, while following
   int follow_misses_ = 0;
   size_t closures_ = 0, unconfirmed_ = 0;
+  FollowMiss miss_;
   // An opening alignment waiting for the walk to follow it (closure.confirm_nodes): its pairs,
   // first to last, and how many new nodes have not confirmed it.
   struct Pending {
