@@ -213,10 +213,6 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       }
       if (trace)
         for (const auto& m : r->merges) {
-          char opening[64] = "";
-          if (m.opening)  // the walk's own rotation between the pair, along the graph
-            std::snprintf(opening, sizeof opening, "; opening, walked %.0f over %d hops",
-                          m.walked_deg, m.walked_hops);
           std::fprintf(stderr,
                        "  merge %u -> %u: gamma %.1f (true %.1f, walk %.1f), %d matches (%.0f "
                        "%% in a sector, %.0f %% in a half), %.1f m apart%s\n",
@@ -225,7 +221,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
                        m.expected_deg, m.matches, 100 * m.sector_share, 100 * m.half_share,
                        std::hypot(node_pose[m.from].x - node_pose[m.into].x,
                                   node_pose[m.from].y - node_pose[m.into].y),
-                       opening);
+                       m.opening ? "; opening" : "");
         }
       if (trace && r->record.created && nav.loopCloser()) {
         const core::FollowMiss& fm = nav.loopCloser()->lastMiss();

@@ -130,7 +130,6 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
   uint32_t best = kNoNode;
   Check best_check;
   double best_expected = std::numeric_limits<double>::quiet_NaN();
-  miss_ = FollowMiss{};
   for (size_t k = 0; k < frontier.size(); ++k) {
     const auto [v, d] = frontier[k];
     if (v != id && g.node(v).created_s < t_new - t_.closure.exclude_s) {
@@ -149,7 +148,7 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
         why = "feature check";
       else if (c.matches <= best_check.matches)
         why = nullptr;  // a better candidate was found: nothing to report
-      else if (!(follow_misses_ == 0 && !confirming) &&
+      else if ((follow_misses_ > 0 || confirming) &&
                static_cast<size_t>(c.matches) < t_.closure.follow_resume_matches)
         why = "weak view after a miss";
       else if (c.sector_share > t_.closure.max_sector_share)
@@ -274,9 +273,7 @@ bool LoopCloser::tryAlign(PlaceGraph& g, double t_s, const RigModel& rig) {
       }));
   if (2 * spread_ok < ok.size()) return false;
   pending_.clear();
-  for (const auto& v : ok)
-    pending_.push_back(
-        {v.a, v.b, v.c, -g.pathRotation(v.a, v.b), static_cast<int>(g.path(v.a, v.b).size()) - 1});
+  for (const auto& v : ok) pending_.push_back({v.a, v.b, v.c});
   pending_misses_ = 0;
   follow_ = kNoNode;
   recent_.clear();
@@ -295,8 +292,6 @@ void LoopCloser::commitPending(PlaceGraph& g, const RigModel& rig) {
                   scratch_);
     mergePair(g, p.a, p.b, p.c, std::numeric_limits<double>::quiet_NaN(), scratch_, rig);
     events_.back().opening = true;
-    events_.back().walked_deg = p.walked_deg;
-    events_.back().walked_hops = p.walked_hops;
   }
   pending_.clear();
   pending_misses_ = 0;

@@ -30,10 +30,6 @@ struct MergeEvent {
   // opening alignment).
   double expected_deg = std::numeric_limits<double>::quiet_NaN();
   bool opening = false;  // merged by an opening alignment (else following a loop, or a retrace)
-  // An opening's rotation as the walk tracked it along the graph's shortest path, and the path's
-  // hops (NaN, 0: no path with every rotation known). For the trace.
-  double walked_deg = std::numeric_limits<double>::quiet_NaN();
-  int walked_hops = 0;
 };
 
 // Why the last new node did not follow the last merge (or confirm the pending opening): the
@@ -109,8 +105,6 @@ class LoopCloser {
   struct Pending {
     uint32_t a, b;  // new node, map node
     Check c;
-    double walked_deg;
-    int walked_hops;
   };
   std::vector<Pending> pending_;
   size_t pending_misses_ = 0;
