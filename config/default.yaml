@@ -111,19 +111,26 @@ closure:                  # loop closure and relocalization (incremental bag of 
                           # has not merged: the walk may have turned off the revisit at a
                           # junction, and a view a few metres along the old walk passes with
                           # 40-49 (campus tuning seeds 100-103: all 3 false follow merges came
-                          # after a miss, and ~13 of ~32 true ones had fewer; none of ~1550 merges
-                          # right after a merge was false) [4, 2000]
+                          # after a miss, and ~13 of ~32 true ones had fewer). Right after a
+                          # merge, a view with fewer waits for the next node (confirm_nodes)
+                          # [4, 2000]
   confirm_nodes: 2        # an opening alignment merges only once one of the next this many
                           # nodes follows it (a map node within 3 hops of its last pair, at the
                           # rotation the walk predicts, with follow_resume_matches): a parallel
                           # corridor with the same posters on one wall aligns (campus seed 4: two
                           # openings, 8 pairs 16-25 m apart, 41-88 matches), but the walk does not
-                          # go on along it; 0: merged at once [0, 20]
+                          # go on along it. While following, a weak view (under
+                          # follow_resume_matches) or a strong one seen from one side waits
+                          # for the next node to follow it: where the walk turns off the revisit
+                          # at a corner, the turning node still shares 46-77 matches with the map
+                          # node 3-5 m along the old walk (campus tuning seeds 101, 104-105).
+                          # 0: all merged at once, and one-sided views refused [0, 20]
   verify_min_confidence: 0.3  # share of matches agreeing on the pair's rotation [0, 1]
   max_sector_share: 0.7   # a loop opens only when in at least half its pairs no 60° sector of
                           # bearings holds more of the matches than this (one repeated notice
-                          # board matches from one direction; the same place all round); 1: off
-                          # [0.1, 1]
+                          # board matches from one direction; the same place all round), and a
+                          # follow merge only when it is strong and the next node follows it;
+                          # 1: off [0.1, 1]
   max_half_share: 0.9     # ... nor one half of the view more than this (a mural on one wall
                           # matches on that side only; the same place on both walls) [0.5, 1]
   max_rotation_error_deg: 30  # a merged pair's rotation must agree with the walk's within this:

@@ -197,6 +197,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   sim::BodyPose end_pose{};
   {
     sim::Walker w(*route, sim::WalkerParams{}, seed + 1000);
+    size_t follows_dropped = 0;  // for the trace
     for (bool first = true;; first = false) {
       const auto& ws = first ? w.state() : w.step(dt);
       ss.pose = ws.pose;
@@ -213,17 +214,31 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       }
       if (trace)
         for (const auto& m : r->merges) {
+          const std::string held =
+              m.held_next_matches < 0
+                  ? ""
+                  : "; held, " + std::to_string(m.held_next_matches) + " matches with the next's";
           std::fprintf(stderr,
                        "  merge %u -> %u: gamma %.1f (true %.1f, walk %.1f), %d matches (%.0f "
-                       "%% in a sector, %.0f %% in a half), %.1f m apart%s\n",
+                       "%% in a sector, %.0f %% in a half), %.1f m apart%s%s\n",
                        m.from, m.into, m.gamma_deg,
                        core::wrapDeg(node_pose[m.from].yaw_deg - node_pose[m.into].yaw_deg),
                        m.expected_deg, m.matches, 100 * m.sector_share, 100 * m.half_share,
                        std::hypot(node_pose[m.from].x - node_pose[m.into].x,
                                   node_pose[m.from].y - node_pose[m.into].y),
-                       m.opening ? "; opening" : "");
+                       m.opening ? "; opening" : "", held.c_str());
         }
       if (trace && r->record.created && nav.loopCloser()) {
+        uint32_t held_from = 0, held_into = 0;
+        if (nav.loopCloser()->heldFollow(held_from, held_into) && held_from + 1 == node_pose.size())
+          std::fprintf(stderr, "  hold %u -> %u for the next node: %.1f m apart\n", held_from,
+                       held_into,
+                       std::hypot(node_pose[held_from].x - node_pose[held_into].x,
+                                  node_pose[held_from].y - node_pose[held_into].y));
+        if (nav.loopCloser()->followsUnconfirmed() > follows_dropped) {
+          follows_dropped = nav.loopCloser()->followsUnconfirmed();
+          std::fprintf(stderr, "  held follow dropped\n");
+        }
         const core::FollowMiss& fm = nav.loopCloser()->lastMiss();
         if (fm.node != core::kNoNode && fm.node + 1 == node_pose.size()) {
           if (fm.candidate == core::kNoNode)
@@ -279,16 +294,18 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         ++false_merges;
     }
   }
-  char lc_json[480];
+  char lc_json[560];
   std::snprintf(lc_json, sizeof lc_json,
                 "{\"true_revisits\": %zu, \"merged\": %zu, \"false_merges\": %zu, "
                 "\"merges\": %zu, \"nodes_before\": %zu, \"nodes_after\": %zu, "
                 "\"vocabulary_words\": %zu, \"descriptors_indexed\": %zu, "
-                "\"openings_unconfirmed\": %zu}",
+                "\"openings\": %zu, \"openings_unconfirmed\": %zu, "
+                "\"follows_unconfirmed\": %zu}",
                 true_revisits, revisits_merged, false_merges, graph.merges(), graph.size(),
                 graph.activeCount(), nav.loopCloser() ? nav.loopCloser()->vocabulary().words() : 0,
                 nav.loopCloser() ? nav.loopCloser()->vocabulary().indexed() : 0,
-                nav.loopCloser() ? nav.loopCloser()->unconfirmed() : 0);
+                nav.recordingClosure().openings, nav.recordingClosure().openings_unconfirmed,
+                nav.recordingClosure().follows_unconfirmed);
   // The true nearest map node to a point (merged nodes are no longer in the map).
   auto nearestNode = [&](double x, double y) {
     uint32_t best = 0;

@@ -77,6 +77,7 @@ Status Navigator::startRecording() {
   if (!rig_.valid()) return makeError("no rig model: train first (turn in place twice)");
   graph_ = std::make_unique<core::PlaceGraph>(tuning_, extractor_->kind());
   closer_.reset();
+  closure_counts_ = {};
   if (tuning_.closure.enabled)
     closer_ = std::make_unique<core::LoopCloser>(tuning_, extractor_->kind());
   guide_.reset();
@@ -95,6 +96,8 @@ void Navigator::stopRecording() {
     if (closer_) (void)closer_->onNewNode(*graph_, end, last_record_t_s_, rig_);
     ++map_revision_;
   }
+  if (closer_)
+    closure_counts_ = {closer_->closures(), closer_->unconfirmed(), closer_->followsUnconfirmed()};
   rebuildVocabulary();
 }
 

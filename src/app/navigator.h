@@ -83,6 +83,14 @@ class Navigator {
   size_t framesProcessed() const { return frames_; }
   const core::Guide* guide() const { return guide_.get(); }
   const core::LoopCloser* loopCloser() const { return closer_.get(); }
+  // What loop closure did over the last recording (the loop closer is rebuilt from the map when
+  // the recording stops, for guidance to relocalize with).
+  struct ClosureCounts {
+    size_t openings = 0;              // alignments that merged
+    size_t openings_unconfirmed = 0;  // dropped: the walk did not follow them
+    size_t follows_unconfirmed = 0;   // held follow pairs the next node did not follow
+  };
+  const ClosureCounts& recordingClosure() const { return closure_counts_; }
 
  private:
   void cue(const core::Cue& c);
@@ -98,6 +106,7 @@ class Navigator {
   std::unique_ptr<core::PlaceGraph> graph_;
   std::unique_ptr<core::Guide> guide_;
   std::unique_ptr<core::LoopCloser> closer_;
+  ClosureCounts closure_counts_;
   Mode mode_ = Mode::Idle;
   core::Cue last_cue_;
   std::vector<double> belt_az_;

@@ -122,6 +122,11 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
   // pair is not merged yet, so the rotation the walk predicts runs through it:
   // yaw(id) − yaw(v) = [yaw(id) − yaw(a)] + γ(a, b) + [yaw(b) − yaw(v)].
   const bool confirming = !pending_.empty();
+  const bool confirming_opening = confirming && pending_opening_;
+  // closure.confirm_nodes 0: nothing waits (an opening or a follow on a weak view merges at
+  // once, and a one-sided view is refused).
+  const bool hold = t_.closure.confirm_nodes > 0;
+  const size_t strong = t_.closure.follow_resume_matches;
   const uint32_t root = confirming ? pending_.back().b : follow_;
   const double to_pair = confirming ? g.pathRotation(pending_.back().a, id) : 0.0;
   const double t_new = g.node(id).created_s;
@@ -134,13 +139,14 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
     const auto [v, d] = frontier[k];
     if (v != id && g.node(v).created_s < t_new - t_.closure.exclude_s) {
       Check c;
-      // One object seen from one side (sector share) is not enough either: at a junction the
-      // walk turns off the revisit and the view still holds the corner's poster.
-      // Nor, once a node has not merged, a weak view: the walk may have left the revisit (at a
-      // junction it turns off, and a view a few metres along the old walk still passes the
-      // feature check). Campus tuning seeds 100-103: all 3 false follow merges (3.4-4.6 m apart,
-      // 40-49 matches) came after a miss, none of ~1550 right after a merge. Confirming an
-      // opening asks the same strong view.
+      // Once a node has not merged, a weak view is not enough: the walk may have left the
+      // revisit (at a junction it turns off, and a view a few metres along the old walk still
+      // passes the feature check). Campus tuning seeds 100-103: all 3 false follow merges
+      // (3.4-4.6 m apart, 40-49 matches) came after a miss. Confirming an opening asks the same
+      // strong view, seen all round.
+      // A view seen from one side (one sector holds most matches) is one object, e.g. the
+      // corner's poster at a junction the walk turns off; it counts only when strong, and then
+      // (like any weak view) it is held for the next node to follow (below).
       const bool checked = verify(g, id, v, rig, c);
       const char* why = nullptr;  // why v is not the best so far (for the trace)
       double expected = std::numeric_limits<double>::quiet_NaN();
@@ -148,10 +154,11 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
         why = "feature check";
       else if (c.matches <= best_check.matches)
         why = nullptr;  // a better candidate was found: nothing to report
-      else if ((follow_misses_ > 0 || confirming) &&
-               static_cast<size_t>(c.matches) < t_.closure.follow_resume_matches)
+      else if ((follow_misses_ > 0 || confirming_opening) &&
+               static_cast<size_t>(c.matches) < strong)
         why = "weak view after a miss";
-      else if (c.sector_share > t_.closure.max_sector_share)
+      else if (c.sector_share > t_.closure.max_sector_share &&
+               (!hold || confirming_opening || static_cast<size_t>(c.matches) < strong))
         why = "one sector";
       else {
         // The rotation the walk predicts: yaw(id) − yaw(v) along the edges from the new node
@@ -186,12 +193,36 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
   }
   miss_ = FollowMiss{};
   if (confirming) {
+    const bool opening = pending_opening_;
+    const Pending held = pending_.back();
+    int held_next = -1;  // the held node's matches with this node's map node
+    if (!opening) {
+      matchFeatures(g.node(held.a).features, g.node(best).features,
+                    static_cast<float>(t_.features.ratio), neighbour_matches_);
+      held_next = static_cast<int>(neighbour_matches_.size());
+    }
     commitPending(g, rig);
+    if (!opening) {
+      follow_ = held.b, follow_misses_ = 0;
+      if (!events_.empty()) events_.back().held_next_matches = held_next;
+    }
     // Those merges added features to map nodes: the pair's matches are found again.
     best = g.resolve(best);
     if (!g.node(id).active() || !g.node(best).active() || best == id) return true;
     matchFeatures(g.node(id).features, g.node(best).features, static_cast<float>(t_.features.ratio),
                   best_pair_matches_);
+  }
+  // A weak or one-sided view is held until the next node follows it: where the walk turns off
+  // the revisit at a corner, a view 3-5 m along the old walk still shares 46-77 matches with the
+  // turning node's, but the node after it shares under 40 with anything near (campus tuning
+  // seeds 101, 104-105: all 3 false follow merges; 21 of 54 true weak ones had no follower).
+  const bool sure = static_cast<size_t>(best_check.matches) >= strong &&
+                    best_check.sector_share <= t_.closure.max_sector_share;
+  if (hold && !sure) {
+    pending_.assign(1, Pending{id, best, best_check, best_expected});
+    pending_opening_ = false;
+    pending_misses_ = 0;
+    return true;
   }
   mergePair(g, id, best, best_check, best_expected, best_pair_matches_, rig);
   follow_ = best;
@@ -274,6 +305,7 @@ bool LoopCloser::tryAlign(PlaceGraph& g, double t_s, const RigModel& rig) {
   if (2 * spread_ok < ok.size()) return false;
   pending_.clear();
   for (const auto& v : ok) pending_.push_back({v.a, v.b, v.c});
+  pending_opening_ = true;
   pending_misses_ = 0;
   follow_ = kNoNode;
   recent_.clear();
@@ -290,12 +322,12 @@ void LoopCloser::commitPending(PlaceGraph& g, const RigModel& rig) {
     if (!g.node(p.a).active() || !g.node(p.b).active()) continue;
     matchFeatures(g.node(p.a).features, g.node(p.b).features, static_cast<float>(t_.features.ratio),
                   scratch_);
-    mergePair(g, p.a, p.b, p.c, std::numeric_limits<double>::quiet_NaN(), scratch_, rig);
-    events_.back().opening = true;
+    mergePair(g, p.a, p.b, p.c, p.expected_deg, scratch_, rig);
+    events_.back().opening = pending_opening_;
   }
+  if (pending_opening_) ++closures_;
   pending_.clear();
   pending_misses_ = 0;
-  ++closures_;
 }
 
 // A place the walk left a few seconds ago and came back to facing the other way: the nodes made
@@ -369,9 +401,15 @@ const std::vector<MergeEvent>& LoopCloser::onNewNode(PlaceGraph& g, uint32_t id,
              hits.end());
   vocab_.addNode(id, g.node(id).features);
   if (!rig.valid()) return events_;
-  if (!pending_.empty()) {
+  if (!pending_.empty() && pending_opening_) {
     if (tryFollow(g, id, rig)) return events_;  // the opening confirmed: it and this node merged
     if (++pending_misses_ >= t_.closure.confirm_nodes) pending_.clear(), ++unconfirmed_;
+  } else if (!pending_.empty()) {
+    if (tryFollow(g, id, rig)) return events_;  // the held pair confirmed
+    // Dropped: the held node and this one have not merged.
+    pending_.clear(), ++follows_unconfirmed_;
+    follow_misses_ += 2;
+    if (follow_misses_ > 2) follow_ = kNoNode;
   } else if (follow_ != kNoNode) {
     if (tryFollow(g, id, rig)) return events_;
     if (++follow_misses_ > 2) follow_ = kNoNode;

@@ -30,6 +30,9 @@ struct MergeEvent {
   // opening alignment).
   double expected_deg = std::numeric_limits<double>::quiet_NaN();
   bool opening = false;  // merged by an opening alignment (else following a loop, or a retrace)
+  // A follow pair held for the next node: the matches of `from` with the map node the next node
+  // merged into (-1: not held).
+  int held_next_matches = -1;
 };
 
 // Why the last new node did not follow the last merge (or confirm the pending opening): the
@@ -57,6 +60,15 @@ class LoopCloser {
   size_t closures() const { return closures_; }  // alignments that merged
   // Opening alignments dropped because the walk did not follow them (closure.confirm_nodes).
   size_t unconfirmed() const { return unconfirmed_; }
+  // Follow merges held for the next node (a weak or one-sided view) and dropped because it did
+  // not follow them.
+  size_t followsUnconfirmed() const { return follows_unconfirmed_; }
+  // The follow pair held for the next node, if one is: true and its nodes.
+  bool heldFollow(uint32_t& from, uint32_t& into) const {
+    if (pending_.size() != 1 || pending_opening_) return false;
+    from = pending_[0].a, into = pending_[0].b;
+    return true;
+  }
   const FollowMiss& lastMiss() const { return miss_; }
 
   // Smith–Waterman over a score matrix (rows: newest nodes in order, columns: map nodes in
@@ -98,15 +110,18 @@ class LoopCloser {
   std::vector<std::pair<uint32_t, int>> near_;  // BFS scratch
   uint32_t follow_ = kNoNode;                   // map node of the last merge, while following
   int follow_misses_ = 0;
-  size_t closures_ = 0, unconfirmed_ = 0;
+  size_t closures_ = 0, unconfirmed_ = 0, follows_unconfirmed_ = 0;
   FollowMiss miss_;
   // An opening alignment waiting for the walk to follow it (closure.confirm_nodes): its pairs,
-  // first to last, and how many new nodes have not confirmed it.
+  // first to last, and how many new nodes have not confirmed it. Or (pending_opening_ false) one
+  // follow pair on a weak or one-sided view, waiting for the next node.
   struct Pending {
     uint32_t a, b;  // new node, map node
     Check c;
+    double expected_deg = std::numeric_limits<double>::quiet_NaN();
   };
   std::vector<Pending> pending_;
+  bool pending_opening_ = true;
   size_t pending_misses_ = 0;
   void commitPending(PlaceGraph& g, const RigModel& rig);
 };

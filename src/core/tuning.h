@@ -131,12 +131,15 @@ struct Tuning {
     // An opening alignment is merged only once one of the next confirm_nodes new nodes follows
     // it (a map node within 3 hops of its last pair, at the rotation the walk predicts, with
     // follow_resume_matches); 0: merged at once. A look-alike stretch (a parallel corridor
-    // with the same posters on one wall) aligns, but the walk does not go on along it.
+    // with the same posters on one wall) aligns, but the walk does not go on along it. While
+    // following, a pair with fewer than follow_resume_matches, or one seen from one side, waits
+    // for the next node to follow it (0: merged at once, and one-sided pairs refused).
     size_t confirm_nodes = 2;
     double verify_min_confidence = 0.3;
     // A loop opens only when in at least half its pairs no 60° sector of bearings holds more
     // than this share of the matches (one repeated object — a notice board, a sign — matches
-    // from one direction; the same place matches all round).
+    // from one direction; the same place matches all round). A follow pair above it merges only
+    // when it has follow_resume_matches and the next node follows it.
     double max_sector_share = 0.7;
     double max_half_share = 0.9;  // ... nor one half of the view more than this
     // The merged pairs' rotations must agree with the walk's, within this (follow: against the

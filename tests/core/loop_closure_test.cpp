@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 
 #include "core/loop_closure.h"
 #include "core/place_graph.h"
@@ -380,11 +381,12 @@ struct Walk {
     for (const auto& e : lc.onNewNode(g, id, t_s, rig)) events.push_back(e), ++merged;
     return id;
   }
-  // n new places all round, one every dt_s seconds from t = 0, straight on; their views.
-  std::vector<FeatureSet> newPlaces(std::mt19937& rng, int n, double dt_s) {
+  // n new places all round (per_camera features on each camera), one every dt_s seconds from
+  // t = 0, straight on; their views.
+  std::vector<FeatureSet> newPlaces(std::mt19937& rng, int n, double dt_s, size_t per_camera = 60) {
     std::vector<FeatureSet> out;
     for (int i = 0; i < n; ++i) {
-      out.push_back(ringPlace(rng, 60));
+      out.push_back(ringPlace(rng, per_camera));
       add(out.back(), dt_s * i, 0.0);
     }
     return out;
@@ -422,8 +424,9 @@ TEST(LoopCloser, ATurnBackCloseInTimeClosesOnOnePairTheWalkAgreesWith) {
 
 // Twelve places 10 s apart, then places 2..6 again from t = 130 s, straight on: one loop closes,
 // and the walk is being followed (`time` is the last node's).
-void closeOnPlaces2To6(Walk& w, std::mt19937& rng, std::vector<FeatureSet>& places, double& time) {
-  places = w.newPlaces(rng, 12, 10.0);
+void closeOnPlaces2To6(Walk& w, std::mt19937& rng, std::vector<FeatureSet>& places, double& time,
+                       size_t per_camera = 60) {
+  places = w.newPlaces(rng, 12, 10.0, per_camera);
   time = 120;
   for (int p = 2; p <= 6; ++p) w.add(ringRevisit(places[p], rng, 0), time += 10, 0.0);
   ASSERT_EQ(w.lc.closures(), 1u);
@@ -449,11 +452,11 @@ TEST(LoopCloser, FollowingRefusesAPairTheWalksRotationContradicts) {
 // at a junction), a weak view of a map node ahead (what a view a few metres along the old walk
 // shares with it) passes the feature check but is not merged: resuming the follow needs
 // closure.follow_resume_matches. The same weak view is merged with that floor lowered to the
-// feature check's, or right after a merge; a fuller view is merged after the miss too.
+// feature check's; a fuller view is merged after the miss too.
 TEST(LoopCloser, FollowingResumesAfterAMissOnlyOnAStrongView) {
   // 0: a miss, then 44 of place 8's features (11 per camera); 1: the same, floor 40;
-  // 2: a miss, then 72 of them (18 per camera); 3: no miss, 44 of place 7's
-  for (const int variant : {0, 1, 2, 3}) {
+  // 2: a miss, then 72 of them (18 per camera)
+  for (const int variant : {0, 1, 2}) {
     Tuning t;
     if (variant == 1) t.closure.follow_resume_matches = t.closure.verify_min_matches;
     Walk w(t);
@@ -461,14 +464,12 @@ TEST(LoopCloser, FollowingResumesAfterAMissOnlyOnAStrongView) {
     std::vector<FeatureSet> places;
     double time = 0;
     ASSERT_NO_FATAL_FAILURE(closeOnPlaces2To6(w, rng, places, time));
-    if (variant != 3) {
-      const size_t before_miss = w.merged;
-      w.add(ringPlace(rng, 60), time += 10, 0.0);  // somewhere new: no merge
-      ASSERT_EQ(w.merged, before_miss);
-    }
+    const size_t before_miss = w.merged;
+    w.add(ringPlace(rng, 60), time += 10, 0.0);  // somewhere new: no merge
+    ASSERT_EQ(w.merged, before_miss);
     const size_t before = w.merged;
     const size_t per_camera = variant == 2 ? 18 : 11;
-    const int place = variant == 3 ? 7 : 8;
+    const int place = 8;
     const FeatureSet seen = ringRevisit(places[place], rng, 0);
     const FeatureSet other = ringPlace(rng, 45);
     FeatureSet view(DescriptorKind::Orb, seen.size() + other.size());
@@ -481,6 +482,68 @@ TEST(LoopCloser, FollowingResumesAfterAMissOnlyOnAStrongView) {
     if (variant != 0) {
       ASSERT_FALSE(w.events.empty());
       EXPECT_EQ(w.events.back().into, static_cast<uint32_t>(place)) << "variant " << variant;
+    }
+  }
+}
+
+// Following a closed loop, a weak view of the next map node (44 matches, all round), or a strong
+// one seen from one side only (one object, e.g. a corner's poster), is held: it merges once the
+// next node follows it, and is dropped when the next node is somewhere new (where the walk turns
+// off the revisit at a corner, the turning node's view still shares a few dozen matches with the
+// map node 3-5 m along the old walk, and the node after it nothing). With closure.confirm_nodes 0
+// nothing waits: the weak view merges at once, and the one-sided view is refused.
+TEST(LoopCloser, AWeakOrOneSidedFollowWaitsForTheNextNode) {
+  struct Variant {
+    bool one_sided, next_follows, hold;
+  };
+  for (const Variant v :
+       {Variant{false, false, true}, Variant{false, true, true}, Variant{false, false, false},
+        Variant{true, false, true}, Variant{true, true, true}, Variant{true, false, false}}) {
+    const std::string name = std::string(v.one_sided ? "one-sided" : "weak") +
+                             (v.next_follows ? ", then place 8" : ", then somewhere new") +
+                             (v.hold ? "" : ", confirm_nodes 0");
+    Tuning t;
+    if (!v.hold) t.closure.confirm_nodes = 0;
+    Walk w(t);
+    std::mt19937 rng(16);
+    std::vector<FeatureSet> places;
+    double time = 0;
+    // 150 features per camera: a one-sided view can then hold over follow_resume_matches.
+    ASSERT_NO_FATAL_FAILURE(closeOnPlaces2To6(w, rng, places, time, 150));
+    const size_t before = w.merged;
+    // Place 7 again: 11 of every 150 features per camera (weak), or all of camera 0's left half
+    // (bearings 0-45°: one 60° sector), and new features for the rest of the view.
+    const FeatureSet seen = ringRevisit(places[7], rng, 0);
+    const FeatureSet other = ringPlace(rng, 120);
+    FeatureSet view(DescriptorKind::Orb, seen.size() + other.size());
+    size_t kept = 0;
+    for (size_t i = 0; i < seen.size(); ++i)
+      if (v.one_sided ? seen.feature(i).camera == 0 && seen.feature(i).x < 320 : i % 150 < 11)
+        view.push(seen.feature(i), seen.descriptor(i)), ++kept;
+    for (size_t i = 0; i < other.size(); ++i) view.push(other.feature(i), other.descriptor(i));
+    if (v.one_sided)
+      ASSERT_GE(kept, t.closure.follow_resume_matches + 5) << "the view must be strong";
+    else
+      ASSERT_LT(kept, t.closure.follow_resume_matches) << "the view must be weak";
+    const uint32_t held = w.add(view, time += 10, 0.0);
+    if (!v.hold) {
+      EXPECT_EQ(w.merged - before, v.one_sided ? 0u : 1u) << name;
+      continue;
+    }
+    EXPECT_EQ(w.merged, before) << name << ": held, not merged yet";
+    if (v.next_follows) {
+      const uint32_t next = w.add(ringRevisit(places[8], rng, 0), time += 10, 0.0);
+      ASSERT_EQ(w.merged - before, 2u) << name;
+      EXPECT_EQ(w.events[w.events.size() - 2].from, held) << name;
+      EXPECT_EQ(w.events[w.events.size() - 2].into, 7u) << name;
+      EXPECT_EQ(w.events.back().from, next) << name;
+      EXPECT_EQ(w.events.back().into, 8u) << name;
+      EXPECT_EQ(w.lc.followsUnconfirmed(), 0u) << name;
+    } else {
+      w.add(ringPlace(rng, 150), time += 10, 0.0);
+      EXPECT_EQ(w.merged, before) << name;
+      EXPECT_TRUE(w.g.node(held).active()) << name;
+      EXPECT_EQ(w.lc.followsUnconfirmed(), 1u) << name;
     }
   }
 }
