@@ -124,7 +124,9 @@ closure:                  # loop closure and relocalization (incremental bag of 
                           # for the next node to follow it: where the walk turns off the revisit
                           # at a corner, the turning node still shares 46-77 matches with the map
                           # node 3-5 m along the old walk (campus tuning seeds 101, 104-105).
-                          # 0: all merged at once, and one-sided views refused [0, 20]
+                          # A held node that matches the next node's map node better than its
+                          # own is dropped. 0: all merged at once, one-sided views refused
+                          # [0, 20]
   verify_min_confidence: 0.3  # share of matches agreeing on the pair's rotation [0, 1]
   max_sector_share: 0.7   # a loop opens only when in at least half its pairs no 60° sector of
                           # bearings holds more of the matches than this (one repeated notice

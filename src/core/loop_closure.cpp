@@ -201,16 +201,24 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
                     static_cast<float>(t_.features.ratio), neighbour_matches_);
       held_next = static_cast<int>(neighbour_matches_.size());
     }
-    commitPending(g, rig);
-    if (!opening) {
-      follow_ = held.b, follow_misses_ = 0;
-      if (!events_.empty()) events_.back().held_next_matches = held_next;
+    if (!opening && held_next > held.c.matches) {
+      // The held node looks more like this node's map node than like its own: its pair was the
+      // best of a poor choice (campus tuning seed 107: merged 3.4 m back along the walk, 79
+      // matches, and 139 with the next node's map node 0.7 m from it). Dropped.
+      pending_.clear();
+      ++follows_unconfirmed_;
+    } else {
+      commitPending(g, rig);
+      if (!opening) {
+        follow_ = held.b, follow_misses_ = 0;
+        if (!events_.empty()) events_.back().held_next_matches = held_next;
+      }
+      // Those merges added features to map nodes: the pair's matches are found again.
+      best = g.resolve(best);
+      if (!g.node(id).active() || !g.node(best).active() || best == id) return true;
+      matchFeatures(g.node(id).features, g.node(best).features,
+                    static_cast<float>(t_.features.ratio), best_pair_matches_);
     }
-    // Those merges added features to map nodes: the pair's matches are found again.
-    best = g.resolve(best);
-    if (!g.node(id).active() || !g.node(best).active() || best == id) return true;
-    matchFeatures(g.node(id).features, g.node(best).features, static_cast<float>(t_.features.ratio),
-                  best_pair_matches_);
   }
   // A weak or one-sided view is held until the next node follows it: where the walk turns off
   // the revisit at a corner, a view 3-5 m along the old walk still shares 46-77 matches with the

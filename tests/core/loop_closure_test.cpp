@@ -548,6 +548,33 @@ TEST(LoopCloser, AWeakOrOneSidedFollowWaitsForTheNextNode) {
   }
 }
 
+// A held follow pair whose new node looks more like the next node's map node than like its own
+// (it shares 44 features with place 7, and 100 with place 8 seen turned by 90°, which the walk's
+// rotation refuses for it) is dropped when the next node merges into place 8.
+TEST(LoopCloser, AHeldNodeThatLooksMoreLikeTheNextMapNodeIsDropped) {
+  Walk w;
+  std::mt19937 rng(17);
+  std::vector<FeatureSet> places;
+  double time = 0;
+  ASSERT_NO_FATAL_FAILURE(closeOnPlaces2To6(w, rng, places, time));
+  const size_t before = w.merged;
+  const FeatureSet seven = ringRevisit(places[7], rng, 0);
+  const FeatureSet eight = ringRevisit(places[8], rng, 1);
+  FeatureSet view(DescriptorKind::Orb, seven.size() + eight.size());
+  for (size_t i = 0; i < seven.size(); ++i)
+    if (i % 60 < 11) view.push(seven.feature(i), seven.descriptor(i));
+  for (size_t i = 0; i < eight.size(); ++i)
+    if (i % 60 < 25) view.push(eight.feature(i), eight.descriptor(i));
+  const uint32_t held = w.add(view, time += 10, 0.0);
+  ASSERT_EQ(w.merged, before) << "the weak pair with place 7 is held";
+  const uint32_t next = w.add(ringRevisit(places[8], rng, 0), time += 10, 0.0);
+  ASSERT_EQ(w.merged - before, 1u);
+  EXPECT_EQ(w.events.back().from, next);
+  EXPECT_EQ(w.events.back().into, 8u);
+  EXPECT_TRUE(w.g.node(held).active()) << "the held node was merged";
+  EXPECT_EQ(w.lc.followsUnconfirmed(), 1u);
+}
+
 // A stretch that looks like places 5..8 (a parallel corridor with the same posters), after which
 // the walk goes on somewhere new: the alignment is found but the walk does not follow it, so
 // nothing is merged (closure.confirm_nodes). Merged at once with confirm_nodes 0; and where the
