@@ -117,6 +117,28 @@ void LoopCloser::mergePair(PlaceGraph& g, uint32_t from, uint32_t into, const Ch
   events_.push_back({from, into, c.gamma, c.matches, c.sector_share, c.half_share, expected_deg});
 }
 
+double LoopCloser::firstBearing(const PlaceGraph& g, uint32_t from, uint32_t to) {
+  std::vector<std::pair<uint32_t, double>> frontier;  // node, bearing of from's edge to it
+  std::vector<uint32_t> seen{from};
+  for (const Edge& e : g.node(from).edges) {
+    if (e.to == to) return e.departure_bearing_deg;
+    seen.push_back(e.to);
+    frontier.push_back({e.to, e.departure_bearing_deg});
+  }
+  for (int depth = 2; depth <= 3; ++depth) {
+    const size_t end = frontier.size();
+    for (size_t k = 0; k < end; ++k)
+      for (const Edge& e : g.node(frontier[k].first).edges) {
+        if (e.to == to) return frontier[k].second;
+        if (std::find(seen.begin(), seen.end(), e.to) != seen.end()) continue;
+        seen.push_back(e.to);
+        frontier.push_back({e.to, frontier[k].second});
+      }
+    frontier.erase(frontier.begin(), frontier.begin() + static_cast<long>(end));
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
   // The map nodes within 3 hops of the last merge, or of the pending opening's last pair. That
   // pair is not merged yet, so the rotation the walk predicts runs through it:
@@ -130,13 +152,24 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
   const uint32_t root = confirming ? pending_.back().b : follow_;
   const double to_pair = confirming ? g.pathRotation(pending_.back().a, id) : 0.0;
   const double t_new = g.node(id).created_s;
-  std::vector<std::pair<uint32_t, int>> frontier{{root, 0}};
+  // The way the walk went on from the root, in the root's frame: the departure bearing of the
+  // first edge on its way to the new node (from the pending pair's new node, turned by its γ,
+  // while that pair waits).
+  const double walk_on =
+      confirming ? wrapDeg(firstBearing(g, pending_.back().a, id) + pending_.back().c.gamma)
+                 : firstBearing(g, root, id);
+  struct Reached {
+    uint32_t node;
+    int hops;
+    double first_deg;  // departure bearing of the root's edge it is reached by (NaN: the root)
+  };
+  std::vector<Reached> frontier{{root, 0, std::numeric_limits<double>::quiet_NaN()}};
   std::vector<uint32_t> seen{root, id};
   uint32_t best = kNoNode;
   Check best_check;
   double best_expected = std::numeric_limits<double>::quiet_NaN();
   for (size_t k = 0; k < frontier.size(); ++k) {
-    const auto [v, d] = frontier[k];
+    const auto [v, d, first] = frontier[k];
     if (v != id && g.node(v).created_s < t_new - t_.closure.exclude_s) {
       Check c;
       // Once a node has not merged, a weak view is not enough: the walk may have left the
@@ -154,6 +187,12 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
         why = "feature check";
       else if (c.matches <= best_check.matches)
         why = nullptr;  // a better candidate was found: nothing to report
+      else if (!std::isnan(first) && !std::isnan(walk_on) &&
+               std::fabs(wrapDeg(first - walk_on)) > 90.0)
+        // The map goes back where the walk went on: a view of what lies ahead, seen from a map
+        // node behind (campus seeds 3, 5, 107, 108: 3.4-7.2 m back along the walk, 65-97
+        // matches, most of them one-sided, after a merge at the wrong rotation).
+        why = "behind the walk";
       else if ((follow_misses_ > 0 || confirming_opening) &&
                static_cast<size_t>(c.matches) < strong)
         why = "weak view after a miss";
@@ -184,7 +223,7 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
     for (const auto& e : g.node(v).edges)
       if (std::find(seen.begin(), seen.end(), e.to) == seen.end()) {
         seen.push_back(e.to);
-        frontier.push_back({e.to, d + 1});
+        frontier.push_back({e.to, d + 1, d == 0 ? e.departure_bearing_deg : first});
       }
   }
   if (best == kNoNode) {

@@ -86,6 +86,9 @@ class LoopCloser {
   // Feature check of a candidate pair: enough matches agreeing on a rotation. Leaves the
   // matches in scratch_.
   bool verify(const PlaceGraph& g, uint32_t a, uint32_t b, const RigModel& rig, Check& out);
+  // The departure bearing (in `from`'s frame) of `from`'s edge on the shortest way to `to`,
+  // within 3 hops; NaN when `to` is further.
+  static double firstBearing(const PlaceGraph& g, uint32_t from, uint32_t to);
   // Follows the last merge (or confirms the pending opening and merges it) with node `id`.
   bool tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig);
   bool tryAlign(PlaceGraph& g, double t_s, const RigModel& rig);

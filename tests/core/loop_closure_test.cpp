@@ -221,34 +221,6 @@ TEST(LoopCloser, ClosesARevisitedRunAndNotALoneLookAlike) {
   EXPECT_EQ(g.activeCount(), 19u);
 }
 
-TEST(LoopCloser, ClosesARunWalkedTheOtherWay) {
-  Tuning t = oneCameraTuning();
-  PlaceGraph g(t, DescriptorKind::Orb);
-  LoopCloser lc(t, DescriptorKind::Orb);
-  std::mt19937 rng(6);
-  const RigModel rig = oneCameraRig();
-  std::vector<FeatureSet> places;
-  double time = 0;
-  size_t merged = 0;
-  auto add = [&](const FeatureSet& fs) {
-    const auto r = g.observe(fs, time, rig);
-    for (const auto& m : lc.onNewNode(g, r.node, time, rig)) {
-      ++merged;
-      EXPECT_EQ(m.from + m.into, 22u) << m.from << " into " << m.into;
-    }
-    time += 10;
-  };
-  for (int i = 0; i < 12; ++i) {
-    places.push_back(randomPlace(rng, 150));
-    add(places.back());
-  }
-  add(randomPlace(rng, 150));  // node 12
-  for (int p = 9; p >= 4; --p) add(revisit(places[p], rng, 8));
-  // Node 13 saw place 9, node 14 place 8, ... node 18 place 4: from + into = 22 (see add()).
-  EXPECT_EQ(merged, 6u);
-  EXPECT_EQ(lc.closures(), 1u);
-}
-
 // A building with the same notice board in several places: views that share only the board
 // (all their matches in one narrow sector of bearings) must not close a loop, however many in a
 // row; with the sector check off, the same walk does close one (so the check is what refuses).
@@ -371,9 +343,18 @@ struct Walk {
     n.features = fs;
     n.created_s = t_s;
     if (!ns.empty()) {
-      const uint32_t prev = g.last();
-      ns[prev].edges.push_back({n.id, 0.0, frame_rot});
-      n.edges.push_back({prev, 180.0, -frame_rot});
+      // The walk goes on from where the last node is now: merged, the node it went into, whose
+      // frame is turned by the merges' γ = yaw(last) − yaw(into) (as PlaceGraph::merge turns
+      // the recording's tracking).
+      auto prev = static_cast<uint32_t>(ns.size() - 1);
+      double turn = 0;
+      while (!ns[prev].active()) {
+        for (const auto& m : events)
+          if (m.from == prev) turn += m.gamma_deg;
+        prev = ns[prev].merged_into;
+      }
+      ns[prev].edges.push_back({n.id, wrapDeg(turn), wrapDeg(frame_rot + turn)});
+      n.edges.push_back({prev, 180.0, -wrapDeg(frame_rot + turn)});
     }
     ns.push_back(std::move(n));
     g.restore(std::move(ns));
@@ -392,6 +373,25 @@ struct Walk {
     return out;
   }
 };
+
+// Places 0..11, then the walk turns round and goes back along places 9..4, seen turned by 180°:
+// the run aligns the other way (Smith–Waterman over the reversed order) and each node merges
+// into the place it saw (node 13 saw place 9, node 14 place 8, ... node 18 place 4).
+TEST(LoopCloser, ClosesARunWalkedTheOtherWay) {
+  Walk w;
+  std::mt19937 rng(6);
+  const std::vector<FeatureSet> places = w.newPlaces(rng, 12, 10.0);  // nodes 0..11
+  double time = 110;
+  w.add(ringPlace(rng, 60), time += 10, 180.0);  // node 12: turned round
+  for (int p = 9; p >= 4; --p) w.add(ringRevisit(places[p], rng, 2), time += 10, 0.0);
+  EXPECT_EQ(w.merged, 6u);
+  EXPECT_EQ(w.lc.closures(), 1u);
+  for (const auto& m : w.events) {
+    EXPECT_EQ(m.from + m.into, 22u) << m.from << " into " << m.into;
+    EXPECT_NEAR(std::fabs(m.gamma_deg), 180.0, 5.0)
+        << m.from << " into " << m.into << " " << m.gamma_deg;
+  }
+}
 
 // A detour into a dead end and back within a few seconds: the walk turns round (its tracked
 // rotation says 180°) and sees, turned round, the place it passed 3 s before. One pair closes it,
@@ -445,6 +445,24 @@ TEST(LoopCloser, FollowingRefusesAPairTheWalksRotationContradicts) {
     const size_t before = w.merged;
     w.add(ringRevisit(places[7], rng, 0), time += 10, turned ? 90.0 : 0.0);
     EXPECT_EQ(w.merged - before, turned ? 0u : 1u) << (turned ? "turned" : "straight");
+  }
+}
+
+// Following a closed loop (the last merge: place 6), the walk goes on straight ahead and sees a
+// view all round of place 4, two places back along the known run: the map goes back where the
+// walk went on (a view of what lies ahead, seen from a map node behind), so it is not merged.
+// The same walk seeing place 7, ahead, is.
+TEST(LoopCloser, FollowingRefusesAMapNodeBehindTheWalk) {
+  for (const int place : {4, 7}) {
+    Walk w;
+    std::mt19937 rng(18);
+    std::vector<FeatureSet> places;
+    double time = 0;
+    ASSERT_NO_FATAL_FAILURE(closeOnPlaces2To6(w, rng, places, time));
+    ASSERT_EQ(w.events.back().into, 6u);
+    const size_t before = w.merged;
+    w.add(ringRevisit(places[place], rng, 0), time += 10, 0.0);
+    EXPECT_EQ(w.merged - before, place == 7 ? 1u : 0u) << "place " << place;
   }
 }
 
