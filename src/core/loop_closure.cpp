@@ -231,7 +231,17 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
     return false;
   }
   miss_ = FollowMiss{};
-  if (confirming) {
+  const bool sure = static_cast<size_t>(best_check.matches) >= strong &&
+                    best_check.sector_share <= t_.closure.max_sector_share;
+  if (confirming && !pending_opening_ && hold && !sure) {
+    // A held pair is confirmed only by a sure one: the next node's pair is itself weak or one
+    // sided, so the held one is dropped and the new one waits in its place. Where the first walk
+    // left a gap, two weak views in a row merge a few metres off (campus seed 6: 3.3 m, 59
+    // matches, confirmed by a held pair of 59; seed 9 on the rule before: 3.8 m, 45 matches).
+    pending_.clear();
+    ++follows_unconfirmed_;
+  }
+  if (!pending_.empty()) {
     const bool opening = pending_opening_;
     const Pending held = pending_.back();
     int held_next = -1;  // the held node's matches with this node's map node
@@ -263,8 +273,6 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
   // the revisit at a corner, a view 3-5 m along the old walk still shares 46-77 matches with the
   // turning node's, but the node after it shares under 40 with anything near (campus tuning
   // seeds 101, 104-105: all 3 false follow merges; 21 of 54 true weak ones had no follower).
-  const bool sure = static_cast<size_t>(best_check.matches) >= strong &&
-                    best_check.sector_share <= t_.closure.max_sector_share;
   if (hold && !sure) {
     pending_.assign(1, Pending{id, best, best_check, best_expected});
     pending_opening_ = false;

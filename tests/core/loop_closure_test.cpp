@@ -422,29 +422,43 @@ TEST(LoopCloser, ATurnBackCloseInTimeClosesOnOnePairTheWalkAgreesWith) {
   }
 }
 
-// Twelve places 10 s apart, then places 2..6 again from t = 130 s, straight on: one loop closes,
-// and the walk is being followed (`time` is the last node's).
-void closeOnPlaces2To6(Walk& w, std::mt19937& rng, std::vector<FeatureSet>& places, double& time,
-                       size_t per_camera = 60) {
-  places = w.newPlaces(rng, 12, 10.0, per_camera);
-  time = 120;
-  for (int p = 2; p <= 6; ++p) w.add(ringRevisit(places[p], rng, 0), time += 10, 0.0);
-  ASSERT_EQ(w.lc.closures(), 1u);
-}
+// Twelve places 10 s apart, then places 2..6 again from t = 130 s, straight on: one loop closes
+// (the test asserts it), and the walk is being followed. add() goes on 10 s after the last node.
+struct Following {
+  Walk w;
+  std::mt19937 rng;
+  std::vector<FeatureSet> places;
+  double time = 120;
+  size_t before = 0;  // merges before the test's own nodes
+  explicit Following(unsigned seed, const Tuning& t = Tuning(), size_t per_camera = 60)
+      : w(t), rng(seed), places(w.newPlaces(rng, 12, 10.0, per_camera)) {
+    for (int p = 2; p <= 6; ++p) add(ringRevisit(places[p], rng, 0));
+    before = w.merged;
+  }
+  // The last two merges were node a into place pa, then node b into place pb.
+  void expectLastTwo(uint32_t a, uint32_t pa, uint32_t b, uint32_t pb,
+                     const std::string& name) const {
+    ASSERT_GE(w.events.size(), 2u) << name;
+    const MergeEvent& ma = w.events[w.events.size() - 2];
+    EXPECT_EQ(ma.from, a) << name;
+    EXPECT_EQ(ma.into, pa) << name;
+    EXPECT_EQ(w.events.back().from, b) << name;
+    EXPECT_EQ(w.events.back().into, pb) << name;
+  }
+  uint32_t add(const FeatureSet& fs, double frame_rot = 0.0) {
+    return w.add(fs, time += 10, frame_rot);
+  }
+};
 
 // After a loop closed, the walk is followed node by node; a view that matches the next map node
 // but at a rotation the walk contradicts (the walker turned 90° off the revisited corridor, and a
 // look-alike sits there) is not merged. The same view with a walk that went straight on is.
 TEST(LoopCloser, FollowingRefusesAPairTheWalksRotationContradicts) {
   for (const bool turned : {false, true}) {
-    Walk w;
-    std::mt19937 rng(12);
-    std::vector<FeatureSet> places;
-    double time = 0;
-    ASSERT_NO_FATAL_FAILURE(closeOnPlaces2To6(w, rng, places, time));
-    const size_t before = w.merged;
-    w.add(ringRevisit(places[7], rng, 0), time += 10, turned ? 90.0 : 0.0);
-    EXPECT_EQ(w.merged - before, turned ? 0u : 1u) << (turned ? "turned" : "straight");
+    Following f(12);
+    ASSERT_EQ(f.w.lc.closures(), 1u);
+    f.add(ringRevisit(f.places[7], f.rng, 0), turned ? 90.0 : 0.0);
+    EXPECT_EQ(f.w.merged - f.before, turned ? 0u : 1u) << (turned ? "turned" : "straight");
   }
 }
 
@@ -454,15 +468,11 @@ TEST(LoopCloser, FollowingRefusesAPairTheWalksRotationContradicts) {
 // The same walk seeing place 7, ahead, is.
 TEST(LoopCloser, FollowingRefusesAMapNodeBehindTheWalk) {
   for (const int place : {4, 7}) {
-    Walk w;
-    std::mt19937 rng(18);
-    std::vector<FeatureSet> places;
-    double time = 0;
-    ASSERT_NO_FATAL_FAILURE(closeOnPlaces2To6(w, rng, places, time));
-    ASSERT_EQ(w.events.back().into, 6u);
-    const size_t before = w.merged;
-    w.add(ringRevisit(places[place], rng, 0), time += 10, 0.0);
-    EXPECT_EQ(w.merged - before, place == 7 ? 1u : 0u) << "place " << place;
+    Following f(18);
+    ASSERT_EQ(f.w.lc.closures(), 1u);
+    ASSERT_EQ(f.w.events.back().into, 6u);
+    f.add(ringRevisit(f.places[place], f.rng, 0));
+    EXPECT_EQ(f.w.merged - f.before, place == 7 ? 1u : 0u) << "place " << place;
   }
 }
 
@@ -477,29 +487,24 @@ TEST(LoopCloser, FollowingResumesAfterAMissOnlyOnAStrongView) {
   for (const int variant : {0, 1, 2}) {
     Tuning t;
     if (variant == 1) t.closure.follow_resume_matches = t.closure.verify_min_matches;
-    Walk w(t);
-    std::mt19937 rng(14);
-    std::vector<FeatureSet> places;
-    double time = 0;
-    ASSERT_NO_FATAL_FAILURE(closeOnPlaces2To6(w, rng, places, time));
-    const size_t before_miss = w.merged;
-    w.add(ringPlace(rng, 60), time += 10, 0.0);  // somewhere new: no merge
-    ASSERT_EQ(w.merged, before_miss);
-    const size_t before = w.merged;
+    Following f(14, t);
+    ASSERT_EQ(f.w.lc.closures(), 1u);
+    f.add(ringPlace(f.rng, 60));  // somewhere new: no merge
+    ASSERT_EQ(f.w.merged, f.before);
     const size_t per_camera = variant == 2 ? 18 : 11;
     const int place = 8;
-    const FeatureSet seen = ringRevisit(places[place], rng, 0);
-    const FeatureSet other = ringPlace(rng, 45);
+    const FeatureSet seen = ringRevisit(f.places[place], f.rng, 0);
+    const FeatureSet other = ringPlace(f.rng, 45);
     FeatureSet view(DescriptorKind::Orb, seen.size() + other.size());
     for (size_t i = 0; i < seen.size(); ++i)
       if (i % 60 < per_camera) view.push(seen.feature(i), seen.descriptor(i));
     for (size_t i = 0; i < other.size(); ++i) view.push(other.feature(i), other.descriptor(i));
     ASSERT_GE(4 * per_camera, t.closure.verify_min_matches) << "the feature check must pass";
-    w.add(view, time += 10, 0.0);
-    EXPECT_EQ(w.merged - before, variant == 0 ? 0u : 1u) << "variant " << variant;
+    f.add(view);
+    EXPECT_EQ(f.w.merged - f.before, variant == 0 ? 0u : 1u) << "variant " << variant;
     if (variant != 0) {
-      ASSERT_FALSE(w.events.empty());
-      EXPECT_EQ(w.events.back().into, static_cast<uint32_t>(place)) << "variant " << variant;
+      ASSERT_FALSE(f.w.events.empty());
+      EXPECT_EQ(f.w.events.back().into, static_cast<uint32_t>(place)) << "variant " << variant;
     }
   }
 }
@@ -522,17 +527,13 @@ TEST(LoopCloser, AWeakOrOneSidedFollowWaitsForTheNextNode) {
                              (v.hold ? "" : ", confirm_nodes 0");
     Tuning t;
     if (!v.hold) t.closure.confirm_nodes = 0;
-    Walk w(t);
-    std::mt19937 rng(16);
-    std::vector<FeatureSet> places;
-    double time = 0;
     // 150 features per camera: a one-sided view can then hold over follow_resume_matches.
-    ASSERT_NO_FATAL_FAILURE(closeOnPlaces2To6(w, rng, places, time, 150));
-    const size_t before = w.merged;
+    Following f(16, t, 150);
+    ASSERT_EQ(f.w.lc.closures(), 1u);
     // Place 7 again: 11 of every 150 features per camera (weak), or all of camera 0's left half
     // (bearings 0-45°: one 60° sector), and new features for the rest of the view.
-    const FeatureSet seen = ringRevisit(places[7], rng, 0);
-    const FeatureSet other = ringPlace(rng, 120);
+    const FeatureSet seen = ringRevisit(f.places[7], f.rng, 0);
+    const FeatureSet other = ringPlace(f.rng, 120);
     FeatureSet view(DescriptorKind::Orb, seen.size() + other.size());
     size_t kept = 0;
     for (size_t i = 0; i < seen.size(); ++i)
@@ -543,25 +544,22 @@ TEST(LoopCloser, AWeakOrOneSidedFollowWaitsForTheNextNode) {
       ASSERT_GE(kept, t.closure.follow_resume_matches + 5) << "the view must be strong";
     else
       ASSERT_LT(kept, t.closure.follow_resume_matches) << "the view must be weak";
-    const uint32_t held = w.add(view, time += 10, 0.0);
+    const uint32_t held = f.add(view);
     if (!v.hold) {
-      EXPECT_EQ(w.merged - before, v.one_sided ? 0u : 1u) << name;
+      EXPECT_EQ(f.w.merged - f.before, v.one_sided ? 0u : 1u) << name;
       continue;
     }
-    EXPECT_EQ(w.merged, before) << name << ": held, not merged yet";
+    EXPECT_EQ(f.w.merged, f.before) << name << ": held, not merged yet";
     if (v.next_follows) {
-      const uint32_t next = w.add(ringRevisit(places[8], rng, 0), time += 10, 0.0);
-      ASSERT_EQ(w.merged - before, 2u) << name;
-      EXPECT_EQ(w.events[w.events.size() - 2].from, held) << name;
-      EXPECT_EQ(w.events[w.events.size() - 2].into, 7u) << name;
-      EXPECT_EQ(w.events.back().from, next) << name;
-      EXPECT_EQ(w.events.back().into, 8u) << name;
-      EXPECT_EQ(w.lc.followsUnconfirmed(), 0u) << name;
+      const uint32_t next = f.add(ringRevisit(f.places[8], f.rng, 0));
+      ASSERT_EQ(f.w.merged - f.before, 2u) << name;
+      f.expectLastTwo(held, 7, next, 8, name);
+      EXPECT_EQ(f.w.lc.followsUnconfirmed(), 0u) << name;
     } else {
-      w.add(ringPlace(rng, 150), time += 10, 0.0);
-      EXPECT_EQ(w.merged, before) << name;
-      EXPECT_TRUE(w.g.node(held).active()) << name;
-      EXPECT_EQ(w.lc.followsUnconfirmed(), 1u) << name;
+      f.add(ringPlace(f.rng, 150));
+      EXPECT_EQ(f.w.merged, f.before) << name;
+      EXPECT_TRUE(f.w.g.node(held).active()) << name;
+      EXPECT_EQ(f.w.lc.followsUnconfirmed(), 1u) << name;
     }
   }
 }
@@ -570,27 +568,59 @@ TEST(LoopCloser, AWeakOrOneSidedFollowWaitsForTheNextNode) {
 // (it shares 44 features with place 7, and 100 with place 8 seen turned by 90°, which the walk's
 // rotation refuses for it) is dropped when the next node merges into place 8.
 TEST(LoopCloser, AHeldNodeThatLooksMoreLikeTheNextMapNodeIsDropped) {
-  Walk w;
-  std::mt19937 rng(17);
-  std::vector<FeatureSet> places;
-  double time = 0;
-  ASSERT_NO_FATAL_FAILURE(closeOnPlaces2To6(w, rng, places, time));
-  const size_t before = w.merged;
-  const FeatureSet seven = ringRevisit(places[7], rng, 0);
-  const FeatureSet eight = ringRevisit(places[8], rng, 1);
+  Following f(17);
+  ASSERT_EQ(f.w.lc.closures(), 1u);
+  const FeatureSet seven = ringRevisit(f.places[7], f.rng, 0);
+  const FeatureSet eight = ringRevisit(f.places[8], f.rng, 1);
   FeatureSet view(DescriptorKind::Orb, seven.size() + eight.size());
   for (size_t i = 0; i < seven.size(); ++i)
     if (i % 60 < 11) view.push(seven.feature(i), seven.descriptor(i));
   for (size_t i = 0; i < eight.size(); ++i)
     if (i % 60 < 25) view.push(eight.feature(i), eight.descriptor(i));
-  const uint32_t held = w.add(view, time += 10, 0.0);
-  ASSERT_EQ(w.merged, before) << "the weak pair with place 7 is held";
-  const uint32_t next = w.add(ringRevisit(places[8], rng, 0), time += 10, 0.0);
-  ASSERT_EQ(w.merged - before, 1u);
-  EXPECT_EQ(w.events.back().from, next);
-  EXPECT_EQ(w.events.back().into, 8u);
-  EXPECT_TRUE(w.g.node(held).active()) << "the held node was merged";
-  EXPECT_EQ(w.lc.followsUnconfirmed(), 1u);
+  const uint32_t held = f.add(view);
+  ASSERT_EQ(f.w.merged, f.before) << "the weak pair with place 7 is held";
+  const uint32_t next = f.add(ringRevisit(f.places[8], f.rng, 0));
+  ASSERT_EQ(f.w.merged - f.before, 1u);
+  EXPECT_EQ(f.w.events.back().from, next);
+  EXPECT_EQ(f.w.events.back().into, 8u);
+  EXPECT_TRUE(f.w.g.node(held).active()) << "the held node was merged";
+  EXPECT_EQ(f.w.lc.followsUnconfirmed(), 1u);
+}
+
+// A held follow pair is confirmed only by a sure pair. Weak views of places 7 and 8 in a row: the
+// second is itself held, so the first is dropped; a view all round of place 9 then confirms the
+// second. With place 8 seen all round instead, the first is merged as before.
+TEST(LoopCloser, AHeldPairIsConfirmedOnlyByASurePair) {
+  for (const bool weak_next : {true, false}) {
+    const char* name = weak_next ? "weak, then weak" : "weak, then sure";
+    Following f(19);
+    ASSERT_EQ(f.w.lc.closures(), 1u);
+    // 11 of every 60 features per camera: under follow_resume_matches, seen all round.
+    const auto weak = [&](const FeatureSet& place) {
+      const FeatureSet seen = ringRevisit(place, f.rng, 0);
+      FeatureSet view(DescriptorKind::Orb, seen.size());
+      for (size_t i = 0; i < seen.size(); ++i)
+        if (i % 60 < 11) view.push(seen.feature(i), seen.descriptor(i));
+      return view;
+    };
+    const uint32_t first = f.add(weak(f.places[7]));
+    ASSERT_EQ(f.w.merged, f.before) << name << ": the first weak pair is held";
+    const uint32_t second =
+        f.add(weak_next ? weak(f.places[8]) : ringRevisit(f.places[8], f.rng, 0));
+    if (!weak_next) {
+      ASSERT_EQ(f.w.merged - f.before, 2u) << name;
+      f.expectLastTwo(first, 7, second, 8, name);
+      EXPECT_EQ(f.w.lc.followsUnconfirmed(), 0u) << name;
+      continue;
+    }
+    EXPECT_EQ(f.w.merged, f.before) << name << ": the second is held too";
+    EXPECT_EQ(f.w.lc.followsUnconfirmed(), 1u) << name << ": the first is dropped";
+    const uint32_t third = f.add(ringRevisit(f.places[9], f.rng, 0));
+    ASSERT_EQ(f.w.merged - f.before, 2u) << name;
+    f.expectLastTwo(second, 8, third, 9, name);
+    EXPECT_TRUE(f.w.g.node(first).active()) << name << ": the dropped node stays";
+    EXPECT_EQ(f.w.lc.followsUnconfirmed(), 1u) << name;
+  }
 }
 
 // A stretch that looks like places 5..8 (a parallel corridor with the same posters), after which
