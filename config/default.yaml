@@ -38,6 +38,12 @@ filter:
                             # independent views; 0.3 with transition_sigma_hops 0.6 raised node
                             # accuracy in home, not yet checked elsewhere) [0.01, 1]
   lost_confidence: 0.25   # below: "lost" [0, 1]
+  widen_matches: 0        # a weak view (the estimate's node shares fewer matches than this):
+                          # the next frame also weighs the vocabulary's best hits beyond the
+                          # local window, at widen_prior of its best prior, for a person led
+                          # off the map's way while the belief stays sure; 0: off (not yet
+                          # measured over the worlds) [0, 2000]
+  widen_prior: 0.05       # [1e-6, 1]
 guide:
   smoothing_s: 0.8        # cue direction time constant [0, 10]
   hysteresis_deg: 12      # belt moves to another motor only past this [0, 90]

@@ -51,6 +51,9 @@ core::Tuning read(config::Reader& r) {
     t.filter.likelihood_exponent =
         s->number("likelihood_exponent", 0.01, 1, t.filter.likelihood_exponent);
     t.filter.lost_confidence = s->number("lost_confidence", 0, 1, t.filter.lost_confidence);
+    t.filter.widen_matches =
+        static_cast<int>(s->integer("widen_matches", 0, 2000, t.filter.widen_matches));
+    t.filter.widen_prior = s->number("widen_prior", 1e-6, 1, t.filter.widen_prior);
   }
   if (auto s = r.optionalChild("guide")) {
     t.guide.smoothing_s = s->number("smoothing_s", 0, 10, t.guide.smoothing_s);

@@ -12,6 +12,7 @@ NodeFilter::NodeFilter(const PlaceGraph& g, const Tuning& t) : g_(g), t_(t) {
   window_.reserve(t.graph.max_nodes);
   in_window_.assign(t.graph.max_nodes, 0);
   near_.reserve(64);
+  wider_.reserve(t.graph.max_nodes);
   scratch_.reserve(t.features.per_camera * 16);
   scores_.reserve(t.graph.max_nodes);
   map_matches_.reserve(t.features.per_camera * 16);
@@ -22,6 +23,7 @@ void NodeFilter::reset(uint32_t node) {
   if (node < g_.size()) belief_[node] = 1.0;
   map_ = node;
   low_frames_ = 0;
+  weak_ = false;
 }
 
 void NodeFilter::resetUniform() {
@@ -29,6 +31,7 @@ void NodeFilter::resetUniform() {
   for (size_t i = 0; i < g_.size(); ++i) belief_[i] = 1.0 / static_cast<double>(g_.size());
   map_ = kNoNode;
   low_frames_ = 1000;
+  weak_ = false;
 }
 
 void NodeFilter::score(uint32_t node, const FeatureSet& obs, double& lik) {
@@ -41,6 +44,20 @@ void NodeFilter::score(uint32_t node, const FeatureSet& obs, double& lik) {
   if (node == map_) map_matches_ = scratch_;
 }
 
+void NodeFilter::lookWider(const FeatureSet& obs) {
+  if (!vocab_ || vocab_->nodes() == 0) return;
+  vocab_->query(obs, t_.closure.relocalize_candidates, hits_);
+  auto add = [&](uint32_t i) {
+    if (i < g_.size() && g_.node(i).active() &&
+        std::find(window_.begin(), window_.end(), i) == window_.end())
+      window_.push_back(i);
+  };
+  for (const auto& h : hits_) {
+    add(h.node);
+    for (const auto& e : g_.node(h.node).edges) add(e.to);
+  }
+}
+
 FilterEstimate NodeFilter::update(const FeatureSet& obs) {
   FilterEstimate est;
   const size_t n = g_.size();
@@ -49,18 +66,7 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
   window_.clear();
   scores_.clear();
   if (global) {
-    if (vocab_ && vocab_->nodes() > 0) {
-      vocab_->query(obs, t_.closure.relocalize_candidates, hits_);
-      auto add = [&](uint32_t i) {
-        if (i < n && g_.node(i).active() &&
-            std::find(window_.begin(), window_.end(), i) == window_.end())
-          window_.push_back(i);
-      };
-      for (const auto& h : hits_) {
-        add(h.node);
-        for (const auto& e : g_.node(h.node).edges) add(e.to);
-      }
-    }
+    lookWider(obs);
     if (window_.empty())
       for (uint32_t i = 0; i < n; ++i)
         if (g_.node(i).active()) window_.push_back(i);
@@ -69,6 +75,12 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
     // Nodes within the neighbourhood of the current estimate (one bounded BFS).
     g_.neighbours(map_, t_.filter.neighbourhood_hops, near_);
     for (const auto& [i, h] : near_) window_.push_back(i);
+  }
+  wider_.clear();
+  if (!global && weak_) {
+    const size_t local = window_.size();
+    lookWider(obs);
+    wider_.assign(window_.begin() + static_cast<long>(local), window_.end());
   }
   if (++stamp_ == 0) std::fill(in_window_.begin(), in_window_.end(), 0), stamp_ = 1;
   for (uint32_t i : window_) in_window_[i] = stamp_;
@@ -84,6 +96,11 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
       for (const auto& [i, h] : near_)
         if (in_window_[i] == stamp_) prior_[i] += belief_[j] * std::exp(-h * h / s2);
     }
+  }
+  if (!wider_.empty()) {
+    double top = 0;
+    for (uint32_t i : window_) top = std::max(top, prior_[i]);
+    for (uint32_t i : wider_) prior_[i] = std::max(prior_[i], t_.filter.widen_prior * top);
   }
   // Update.
   double total = 0;
@@ -108,6 +125,9 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
   for (const auto& e : g_.node(best).edges) conf += belief_[e.to];
   est.node = best;
   est.confidence = std::min(1.0, conf);
+  if (t_.filter.widen_matches > 0)
+    for (const auto& sc : scores_)
+      if (sc.node == best) weak_ = sc.matches < t_.filter.widen_matches;
   low_frames_ = est.confidence < t_.filter.lost_confidence ? low_frames_ + 1 : 0;
   return est;
 }

@@ -42,6 +42,8 @@ class NodeFilter {
 
  private:
   void score(uint32_t node, const FeatureSet& obs, double& lik);
+  // Adds the vocabulary's best hits for the view, and their neighbours, to the window.
+  void lookWider(const FeatureSet& obs);
   const PlaceGraph& g_;
   const Tuning& t_;
   const Vocabulary* vocab_ = nullptr;
@@ -55,6 +57,8 @@ class NodeFilter {
   std::vector<Score> scores_;
   uint32_t map_ = kNoNode;
   int low_frames_ = 0;
+  bool weak_ = false;            // the last update's MAP node matched under widen_matches
+  std::vector<uint32_t> wider_;  // nodes beyond the local window looked at this frame
 };
 
 enum class CueKind : uint8_t { None, Go, Arrived, Lost, TurnAround };

@@ -51,6 +51,13 @@ struct Tuning {
     // this power so that one frame cannot outvote the evidence of the last second.
     double likelihood_exponent = 1.0;
     double lost_confidence = 0.25;
+    // A weak view of where the filter is: when the MAP node shares fewer than this many
+    // matches with the view, the next frame also looks at the vocabulary's best hits (and their
+    // neighbours) beyond the local window, at widen_prior of the window's best prior. The
+    // person may have walked off the map's way (sliding along a wall into a stretch never
+    // recorded) while the belief, relative to the neighbours, stays sure. 0: off.
+    int widen_matches = 0;
+    double widen_prior = 0.05;
   } filter;
   struct Guide {
     double smoothing_s = 0.8;

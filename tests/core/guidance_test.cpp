@@ -546,6 +546,32 @@ TEST_F(ChainGraph, FilterConvergesAndFollowsTheWalk) {
   EXPECT_EQ(e.node, 7u);
 }
 
+// The person is at node 9 while the filter is sure of node 1 (a walk off the map's way, beyond
+// the 4-hop window): views of place 9 match nothing near node 1. With filter.widen_matches, a
+// weak view makes the next frames look at the vocabulary's hits too, and the estimate moves to
+// node 9; without, it stays near node 1. A good view of node 1 looks at its window alone.
+TEST_F(ChainGraph, AWeakViewLooksBeyondTheLocalWindow) {
+  Vocabulary v(DescriptorKind::Orb, VocabularyOptions{});
+  for (uint32_t i = 0; i < graph->size(); ++i) v.addNode(i, graph->node(i).features);
+  for (const bool widen : {false, true}) {
+    Tuning t = tuning;
+    t.filter.widen_matches = widen ? 20 : 0;
+    std::mt19937 rng(12);
+    NodeFilter f(*graph, t);
+    f.setVocabulary(&v);
+    f.reset(1);
+    FilterEstimate e;
+    for (int k = 0; k < 3; ++k) e = f.update(revisit(places[1], rng, 0.6));
+    ASSERT_EQ(e.node, 1u) << widen;
+    for (const auto& s : f.lastScores()) EXPECT_LE(s.node, 5u) << widen << ": a good view";
+    for (int k = 0; k < 3; ++k) e = f.update(revisit(places[9], rng, 0.6));
+    if (widen)
+      EXPECT_EQ(e.node, 9u);
+    else
+      EXPECT_LE(e.node, 5u) << "without: within the window of node 1";
+  }
+}
+
 TEST_F(ChainGraph, GuideSaysTurnAroundThenArrives) {
   std::mt19937 rng(13);
   Guide g(*graph, rig, tuning);
