@@ -12,7 +12,6 @@ NodeFilter::NodeFilter(const PlaceGraph& g, const Tuning& t) : g_(g), t_(t) {
   window_.reserve(t.graph.max_nodes);
   in_window_.assign(t.graph.max_nodes, 0);
   near_.reserve(64);
-  wider_.reserve(t.graph.max_nodes);
   scratch_.reserve(t.features.per_camera * 16);
   scores_.reserve(t.graph.max_nodes);
   map_matches_.reserve(t.features.per_camera * 16);
@@ -76,12 +75,9 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
     g_.neighbours(map_, t_.filter.neighbourhood_hops, near_);
     for (const auto& [i, h] : near_) window_.push_back(i);
   }
-  wider_.clear();
-  if (!global && weak_) {
-    const size_t local = window_.size();
-    lookWider(obs);
-    wider_.assign(window_.begin() + static_cast<long>(local), window_.end());
-  }
+  // window_[local..] are the nodes beyond the local window a weak view looks at.
+  const size_t local = window_.size();
+  if (!global && weak_) lookWider(obs);
   if (++stamp_ == 0) std::fill(in_window_.begin(), in_window_.end(), 0), stamp_ = 1;
   for (uint32_t i : window_) in_window_[i] = stamp_;
   // Prediction: Gaussian over hops from every node with belief.
@@ -97,10 +93,11 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
         if (in_window_[i] == stamp_) prior_[i] += belief_[j] * std::exp(-h * h / s2);
     }
   }
-  if (!wider_.empty()) {
+  if (!global && window_.size() > local) {
     double top = 0;
     for (uint32_t i : window_) top = std::max(top, prior_[i]);
-    for (uint32_t i : wider_) prior_[i] = std::max(prior_[i], t_.filter.widen_prior * top);
+    for (size_t k = local; k < window_.size(); ++k)
+      prior_[window_[k]] = std::max(prior_[window_[k]], t_.filter.widen_prior * top);
   }
   // Update.
   double total = 0;

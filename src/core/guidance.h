@@ -57,8 +57,7 @@ class NodeFilter {
   std::vector<Score> scores_;
   uint32_t map_ = kNoNode;
   int low_frames_ = 0;
-  bool weak_ = false;            // the last update's MAP node matched under widen_matches
-  std::vector<uint32_t> wider_;  // nodes beyond the local window looked at this frame
+  bool weak_ = false;  // the last update's MAP node matched under widen_matches
 };
 
 enum class CueKind : uint8_t { None, Go, Arrived, Lost, TurnAround };
