@@ -90,6 +90,15 @@ guide:
                           # the ones no longer matched), office-loop homing 101 stepped into a
                           # side room: 9 -> 8 of 10 with atrium. Not adopted [0, 90]
   sidestep_s: 1.5         # [0, 10]
+  detour_after_s: 0       # detour: no step nearer the goal (the fewest hops from the estimate
+                          # to it) for this long, the person is caught at an obstacle the way
+                          # points through (a table in a hall, the wall beside a door): the cue
+                          # turns detour_deg to one side for detour_s, then after detour_gap_s
+                          # of the plain cue to the other side for twice as long, and so on
+                          # (up to 8 x detour_s) until a step is made; 0: off [0, 600]
+  detour_deg: 120         # [10, 135]
+  detour_s: 4             # [0.5, 60]
+  detour_gap_s: 6         # [0, 60]
   ahead_gain: 1           # path following: the cue turns by this share of (rotation on the
                           # landmarks ahead − tracked rotation), the parallax of drifting
                           # sideways, which steers back onto the taught path; 0: off [0, 5]

@@ -528,6 +528,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           gs.lateral_deg, gs.ahead_votes, gs.moved_deg,
           gs.retreat    ? 1
           : gs.sidestep ? 2
+          : gs.detour   ? 3
                         : 0,
           gs.moved_share, gs.retreat_parallax_deg);
     if (trace && nav.guide())

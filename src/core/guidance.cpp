@@ -154,6 +154,11 @@ void Guide::setGoal(uint32_t goal) {
   }
   still_ref_at_s_ = retreat_until_s_ = sidestep_until_s_ = -1;
   held_ = false;
+  best_hops_ = 0;
+  step_frames_ = 0;
+  detour_clock_s_ = progress_at_s_ = step_from_s_ = 0;
+  detour_until_s_ = -1;
+  detour_legs_ = 0;
   window_turn_deg_ = 0;
   track_valid_ = false;
   have_dir_ = false;
@@ -352,6 +357,7 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     return out;
   }
   double raw = wrapDeg(dep - rot.gamma_deg);
+  const double way = raw;
   if (t_.guide.blocked_s > 0) checkBlocked(obs, est.node, out, raw);
   if (out.retreat) {
     // Leading back to the node's spot (checkBlocked).
@@ -394,6 +400,7 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
       }
     }
   }
+  if (t_.guide.detour_after_s > 0) detour(path.size(), dt_s, way, out, raw);
   out.raw_direction_deg = raw;
   // Exponential smoothing on the unit circle, then hysteresis on what is shown — both on the
   // direction in a frame fixed to the ground (the body's own turning, frame to frame, added
@@ -485,6 +492,47 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
     raw = wrapDeg(raw + sidestep_sign_ * t_.guide.sidestep_deg);
     out.sidestep = true;
   }
+}
+
+void Guide::detour(size_t hops, double dt_s, double way, GuideStep& out, double& raw) {
+  // A person caught at an obstacle the way points through slides along it to where the way is
+  // square to it, and stays there: the blocked rule's lead back to the node's spot points
+  // through it as well (mezzanine homing 101: 10 m of reading table between the person and
+  // the node's spot, 11 minutes). Legs to alternate sides, each twice as long as the one
+  // before, reach past an end of it whichever side it is nearer.
+  // A step counts once the estimate has stayed nearer for kStepFrames: in a hall the estimate
+  // flickers ahead for a few frames (mezzanine homing 101: 3 hops ahead in the library), and
+  // measured against that the walk on down the corridor made no step for 20 s.
+  constexpr int kStepFrames = 10;
+  detour_clock_s_ += dt_s;
+  if (best_hops_ == 0) {  // the walk's first frame with a way
+    best_hops_ = hops;
+    progress_at_s_ = detour_clock_s_;
+    return;
+  }
+  if (hops >= best_hops_) {
+    step_frames_ = 0;
+  } else {
+    if (step_frames_++ == 0) step_from_s_ = detour_clock_s_;
+    if (step_frames_ >= kStepFrames) {
+      best_hops_ = hops;
+      progress_at_s_ = step_from_s_;
+      step_frames_ = 0;
+      detour_legs_ = 0;
+      detour_until_s_ = -1;
+    }
+  }
+  if (detour_legs_ == 0 && detour_clock_s_ < progress_at_s_ + t_.guide.detour_after_s) return;
+  if (detour_clock_s_ >= detour_until_s_) {
+    if (detour_legs_ > 0 && detour_clock_s_ < detour_until_s_ + t_.guide.detour_gap_s) return;
+    detour_sign_ = -detour_sign_;
+    detour_until_s_ = detour_clock_s_ + t_.guide.detour_s * (1 << std::min(detour_legs_, 3));
+    ++detour_legs_;
+  }
+  // Aside from the way on (a lead back to the node's spot points through the obstacle too).
+  raw = wrapDeg((out.retreat ? way : raw) + detour_sign_ * t_.guide.detour_deg);
+  out.detour = true;
+  out.retreat = false;
 }
 
 Homing Guide::homingTo(const FeatureSet& obs, uint32_t node,

@@ -82,6 +82,7 @@ struct GuideStep {
   double moved_deg = -1;   // parallax against the view blocked_s ago (-1: not measured now)
   bool retreat = false;    // blocked: leading back to the node's own spot
   bool sidestep = false;   // blocked on the spot itself: stepping to one side
+  bool detour = false;     // no step nearer the goal for a while: round an obstacle
   double retreat_parallax_deg = -1;  // ... the parallax to that spot (-1: not measured)
   double moved_share = -1;           // share of the view matched again in the view blocked_s ago
   // Where γ came from: 0 none, 1 the tracked prediction corrected by the node, 2 the prediction
@@ -165,6 +166,18 @@ class Guide {
   bool held_ = false;             // the last blocked check: nothing in view moved at all
   double window_turn_deg_ = 0;    // the largest |cue| since the last blocked check
   double sidestep_sign_ = -1;     // which side (+1 left), turned each time
+  // Detour (guide.detour_after_s): turns `raw` aside from it (from `way`, the plain way on,
+  // during a retreat) while no step nearer the goal (`hops` from the estimate) has been made
+  // for a while.
+  void detour(size_t hops, double dt_s, double way, GuideStep& out, double& raw);
+  size_t best_hops_ = 0;        // fewest hops to the goal so far (0: none yet)
+  double detour_clock_s_ = 0;   // time guided with a direction (lost frames do not count)
+  double progress_at_s_ = 0;    // ... when best_hops_ last fell
+  int step_frames_ = 0;         // frames in a row nearer than best_hops_ (a step, once held)
+  double step_from_s_ = 0;      // ... since when
+  double detour_until_s_ = -1;  // this leg turns aside until then
+  int detour_legs_ = 0;         // legs since the last step
+  double detour_sign_ = -1;     // the side of the last leg (+1 left)
   bool track_valid_ = false;
   double track_gamma_deg_ = 0;
   uint32_t track_node_ = kNoNode;

@@ -106,6 +106,16 @@ struct Tuning {
     // side for sidestep_s, to the other side the next time; 0: off.
     double sidestep_deg = 0;
     double sidestep_s = 1.5;
+    // Detour: no step nearer the goal (the fewest hops from the estimate to it on the shortest
+    // path, since the walk began or the last step) for detour_after_s of being guided, the
+    // person is caught at an obstacle the cue points through (a table in a hall, the wall
+    // beside a door) and slides along it to where the way is square to it. The cue turns
+    // detour_deg to one side for detour_s, then after detour_gap_s of the plain cue to the
+    // other side for twice as long, and so on (up to 8 x detour_s), until a step is made; 0: off.
+    double detour_after_s = 0;
+    double detour_deg = 120;
+    double detour_s = 4;
+    double detour_gap_s = 6;
     // Path following: the cue is turned by this share of the difference between the rotation
     // measured on the landmarks ahead (within ahead_cone_deg of the way to go) and the tracked
     // one (free of parallax), which steers a walker who has drifted sideways back onto the

@@ -488,6 +488,64 @@ TEST_F(ChainGraph, StepsAsideWhenHeldOnTheSpotItself) {
   }
 }
 
+// Caught at an obstacle the way points through (a table in a hall), the person slides along it
+// to where the way is square to it and the estimate makes no step nearer the goal: after
+// guide.detour_after_s the cue turns aside, to alternate sides, each leg twice as long as the
+// one before with the plain cue between them; the first step nearer the goal ends it.
+TEST_F(ChainGraph, DetoursToAlternateSidesWhileNoStepIsMade) {
+  for (const double after : {3.0, 0.0}) {
+    tuning.guide.blocked_s = 0;
+    tuning.guide.detour_after_s = after;
+    tuning.guide.detour_deg = 90;
+    tuning.guide.detour_s = 1;
+    tuning.guide.detour_gap_s = 1;
+    std::mt19937 rng(21);
+    Guide g(*graph, rig, tuning);
+    walkToNode3(g, rng);
+    // (side, frames) of each run of frames: 0 on the way, +1 / -1 aside to the left / right.
+    std::vector<std::pair<int, int>> runs;
+    for (int k = 0; k < 110; ++k) {  // 11 s at node 3
+      const GuideStep s = g.step(revisit(places[3], rng, 0.8), 0.1);
+      ASSERT_EQ(s.node, 3u);
+      ASSERT_EQ(s.cue.kind, CueKind::Go);
+      int side = 0;
+      if (s.detour) {
+        EXPECT_NEAR(std::fabs(s.raw_direction_deg), 90.0, 12.0) << "frame " << k;
+        side = s.raw_direction_deg > 0 ? 1 : -1;
+      } else {
+        EXPECT_NEAR(s.raw_direction_deg, 0.0, 12.0) << "frame " << k;
+      }
+      if (runs.empty() || runs.back().first != side) runs.emplace_back(side, 0);
+      ++runs.back().second;
+    }
+    if (after == 0) {
+      EXPECT_EQ(runs.size(), 1u) << "never aside";
+      continue;
+    }
+    // On the way until 3 s after the walk's step on from node 0 (nodes 1-3 held under a second
+    // each, a second together: 1.2 s before the first frame here), then 1 s aside, 1 s on, 2 s
+    // to the other side, 1 s on, 4 s to the first side.
+    ASSERT_GE(runs.size(), 6u);
+    EXPECT_EQ(runs[0].first, 0);
+    EXPECT_NEAR(runs[0].second, 18, 3);
+    EXPECT_NE(runs[1].first, 0);
+    EXPECT_NEAR(runs[1].second, 10, 1);
+    EXPECT_EQ(runs[2].first, 0);
+    EXPECT_NEAR(runs[2].second, 10, 1);
+    EXPECT_EQ(runs[3].first, -runs[1].first) << "the other side the second time";
+    EXPECT_NEAR(runs[3].second, 20, 1);
+    EXPECT_EQ(runs[4].first, 0);
+    EXPECT_EQ(runs[5].first, runs[1].first);
+    EXPECT_GE(runs[5].second, 20) << "4 s, or until the walk's end";
+    // A step nearer the goal ends it, once the estimate has held it for a second.
+    GuideStep s;
+    for (int k = 0; k < 12; ++k) s = g.step(revisit(places[4], rng, 0.8), 0.1);
+    ASSERT_EQ(s.node, 4u);
+    EXPECT_FALSE(s.detour);
+    EXPECT_NEAR(s.raw_direction_deg, 0.0, 12.0);
+  }
+}
+
 // A pause in the cue (the rotation unknown, then lost: the person is told to stand still) starts
 // the blocked check afresh: standing still through it is not being blocked, until the person
 // stands for blocked_s with the belt saying go again.
