@@ -95,7 +95,12 @@ guide:
                           # points through (a table in a hall, the wall beside a door): the cue
                           # turns detour_deg to one side for detour_s, then after detour_gap_s
                           # of the plain cue to the other side for twice as long, and so on
-                          # (up to 8 x detour_s) until a step is made; 0: off [0, 600]
+                          # (up to 8 x detour_s) until a step is made; 0: off. 20 s (120°,
+                          # 4 s, 6 s), tuning seeds 100-102: home 4 of 9 either way,
+                          # office-loop 8 of 9 either way (two homings twice as quick),
+                          # atrium 8 -> 7 of 9 (replay 102 turned aside in the open hall);
+                          # mezzanine homing 101 got out of a corner but roamed the library's
+                          # tables. Not adopted [0, 600]
   detour_deg: 120         # [10, 135]
   detour_s: 4             # [0.5, 60]
   detour_gap_s: 6         # [0, 60]
