@@ -29,7 +29,11 @@ graph:
   max_node_interval_s: 0  # a new node at least this often (s) however little the view changed
                           # (open halls: nodes 7-16 m apart, a turn's node took over metres
                           # early); 0: off. 2 s, tuning seeds: atrium 7 -> 8 of 9, office-loop
-                          # 5 of 6 either way, home 7 -> 5 of 12: not adopted [0, 600]
+                          # 5 of 6 either way, home 7 -> 5 of 12: not adopted. 3 s, tuning
+                          # seeds 100-102: mezzanine homing 101 home in 399 s (off: caught at
+                          # the library's reading tables), but home 4 -> 2 of 9 (point-to-point
+                          # 101 and 102 ended 2.5 and 1.9 m out) and office-loop replay 100
+                          # failed (2.9 m out): not adopted [0, 600]
 filter:
   neighbourhood_hops: 4   # the filter's local window [1, 50]
   transition_sigma_hops: 1.0
