@@ -25,7 +25,10 @@ graph:
   finish_min_frames: 3    # frames walked since the last node for the end of a recording to
                           # become a node of its own (where homing starts) [0, 1000]
   back_turn_deg: 20       # an edge's way back is turned by the tracked rotation only when it
-                          # is more than this off the way walked; else straight behind [0, 180]
+                          # is more than this off the way walked; else straight behind (home
+                          # seed 100: two ways back 31-33° off the true bearing, at 15° of
+                          # turn). 10, tuning seeds 100-102: 20 of 27 either way (home homing
+                          # 102 3.8 -> 5.2 m out): not adopted [0, 180]
   max_node_interval_s: 0  # a new node at least this often (s) however little the view changed
                           # (open halls: nodes 7-16 m apart, a turn's node took over metres
                           # early); 0: off. 2 s, tuning seeds: atrium 7 -> 8 of 9, office-loop
@@ -76,7 +79,10 @@ guide:
   arrive_pass_frames: 3   # frames in the running median (one frame's parallax is noisy) [1, 9]
   arrive_near_gap_s: 1.5  # the goal's close neighbours: made within this of it while
                           # recording; the goal holds the belief with them, and a frame on one
-                          # does not break the run of frames at the spot [0, 60]
+                          # does not break the run of frames at the spot. 60 (every neighbour),
+                          # tuning seeds 100-102: 20 of 27 either way, two home arrivals sooner
+                          # (9 s, 14 s against 20 s, 0.3-0.6 m out); not adopted until measured
+                          # where arrival went wrong (mezzanine: "arrived" 2.3 m out) [0, 60]
   blocked_s: 2            # blocked: the view has not moved (against the view this long
                           # before: parallax at most blocked_parallax_deg, at least
                           # blocked_share of it matched again) while the belt said go: lead
