@@ -100,6 +100,13 @@ guide:
                           # the ones no longer matched), office-loop homing 101 stepped into a
                           # side room: 9 -> 8 of 10 with atrium. Not adopted [0, 90]
   sidestep_s: 1.5         # [0, 10]
+  approach_parallax_deg: 0  # approach: while the view's median parallax against the estimated
+                          # node's own view is over this (the estimate moved on metres before
+                          # the node's spot, in a hall: its way on points into a wall) and the
+                          # way to the spot is within approach_max_turn_deg of the way on (not
+                          # an estimate that lags behind the walk), the cue leads to the spot
+                          # first; 0: off (not yet measured) [0, 90]
+  approach_max_turn_deg: 100  # [10, 180]
   detour_after_s: 0       # detour: no step nearer the goal (the fewest hops from the estimate
                           # to it) for this long, the person is caught at an obstacle the way
                           # points through (a table in a hall, the wall beside a door): the cue

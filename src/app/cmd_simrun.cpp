@@ -529,6 +529,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           gs.retreat    ? 1
           : gs.sidestep ? 2
           : gs.detour   ? 3
+          : gs.approach ? 4
                         : 0,
           gs.moved_share, gs.retreat_parallax_deg);
     if (trace && nav.guide())

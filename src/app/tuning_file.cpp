@@ -84,6 +84,10 @@ core::Tuning read(config::Reader& r) {
     t.guide.retreat_s = s->number("retreat_s", 0, 60, t.guide.retreat_s);
     t.guide.sidestep_deg = s->number("sidestep_deg", 0, 90, t.guide.sidestep_deg);
     t.guide.sidestep_s = s->number("sidestep_s", 0, 10, t.guide.sidestep_s);
+    t.guide.approach_parallax_deg =
+        s->number("approach_parallax_deg", 0, 90, t.guide.approach_parallax_deg);
+    t.guide.approach_max_turn_deg =
+        s->number("approach_max_turn_deg", 10, 180, t.guide.approach_max_turn_deg);
     t.guide.detour_after_s = s->number("detour_after_s", 0, 600, t.guide.detour_after_s);
     t.guide.detour_deg = s->number("detour_deg", 10, 135, t.guide.detour_deg);
     t.guide.detour_s = s->number("detour_s", 0.5, 60, t.guide.detour_s);

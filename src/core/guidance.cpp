@@ -363,6 +363,8 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     // Leading back to the node's spot (checkBlocked).
   } else if (goal_view.valid && goal_view.consistency >= t_.guide.homing_min_consistency) {
     raw = goal_view.direction_deg;  // the last metres: toward the goal's own spot
+  } else if (approach(obs, est.node, raw, out)) {
+    // Toward the node's own spot first (guide.approach_parallax_deg).
   } else {
     if (t_.guide.ahead_gain > 0 && meas.valid) {
       // Bearing-only path following (Krajník et al.'s convergence theorem for teach and repeat):
@@ -533,6 +535,24 @@ void Guide::detour(size_t hops, double dt_s, double way, GuideStep& out, double&
   raw = wrapDeg((out.retreat ? way : raw) + detour_sign_ * t_.guide.detour_deg);
   out.detour = true;
   out.retreat = false;
+}
+
+bool Guide::approach(const FeatureSet& obs, uint32_t node, double& raw, GuideStep& out) const {
+  // In a hall the estimate moves on to a node metres before its spot (its view matches better
+  // than the last node's), and the node's way on then points into a wall (mezzanine replay:
+  // node 39 at the corridor's mouth took over 8-10 m along the gallery, and its way north led
+  // into the balustrade for 8 minutes). While the view is far from the node's own (its median
+  // parallax over approach_parallax_deg) and the way to the spot is not back behind the way on
+  // (an estimate that lags the walk), the cue leads to the spot.
+  if (t_.guide.approach_parallax_deg <= 0) return false;
+  const Homing to = homingTo(obs, node, filter_.mapMatches());
+  if (!to.valid || to.consistency < t_.guide.homing_min_consistency ||
+      to.parallax_deg <= t_.guide.approach_parallax_deg ||
+      std::fabs(wrapDeg(to.direction_deg - raw)) > t_.guide.approach_max_turn_deg)
+    return false;
+  raw = to.direction_deg;
+  out.approach = true;
+  return true;
 }
 
 Homing Guide::homingTo(const FeatureSet& obs, uint32_t node,

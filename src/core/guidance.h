@@ -83,6 +83,7 @@ struct GuideStep {
   bool retreat = false;    // blocked: leading back to the node's own spot
   bool sidestep = false;   // blocked on the spot itself: stepping to one side
   bool detour = false;     // no step nearer the goal for a while: round an obstacle
+  bool approach = false;   // far from the node's own spot: toward it before its way on
   double retreat_parallax_deg = -1;  // ... the parallax to that spot (-1: not measured)
   double moved_share = -1;           // share of the view matched again in the view blocked_s ago
   // Where γ came from: 0 none, 1 the tracked prediction corrected by the node, 2 the prediction
@@ -166,6 +167,9 @@ class Guide {
   bool held_ = false;             // the last blocked check: nothing in view moved at all
   double window_turn_deg_ = 0;    // the largest |cue| since the last blocked check
   double sidestep_sign_ = -1;     // which side (+1 left), turned each time
+  // Approach (guide.approach_parallax_deg): sets `raw` toward `node`'s own spot while the view is
+  // far from its own and the spot is not behind the way on; false when it does not apply.
+  bool approach(const FeatureSet& obs, uint32_t node, double& raw, GuideStep& out) const;
   // Detour (guide.detour_after_s): turns `raw` aside from it (from `way`, the plain way on,
   // during a retreat) while no step nearer the goal (`hops` from the estimate) has been made
   // for a while.

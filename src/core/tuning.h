@@ -106,6 +106,12 @@ struct Tuning {
     // side for sidestep_s, to the other side the next time; 0: off.
     double sidestep_deg = 0;
     double sidestep_s = 1.5;
+    // Approach: while the view's median parallax against the estimated node's own view is over
+    // approach_parallax_deg (the estimate moved on metres before the node's spot, in a hall) and
+    // the way to the spot (reactive heading) is within approach_max_turn_deg of the node's way
+    // on, the cue leads to the spot first; 0: off.
+    double approach_parallax_deg = 0;
+    double approach_max_turn_deg = 100;
     // Detour: no step nearer the goal (the fewest hops from the estimate to it on the shortest
     // path, since the walk began or the last step) for detour_after_s of being guided, the
     // person is caught at an obstacle the cue points through (a table in a hall, the wall

@@ -488,6 +488,64 @@ TEST_F(ChainGraph, StepsAsideWhenHeldOnTheSpotItself) {
   }
 }
 
+// In a hall the estimate moves on to a node metres before its spot, off to one side of it, and
+// the node's way on points into a wall: with guide.approach_parallax_deg the cue leads to the
+// node's own spot first. A view from past the spot (the estimate lagging the walk) is not led
+// back: the spot lies behind the way on.
+TEST_F(ChainGraph, ApproachesTheNodesSpotFromBesideIt) {
+  // Place 3 seen from a few metres to one side: the bearings of the landmarks ahead and behind
+  // change most (parallaxed turned by 90°).
+  auto beside = [this](std::mt19937& rng) {
+    const FeatureSet v = revisit(places[3], rng, 0.8);
+    FeatureSet out(DescriptorKind::Orb, v.size());
+    for (size_t i = 0; i < v.size(); ++i) {
+      Feature f = v.feature(i);
+      const double b = rig.cameras[f.camera].bearingDeg(f.x) * M_PI / 180;
+      f.x -= static_cast<float>(12 * std::cos(b) / 0.15);
+      out.push(f, v.descriptor(i));
+    }
+    return out;
+  };
+  auto ahead = [this](std::mt19937& rng) {
+    return seenFromAhead(revisit(places[3], rng, 0.8), rig);
+  };
+  tuning.guide.blocked_s = 0;
+  tuning.guide.ahead_gain = 0;  // the way on alone, straight along the chain
+  for (const double gate : {8.0, 0.0}) {
+    tuning.guide.approach_parallax_deg = gate;
+    std::mt19937 rng(22);
+    Guide g(*graph, rig, tuning);
+    walkToNode3(g, rng);
+    int toward = 0, frames = 0;
+    for (int k = 0; k < 20; ++k) {
+      const GuideStep s = g.step(beside(rng), 0.1);
+      ASSERT_EQ(s.node, 3u);
+      ++frames;
+      if (s.approach) {
+        ++toward;
+        EXPECT_GT(std::fabs(s.raw_direction_deg), 45.0) << "to the side, frame " << k;
+        EXPECT_LT(std::fabs(s.raw_direction_deg), 135.0) << "frame " << k;
+      } else {
+        EXPECT_NEAR(s.raw_direction_deg, 0.0, 15.0) << "the way on, frame " << k;
+      }
+    }
+    if (gate > 0) {
+      EXPECT_GE(toward, frames * 3 / 4) << "led to the spot";
+    } else {
+      EXPECT_EQ(toward, 0);
+    }
+    // From a step past the spot, the way to it is behind: the cue keeps to the way on.
+    Guide lag(*graph, rig, tuning);
+    walkToNode3(lag, rng);
+    for (int k = 0; k < 20; ++k) {
+      const GuideStep s = lag.step(ahead(rng), 0.1);
+      ASSERT_EQ(s.node, 3u);
+      EXPECT_FALSE(s.approach) << "frame " << k;
+      EXPECT_NEAR(s.raw_direction_deg, 0.0, 15.0) << "frame " << k;
+    }
+  }
+}
+
 // Caught at an obstacle the way points through (a table in a hall), the person slides along it
 // to where the way is square to it and the estimate makes no step nearer the goal: after
 // guide.detour_after_s the cue turns aside, to alternate sides, each leg twice as long as the
