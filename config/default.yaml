@@ -105,7 +105,11 @@ guide:
                           # the node's spot, in a hall: its way on points into a wall) and the
                           # way to the spot is within approach_max_turn_deg of the way on (not
                           # an estimate that lags behind the walk), the cue leads to the spot
-                          # first; 0: off (not yet measured) [0, 90]
+                          # first; 0: off. 8, tuning seeds: home replay 102 failed (0.4 ->
+                          # 2.4 m out) in the first 6 home runs; mezzanine replay 100 held in
+                          # the entrance hall's corner with or without it (the node's view
+                          # matched by 16-29 features: the way to the spot measured on 29 of
+                          # ~4500 frames). Not adopted [0, 90]
   approach_max_turn_deg: 100  # [10, 180]
   detour_after_s: 0       # detour: no step nearer the goal (the fewest hops from the estimate
                           # to it) for this long, the person is caught at an obstacle the way
