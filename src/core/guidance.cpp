@@ -540,10 +540,10 @@ void Guide::detour(size_t hops, double dt_s, double way, GuideStep& out, double&
 bool Guide::approach(const FeatureSet& obs, uint32_t node, double& raw, GuideStep& out) const {
   // In a hall the estimate moves on to a node metres before its spot (its view matches better
   // than the last node's), and the node's way on then points into a wall (mezzanine replay:
-  // node 39 at the corridor's mouth took over 8-10 m along the gallery, and its way north led
-  // into the balustrade for 8 minutes). While the view is far from the node's own (its median
-  // parallax over approach_parallax_deg) and the way to the spot is not back behind the way on
-  // (an estimate that lags the walk), the cue leads to the spot.
+  // node 39 at the corridor's mouth took over 8-10 m along the gallery, and its way north held
+  // the person against the gallery's north wall for 9 minutes). While the view is far from the
+  // node's own (its median parallax over approach_parallax_deg) and the way to the spot is not
+  // back behind the way on (an estimate that lags the walk), the cue leads to the spot.
   if (t_.guide.approach_parallax_deg <= 0) return false;
   const Homing to = homingTo(obs, node, filter_.mapMatches());
   if (!to.valid || to.consistency < t_.guide.homing_min_consistency ||
