@@ -72,13 +72,14 @@ void addTurned(const FeatureSet& src, double deg, FeatureSet& out) {
 // `v` seen from a step away: each landmark's bearing grows by p·sin(bearing), none ahead and
 // behind, most abeam (p = 12: a step ahead, those abeam fall behind); flatRig: 0.15°/px, bearing
 // falls with x. With rng, a pixel or two of jitter (a view identical to a node's has no parallax).
+// turn_deg turns the step (90: p·cos(bearing), a step to one side: ahead and behind move most).
 FeatureSet parallaxed(const FeatureSet& v, const RigModel& rig, double p_deg,
-                      std::mt19937* rng = nullptr) {
+                      std::mt19937* rng = nullptr, double turn_deg = 0) {
   std::uniform_real_distribution<float> U(-2.0f, 2.0f);
   FeatureSet out(DescriptorKind::Orb, v.size());
   for (size_t i = 0; i < v.size(); ++i) {
     Feature f = v.feature(i);
-    const double b = rig.cameras[f.camera].bearingDeg(f.x) * M_PI / 180;
+    const double b = (rig.cameras[f.camera].bearingDeg(f.x) + turn_deg) * M_PI / 180;
     f.x -= static_cast<float>(p_deg * std::sin(b) / 0.15);
     if (rng) f.x += U(*rng);
     out.push(f, v.descriptor(i));
@@ -494,17 +495,9 @@ TEST_F(ChainGraph, StepsAsideWhenHeldOnTheSpotItself) {
 // back: the spot lies behind the way on.
 TEST_F(ChainGraph, ApproachesTheNodesSpotFromBesideIt) {
   // Place 3 seen from a few metres to one side: the bearings of the landmarks ahead and behind
-  // change most (parallaxed turned by 90°).
+  // change most.
   auto beside = [this](std::mt19937& rng) {
-    const FeatureSet v = revisit(places[3], rng, 0.8);
-    FeatureSet out(DescriptorKind::Orb, v.size());
-    for (size_t i = 0; i < v.size(); ++i) {
-      Feature f = v.feature(i);
-      const double b = rig.cameras[f.camera].bearingDeg(f.x) * M_PI / 180;
-      f.x -= static_cast<float>(12 * std::cos(b) / 0.15);
-      out.push(f, v.descriptor(i));
-    }
-    return out;
+    return parallaxed(revisit(places[3], rng, 0.8), rig, 12, nullptr, 90);
   };
   auto ahead = [this](std::mt19937& rng) {
     return seenFromAhead(revisit(places[3], rng, 0.8), rig);
@@ -516,11 +509,11 @@ TEST_F(ChainGraph, ApproachesTheNodesSpotFromBesideIt) {
     std::mt19937 rng(22);
     Guide g(*graph, rig, tuning);
     walkToNode3(g, rng);
-    int toward = 0, frames = 0;
-    for (int k = 0; k < 20; ++k) {
+    constexpr int kFrames = 20;
+    int toward = 0;
+    for (int k = 0; k < kFrames; ++k) {
       const GuideStep s = g.step(beside(rng), 0.1);
       ASSERT_EQ(s.node, 3u);
-      ++frames;
       if (s.approach) {
         ++toward;
         EXPECT_GT(std::fabs(s.raw_direction_deg), 45.0) << "to the side, frame " << k;
@@ -530,7 +523,7 @@ TEST_F(ChainGraph, ApproachesTheNodesSpotFromBesideIt) {
       }
     }
     if (gate > 0) {
-      EXPECT_GE(toward, frames * 3 / 4) << "led to the spot";
+      EXPECT_GE(toward, kFrames * 3 / 4) << "led to the spot";
     } else {
       EXPECT_EQ(toward, 0);
     }
