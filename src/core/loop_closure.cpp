@@ -16,6 +16,31 @@ VocabularyOptions vocabOptions(const Tuning& t) {
   return o;
 }
 
+// Bounded BFS over the graph from `root`, up to `max_hops`: calls visit(node, hops, first_deg)
+// for each node reached (root first, at 0 hops), first_deg the departure bearing of root's edge
+// it was first reached by (NaN for the root), until visit returns true. `skip` is neither
+// visited nor walked through.
+template <class Visit>
+void walkOut(const PlaceGraph& g, uint32_t root, int max_hops, uint32_t skip, Visit&& visit) {
+  struct Reached {
+    uint32_t node;
+    int hops;
+    double first_deg;
+  };
+  std::vector<Reached> frontier{{root, 0, std::numeric_limits<double>::quiet_NaN()}};
+  std::vector<uint32_t> seen{root, skip};
+  for (size_t k = 0; k < frontier.size(); ++k) {
+    const Reached r = frontier[k];
+    if (visit(r.node, r.hops, r.first_deg)) return;
+    if (r.hops >= max_hops) continue;
+    for (const Edge& e : g.node(r.node).edges)
+      if (std::find(seen.begin(), seen.end(), e.to) == seen.end()) {
+        seen.push_back(e.to);
+        frontier.push_back({e.to, r.hops + 1, r.hops == 0 ? e.departure_bearing_deg : r.first_deg});
+      }
+  }
+}
+
 }  // namespace
 
 LoopCloser::LoopCloser(const Tuning& t, DescriptorKind kind)
@@ -118,25 +143,13 @@ void LoopCloser::mergePair(PlaceGraph& g, uint32_t from, uint32_t into, const Ch
 }
 
 double LoopCloser::firstBearing(const PlaceGraph& g, uint32_t from, uint32_t to) {
-  std::vector<std::pair<uint32_t, double>> frontier;  // node, bearing of from's edge to it
-  std::vector<uint32_t> seen{from};
-  for (const Edge& e : g.node(from).edges) {
-    if (e.to == to) return e.departure_bearing_deg;
-    seen.push_back(e.to);
-    frontier.push_back({e.to, e.departure_bearing_deg});
-  }
-  for (int depth = 2; depth <= 3; ++depth) {
-    const size_t end = frontier.size();
-    for (size_t k = 0; k < end; ++k)
-      for (const Edge& e : g.node(frontier[k].first).edges) {
-        if (e.to == to) return frontier[k].second;
-        if (std::find(seen.begin(), seen.end(), e.to) != seen.end()) continue;
-        seen.push_back(e.to);
-        frontier.push_back({e.to, frontier[k].second});
-      }
-    frontier.erase(frontier.begin(), frontier.begin() + static_cast<long>(end));
-  }
-  return std::numeric_limits<double>::quiet_NaN();
+  double bearing = std::numeric_limits<double>::quiet_NaN();
+  walkOut(g, from, 3, kNoNode, [&](uint32_t v, int, double first) {
+    if (v != to) return false;
+    bearing = first;
+    return true;
+  });
+  return bearing;
 }
 
 bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
@@ -158,19 +171,13 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
   const double walk_on =
       confirming ? wrapDeg(firstBearing(g, pending_.back().a, id) + pending_.back().c.gamma)
                  : firstBearing(g, root, id);
-  struct Reached {
-    uint32_t node;
-    int hops;
-    double first_deg;  // departure bearing of the root's edge it is reached by (NaN: the root)
-  };
-  std::vector<Reached> frontier{{root, 0, std::numeric_limits<double>::quiet_NaN()}};
-  std::vector<uint32_t> seen{root, id};
   uint32_t best = kNoNode;
   Check best_check;
   double best_expected = std::numeric_limits<double>::quiet_NaN();
-  for (size_t k = 0; k < frontier.size(); ++k) {
-    const auto [v, d, first] = frontier[k];
-    if (v != id && g.node(v).created_s < t_new - t_.closure.exclude_s) {
+  // Each map node within 3 hops of the root (not through the new node), with the departure
+  // bearing of the root's edge it is reached by.
+  walkOut(g, root, 3, id, [&](uint32_t v, int, double first) {
+    if (g.node(v).created_s < t_new - t_.closure.exclude_s) {
       Check c;
       // Once a node has not merged, a weak view is not enough: the walk may have left the
       // revisit (at a junction it turns off, and a view a few metres along the old walk still
@@ -219,13 +226,8 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
                  expected,  c.sector_share,
                  why};
     }
-    if (d >= 3) continue;
-    for (const auto& e : g.node(v).edges)
-      if (std::find(seen.begin(), seen.end(), e.to) == seen.end()) {
-        seen.push_back(e.to);
-        frontier.push_back({e.to, d + 1, d == 0 ? e.departure_bearing_deg : first});
-      }
-  }
+    return false;
+  });
   if (best == kNoNode) {
     if (miss_.node == kNoNode) miss_.node = id;  // no candidate at all
     return false;
