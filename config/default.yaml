@@ -67,6 +67,7 @@ guide:
                           # and say "arrived" only when the median parallax against it is at
                           # most this (atrium seeds 100-101: 6/6 against 2/6 without); 0: off
                           # [0, 90]
+  arrive_frames: 5        # ... on this many frames in a row [1, 1000]
   arrive_dwell_s: 5       # ... or within arrive_dwell_factor of it once the goal has held the
                           # belief this long and its parallax has not improved for as long (in
                           # a small room the person circles the spot); 0: off [0, 600]

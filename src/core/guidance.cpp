@@ -309,14 +309,14 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
         passed = visit_best_ <= pass_gate && median >= visit_best_ + t_.guide.arrive_pass_rise_deg;
       }
     }
-    // Five frames at the spot, in a run that a view of the goal outside the gate breaks (they
+    // arrive_frames at the spot, in a run that a view of the goal outside the gate breaks (they
     // were counted over the whole visit: in atrium replay 101 the parallax 3.3 m from the goal
     // dipped under the gate now and then, and the unit said "arrived" there).
     if (held && on_spot)
       ++arrive_frames_;
     else
       arrive_frames_ = beside_frames_ = 0;
-    if (arrive_frames_ >= 5 || dwelt || passed) {
+    if (arrive_frames_ >= t_.guide.arrive_frames || dwelt || passed) {
       out.cue.kind = CueKind::Arrived;
       return out;
     }

@@ -75,6 +75,8 @@ struct Tuning {
     // "arrived" only once the median parallax against it (bearing change beyond the rotation)
     // is at most this; 0: off (arrived on the filter's belief alone).
     double arrive_parallax_deg = 4;
+    // ... on arrive_frames frames in a row (a run that a view outside the gate breaks).
+    int arrive_frames = 5;
     // ... or within this factor of it once the goal has held the belief for arrive_dwell_s and
     // the parallax has not improved for as long (in a small room 4° is ~0.2 m: the person
     // circles round the spot without reaching it); 0: no dwell rule.

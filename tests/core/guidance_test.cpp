@@ -746,9 +746,9 @@ TEST_F(ChainGraph, ArrivesWhenWalkingPastTheGoal) {
   }
 }
 
-// "Arrived" at the spot takes five frames in a row with the view within the parallax gate: a
+// "Arrived" at the spot takes arrive_frames (5) in a row with the view within the parallax gate: a
 // view that dips under it now and then (from a few metres off, in an open hall) is not there.
-TEST_F(ChainGraph, ArrivesOnlyAfterFiveFramesInARowAtTheSpot) {
+TEST_F(ChainGraph, ArrivesOnlyAfterARunOfFramesAtTheSpot) {
   tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
   auto at = [this](double p, std::mt19937& rng) {
     return parallaxed(revisit(places[8], rng, 0.7), rig, -p, &rng);
@@ -769,6 +769,10 @@ TEST_F(ChainGraph, ArrivesOnlyAfterFiveFramesInARowAtTheSpot) {
   EXPECT_EQ(walk({1, 12, 1, 1, 12, 1, 1, 12, 1, 12, 1, 12}), -2);
   // Five in a row: arrived on the fifth.
   EXPECT_EQ(walk({12, 12, 1, 1, 1, 1, 1, 12}), 6);
+  // guide.arrive_frames sets the run: eight asks for eight in a row.
+  tuning.guide.arrive_frames = 8;
+  EXPECT_EQ(walk({12, 12, 1, 1, 1, 1, 1, 12}), -2);
+  EXPECT_EQ(walk({12, 1, 1, 1, 1, 1, 1, 1, 1, 12}), 8);
 }
 
 // Beside the spot the estimate moves between the goal and a close neighbour every few frames:
