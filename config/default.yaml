@@ -36,7 +36,10 @@ graph:
                           # seeds 100-102: mezzanine homing 101 home in 399 s (off: caught at
                           # the library's reading tables), but home 4 -> 2 of 9 (point-to-point
                           # 101 and 102 ended 2.5 and 1.9 m out) and office-loop replay 100
-                          # failed (2.9 m out): not adopted [0, 600]
+                          # failed (2.9 m out): not adopted. 4 s, tuning seeds 100-102: home
+                          # 4/9 and office-loop 8/9 either way (their maps barely change),
+                          # atrium 8 -> 7 of 9 (replay 101 lost), mezzanine 3 of 9 either way
+                          # (different runs won): not adopted [0, 600]
 filter:
   neighbourhood_hops: 4   # the filter's local window [1, 50]
   transition_sigma_hops: 1.0
@@ -67,7 +70,18 @@ guide:
                           # and say "arrived" only when the median parallax against it is at
                           # most this (atrium seeds 100-101: 6/6 against 2/6 without); 0: off
                           # [0, 90]
-  arrive_frames: 5        # ... on this many frames in a row [1, 1000]
+  arrive_frames: 5        # ... on this many frames in a row. 15, mezzanine tuning seeds: the
+                          # two "arrived" 3.5 and 4.7 m out still were (3.5, 3.8 m): the
+                          # goal's view stays within the gate for seconds of walking [1, 1000]
+  arrive_edge_share: 1    # no rule says "arrived" before the estimate or the belief has been
+                          # on the goal for this share of the recording's time from the goal
+                          # to its nearest neighbour: in a hall the goal's view is within every
+                          # gate 3-5 m off (mezzanine tuning seeds: "arrived" 3.5 and 4.7 m
+                          # out, median parallax 0.5-2.7°), in a small room a node is a second
+                          # apart; 0: off. 1, tuning seeds 100-102: home, office-loop, atrium
+                          # 20 of 27 either way; mezzanine homing 102 home 1.06 m out (off:
+                          # "arrived" 4.7 m out); point-to-point 100 still "arrived" 3.5 m out,
+                          # after 8 s held at a table there [0, 10]
   arrive_dwell_s: 5       # ... or within arrive_dwell_factor of it once the goal has held the
                           # belief this long and its parallax has not improved for as long (in
                           # a small room the person circles the spot); 0: off [0, 600]

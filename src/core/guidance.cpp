@@ -146,11 +146,16 @@ void Guide::setGoal(uint32_t goal) {
   visit_frames_ = 0;
   goal_best_at_s_ = 0;
   near_.clear();
+  goal_around_s_ = arrive_wait_s_ = 0;
   if (goal < g_.size()) {
     const Node& n = g_.node(goal);
-    for (const Edge& e : n.edges)
-      if (std::fabs(g_.node(e.to).created_s - n.created_s) <= t_.guide.arrive_near_gap_s)
-        near_.push_back(e.to);
+    double edge_s = -1;  // the recording's time from the goal to its nearest neighbour
+    for (const Edge& e : n.edges) {
+      const double gap = std::fabs(g_.node(e.to).created_s - n.created_s);
+      if (gap <= t_.guide.arrive_near_gap_s) near_.push_back(e.to);
+      if (edge_s < 0 || gap < edge_s) edge_s = gap;
+    }
+    if (edge_s > 0) arrive_wait_s_ = t_.guide.arrive_edge_share * edge_s;
   }
   still_ref_at_s_ = retreat_until_s_ = sidestep_until_s_ = -1;
   held_ = false;
@@ -266,6 +271,9 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   double near_mass = goal_ < g_.size() ? filter_.belief()[goal_] : 0;
   for (uint32_t n : near_) near_mass += filter_.belief()[n];
   const bool around = near_mass >= t_.guide.arrive_confidence;
+  // (The estimate on the goal counts too: beside the spot the belief spreads over the goal's
+  // neighbours, and circling the spot it dips under arrive_confidence now and then.)
+  goal_around_s_ = around || est.node == goal_ ? goal_around_s_ + dt_s : 0;
   if (est.node == goal_) {
     // Arrived only when the goal is the MAP node and holds the belief (with its close neighbours
     // only, which share it beside the spot: atrium replay 102, seven frames 0.8-1.0 m from the
@@ -316,7 +324,8 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
       ++arrive_frames_;
     else
       arrive_frames_ = beside_frames_ = 0;
-    if (arrive_frames_ >= t_.guide.arrive_frames || dwelt || passed) {
+    if ((arrive_frames_ >= t_.guide.arrive_frames || dwelt || passed) &&
+        goal_around_s_ >= arrive_wait_s_) {
       out.cue.kind = CueKind::Arrived;
       return out;
     }

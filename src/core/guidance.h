@@ -136,7 +136,9 @@ class Guide {
   int arrive_frames_ = 0, beside_frames_ = 0;  // this run's frames at the spot, beside it
   int dwell_frames_ = 0;                       // this stay's frames near enough (dwell rule)
   double clock_s_ = 0;                         // time guided so far
-  double goal_held_s_ = 0;                     // how long the goal node has held the belief
+  double goal_around_s_ = 0;  // how long the estimate or the belief has been on the goal
+  double arrive_wait_s_ = 0;  // ... before any rule may say "arrived" (guide.arrive_edge_share)
+  double goal_held_s_ = 0;    // how long the goal node has held the belief
   double goal_best_parallax_ = -1, goal_best_at_s_ = 0;  // least parallax at the goal, and when
   // This visit of the goal (while it holds the belief): the last parallaxes measured (a ring),
   // how many, and the least of their running median.

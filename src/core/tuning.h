@@ -77,6 +77,11 @@ struct Tuning {
     double arrive_parallax_deg = 4;
     // ... on arrive_frames frames in a row (a run that a view outside the gate breaks).
     int arrive_frames = 5;
+    // No rule says "arrived" before the estimate or the belief has been on the goal for this
+    // share of the time the recording took from the goal to its nearest neighbour: in a hall
+    // the goal's view is within every gate metres off (the estimate takes the goal at its
+    // neighbour's spot, 4-6 m away), while in a small room a node is a second's walk. 0: off.
+    double arrive_edge_share = 1;
     // ... or within this factor of it once the goal has held the belief for arrive_dwell_s and
     // the parallax has not improved for as long (in a small room 4° is ~0.2 m: the person
     // circles round the spot without reaching it); 0: no dwell rule.

@@ -240,6 +240,9 @@ class ChainGraph : public ::testing::Test {
   void SetUp() override {
     tuning.graph.max_nodes = 64;
     tuning.features.per_camera = 50;
+    // The chain's nodes are 3 s apart and its walks stay a few frames at each: the wait before
+    // "arrived" apart (WaitsItsShareOfTheEdgeBeforeArriving sets it).
+    tuning.guide.arrive_edge_share = 0;
     std::mt19937 rng(3);
     for (int i = 0; i < 12; ++i) places.push_back(place(rng));
     // Record the chain: the first view of each place makes a node (views of different places
@@ -773,6 +776,29 @@ TEST_F(ChainGraph, ArrivesOnlyAfterARunOfFramesAtTheSpot) {
   tuning.guide.arrive_frames = 8;
   EXPECT_EQ(walk({12, 12, 1, 1, 1, 1, 1, 12}), -2);
   EXPECT_EQ(walk({12, 1, 1, 1, 1, 1, 1, 1, 1, 12}), 8);
+}
+
+// guide.arrive_edge_share: no "arrived" before the belief has been around the goal for that share
+// of the recording's time from the goal to its nearest neighbour (the chain's nodes are 3 s
+// apart), however long the view has been at the spot.
+TEST_F(ChainGraph, WaitsItsShareOfTheEdgeBeforeArriving) {
+  tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
+  auto walk = [&](double share) {
+    tuning.guide.arrive_edge_share = share;
+    std::mt19937 rng(17);
+    Guide g(*graph, rig, tuning);
+    if (approachGoal8(g, rng)) return -1;
+    for (int i = 0; i < 40; ++i) {
+      const GuideStep st = g.step(parallaxed(revisit(places[8], rng, 0.7), rig, -1, &rng), 0.1);
+      if (st.cue.kind == CueKind::Arrived) return i;
+    }
+    return -2;
+  };
+  EXPECT_EQ(walk(0), 4) << "off: the fifth frame at the spot";
+  const int half = walk(0.5);  // 1.5 s around the goal
+  EXPECT_GE(half, 14);
+  EXPECT_LE(half, 16);
+  EXPECT_GE(walk(1), 29);  // 3 s
 }
 
 // Beside the spot the estimate moves between the goal and a close neighbour every few frames:
