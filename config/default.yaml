@@ -82,6 +82,15 @@ guide:
                           # 20 of 27 either way; mezzanine homing 102 home 1.06 m out (off:
                           # "arrived" 4.7 m out); point-to-point 100 still "arrived" 3.5 m out,
                           # after 8 s held at a table there [0, 10]
+  arrive_ring_share: 0    # ... nor before this share of the recording's time from the node the
+                          # estimate left two hops off to the goal has passed since (in a
+                          # corridor the goal's view is within the gate 2.4 m off, and the
+                          # estimate jumped from two hops off onto the goal: office-loop
+                          # point-to-point 102); 0: off. 1, tuning seeds 100-102: 20 -> 19
+                          # of 27 (office-loop point-to-point 102 home 0.73 m out, it had
+                          # said "arrived" 2.41 m out; home point-to-point 101 and office-loop
+                          # replay 100 lost: in home the nodes are a second apart and the
+                          # estimate is two hops off now and then). Not adopted [0, 10]
   arrive_dwell_s: 5       # ... or within arrive_dwell_factor of it once the goal has held the
                           # belief this long and its parallax has not improved for as long (in
                           # a small room the person circles the spot); 0: off [0, 600]
@@ -115,6 +124,12 @@ guide:
                           # the ones no longer matched), office-loop homing 101 stepped into a
                           # side room: 9 -> 8 of 10 with atrium. Not adopted [0, 90]
   sidestep_s: 1.5         # [0, 10]
+  sidestep_looks: 1       # ... once this many looks in a row (every blocked_s) found the view
+                          # not moving. 3 with sidestep_deg 60, tuning seeds: office-loop
+                          # homing 101 no longer steps into the side room (home 0.6 m out);
+                          # home replay 101 gets through the door, but 4.0 m out at the end;
+                          # home 1 of 6 runs either way (replay 100: 1.6 -> 7.4 m out). Not
+                          # adopted [1, 100]
   approach_parallax_deg: 0  # approach: while the view's median parallax against the estimated
                           # node's own view is over this (the estimate moved on metres before
                           # the node's spot, in a hall: its way on points into a wall) and the

@@ -79,6 +79,7 @@ core::Tuning read(config::Reader& r) {
     t.guide.arrive_frames =
         static_cast<int>(s->integer("arrive_frames", 1, 1000, t.guide.arrive_frames));
     t.guide.arrive_edge_share = s->number("arrive_edge_share", 0, 10, t.guide.arrive_edge_share);
+    t.guide.arrive_ring_share = s->number("arrive_ring_share", 0, 10, t.guide.arrive_ring_share);
     t.guide.arrive_near_gap_s = s->number("arrive_near_gap_s", 0, 60, t.guide.arrive_near_gap_s);
     t.guide.blocked_s = s->number("blocked_s", 0, 60, t.guide.blocked_s);
     t.guide.blocked_parallax_deg =
@@ -87,6 +88,7 @@ core::Tuning read(config::Reader& r) {
     t.guide.retreat_s = s->number("retreat_s", 0, 60, t.guide.retreat_s);
     t.guide.sidestep_deg = s->number("sidestep_deg", 0, 90, t.guide.sidestep_deg);
     t.guide.sidestep_s = s->number("sidestep_s", 0, 10, t.guide.sidestep_s);
+    t.guide.sidestep_looks = s->integer("sidestep_looks", 1, 100, t.guide.sidestep_looks);
     t.guide.approach_parallax_deg =
         s->number("approach_parallax_deg", 0, 90, t.guide.approach_parallax_deg);
     t.guide.approach_max_turn_deg =

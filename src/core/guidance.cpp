@@ -5,6 +5,13 @@
 
 namespace bodynav::core {
 
+namespace {
+// The time between two nodes' creation while recording.
+double createdGap(const PlaceGraph& g, uint32_t a, uint32_t b) {
+  return std::fabs(g.node(a).created_s - g.node(b).created_s);
+}
+}  // namespace
+
 NodeFilter::NodeFilter(const PlaceGraph& g, const Tuning& t) : g_(g), t_(t) {
   belief_.assign(t.graph.max_nodes, 0.0);
   prior_.assign(t.graph.max_nodes, 0.0);
@@ -147,17 +154,23 @@ void Guide::setGoal(uint32_t goal) {
   goal_best_at_s_ = 0;
   near_.clear();
   goal_around_s_ = arrive_wait_s_ = 0;
+  ring_s_ = ring_wait_s_ = 0;
+  ring_from_ = kNoNode;
+  in_ring_ = false;
   if (goal < g_.size()) {
     const Node& n = g_.node(goal);
     double edge_s = -1;  // the recording's time from the goal to its nearest neighbour
     for (const Edge& e : n.edges) {
-      const double gap = std::fabs(g_.node(e.to).created_s - n.created_s);
+      const double gap = createdGap(g_, e.to, goal);
       if (gap <= t_.guide.arrive_near_gap_s) near_.push_back(e.to);
       if (edge_s < 0 || gap < edge_s) edge_s = gap;
     }
     if (edge_s > 0) arrive_wait_s_ = t_.guide.arrive_edge_share * edge_s;
   }
   still_ref_at_s_ = retreat_until_s_ = sidestep_until_s_ = -1;
+  blocked_at_s_ = -1e9;
+  view_still_ = false;
+  still_looks_ = 0;
   held_ = false;
   best_hops_ = 0;
   step_frames_ = 0;
@@ -272,8 +285,29 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   for (uint32_t n : near_) near_mass += filter_.belief()[n];
   const bool around = near_mass >= t_.guide.arrive_confidence;
   // (The estimate on the goal counts too: beside the spot the belief spreads over the goal's
-  // neighbours, and circling the spot it dips under arrive_confidence now and then.)
-  goal_around_s_ = around || est.node == goal_ ? goal_around_s_ + dt_s : 0;
+  // neighbours, and circling the spot it dips under arrive_confidence now and then.) A frame
+  // with the estimate on a neighbour of the goal holds the count; only one two hops off or more
+  // starts it again: circling within 1.5 m of a goal in the middle of a hall, the estimate moved
+  // between the goal and both its neighbours every second (atrium point-to-point 3).
+  const bool ring = est.node == goal_ || (goal_ < g_.size() && g_.edge(goal_, est.node));
+  if (around || est.node == goal_)
+    goal_around_s_ += dt_s;
+  else if (!ring)
+    goal_around_s_ = 0;
+  // Nor sooner after the estimate came within a hop of the goal than the recording took from
+  // the node it left to the goal: in a corridor the goal's view is within the gate 2.4 m off,
+  // and the estimate went from two hops off to the goal in 0.2 s of walking (the recording took
+  // 1.5 s; office-loop point-to-point 102).
+  if (!ring) {
+    ring_from_ = est.node;
+    ring_s_ = 0;
+  } else if (!in_ring_) {  // (ring_s_ is 0: cleared off the ring, or by setGoal)
+    const double share = t_.guide.arrive_ring_share;
+    ring_wait_s_ = share > 0 && ring_from_ != kNoNode ? share * recordedTime(ring_from_, goal_) : 0;
+  } else {
+    ring_s_ += dt_s;
+  }
+  in_ring_ = ring;
   if (est.node == goal_) {
     // Arrived only when the goal is the MAP node and holds the belief (with its close neighbours
     // only, which share it beside the spot: atrium replay 102, seven frames 0.8-1.0 m from the
@@ -295,8 +329,13 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
       }
       const double dwell = t_.guide.arrive_dwell_s;
       // (Counted over the stay, not in a row: in a small room one frame's parallax swings
-      // between 10° and 20° half a metre from the spot; home replay 103.)
+      // between 10° and 20° half a metre from the spot; home replay 103.) Not while the person
+      // is held (the view has not moved for blocked_s while the belt said go, within the last
+      // arrive_dwell_s): that is an obstacle between them and the spot, not the spot. In the
+      // library a reading table held the person 3.5 m from the goal, sliding along it towards
+      // its end for 8 s, and the unit said "arrived" there (mezzanine point-to-point 100).
       if (dwell > 0 && goal_held_s_ >= dwell && clock_s_ - goal_best_at_s_ >= dwell &&
+          clock_s_ - blocked_at_s_ >= dwell &&
           goal_view.parallax_deg <= t_.guide.arrive_dwell_factor * t_.guide.arrive_parallax_deg)
         dwelt = ++dwell_frames_ >= 5;
     }
@@ -304,6 +343,9 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     // second (home: 0.1 m from it, 5 frames short). The parallax passes through its least at
     // the nearest point; once its running median has been within arrive_pass_factor of the
     // gate in this visit and has risen again by arrive_pass_rise_deg, the spot is just behind.
+    // Not while the person is held (the last look at the view found it not moving): held at a
+    // reading table 3.5 m from the goal and sliding along it, the parallax fell to 2.3° and rose
+    // to 6° again, and the unit said "arrived" there (mezzanine point-to-point 100).
     bool passed = false;
     if (pass_gate > 0 && goal_view.valid && held) {
       const int k = std::clamp(t_.guide.arrive_pass_frames, 1, kMaxPassFrames);
@@ -314,7 +356,8 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
         std::nth_element(last, last + k / 2, last + k);
         const double median = last[k / 2];
         visit_best_ = visit_best_ < 0 ? median : std::min(visit_best_, median);
-        passed = visit_best_ <= pass_gate && median >= visit_best_ + t_.guide.arrive_pass_rise_deg;
+        passed = visit_best_ <= pass_gate &&
+                 median >= visit_best_ + t_.guide.arrive_pass_rise_deg && !view_still_;
       }
     }
     // arrive_frames at the spot, in a run that a view of the goal outside the gate breaks (they
@@ -325,7 +368,7 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     else
       arrive_frames_ = beside_frames_ = 0;
     if ((arrive_frames_ >= t_.guide.arrive_frames || dwelt || passed) &&
-        goal_around_s_ >= arrive_wait_s_) {
+        goal_around_s_ >= arrive_wait_s_ && ring_s_ >= ring_wait_s_) {
       out.cue.kind = CueKind::Arrived;
       return out;
     }
@@ -437,6 +480,20 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   return out;
 }
 
+double Guide::recordedTime(uint32_t from, uint32_t to) const {
+  // The recording's time along the fewest-hops path: each step's gap in creation time. A gap of
+  // over kClosureGapS is an edge loop closure made between visits far apart in time; its own
+  // walk is not known and counts nothing.
+  constexpr double kClosureGapS = 20;
+  const auto path = g_.path(from, to);
+  double s = 0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const double gap = createdGap(g_, path[i], path[i - 1]);
+    if (gap <= kClosureGapS) s += gap;
+  }
+  return s;
+}
+
 void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, double& raw) {
   // Blocked: the view blocked_s ago against this one, the turning taken out. A person held
   // by a wall beside a door (a step beside the taught path, the way on pointing through the
@@ -449,19 +506,25 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
   if (still_ref_at_s_ < 0 || !have_dir_ || paused) {
     still_ref_.assign(obs);
     still_ref_at_s_ = clock_s_;
+    view_still_ = false;
+    still_looks_ = 0;
   } else if (clock_s_ - still_ref_at_s_ >= t_.guide.blocked_s - 1e-9) {
     matchFeatures(obs, still_ref_, static_cast<float>(t_.features.ratio), homing_matches_);
     const Homing mv = homingDirection(rig_, obs, still_ref_, homing_matches_);
     held_ = false;
     out.moved_share = static_cast<double>(homing_matches_.size()) /
                       static_cast<double>(std::max<size_t>(1, obs.size()));
+    bool still = false;  // (too few landmarks matched again: the view moved on)
     if (mv.landmarks >= 4) {
       out.moved_deg = mv.parallax_deg;
       // Both: the matches favour the landmarks that changed least (far ones), so the
       // parallax alone was under a degree on some frames a metre apart (home); the share
       // matched again alone is high wherever the view is far.
-      if (mv.parallax_deg <= t_.guide.blocked_parallax_deg &&
-          out.moved_share >= t_.guide.blocked_share && retreat_until_s_ < clock_s_) {
+      still = mv.parallax_deg <= t_.guide.blocked_parallax_deg &&
+              out.moved_share >= t_.guide.blocked_share;
+      view_still_ = still;  // (a look that could not compare leaves it as it was)
+      if (still) blocked_at_s_ = clock_s_;
+      if (still && retreat_until_s_ < clock_s_) {
         retreat_node_ = node;
         retreat_until_s_ = clock_s_ + t_.guide.retreat_s;
         // Held, for a step aside: even the near landmarks (the 80th percentile) did not move,
@@ -471,6 +534,7 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
         held_ = mv.parallax_p80_deg <= t_.guide.blocked_parallax_deg && window_turn_deg_ <= 45.0;
       }
     }
+    still_looks_ = still ? still_looks_ + 1 : 0;
     still_ref_.assign(obs);
     still_ref_at_s_ = clock_s_;
     window_turn_deg_ = 0;
@@ -487,7 +551,7 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
       // mouth in a hall, where the parallax says "on the spot" 2 m off): a step to one side,
       // the other side the next time (home: 78 s at the kitchen door; mezzanine: 16 min
       // against the entrance hall's wall 1 m from the corridor).
-      if (t_.guide.sidestep_deg > 0 && held_) {
+      if (t_.guide.sidestep_deg > 0 && held_ && still_looks_ >= t_.guide.sidestep_looks) {
         sidestep_sign_ = -sidestep_sign_;
         sidestep_until_s_ = clock_s_ + t_.guide.sidestep_s;
         held_ = false;

@@ -138,7 +138,12 @@ class Guide {
   double clock_s_ = 0;                         // time guided so far
   double goal_around_s_ = 0;  // how long the estimate or the belief has been on the goal
   double arrive_wait_s_ = 0;  // ... before any rule may say "arrived" (guide.arrive_edge_share)
-  double goal_held_s_ = 0;    // how long the goal node has held the belief
+  // Since the estimate was last two hops or more from the goal (on ring_from_), and the wait
+  // that asks for before "arrived" (guide.arrive_ring_share).
+  double ring_s_ = 0, ring_wait_s_ = 0;
+  uint32_t ring_from_ = kNoNode;
+  bool in_ring_ = false;
+  double goal_held_s_ = 0;  // how long the goal node has held the belief
   double goal_best_parallax_ = -1, goal_best_at_s_ = 0;  // least parallax at the goal, and when
   // This visit of the goal (while it holds the belief): the last parallaxes measured (a ring),
   // how many, and the least of their running median.
@@ -149,6 +154,8 @@ class Guide {
   std::vector<uint32_t> near_;  // the goal's close neighbours (guide.arrive_near_gap_s)
   // A new walk to goal: clears what start and startLost share (clock, arrival, blocked, tracking).
   void setGoal(uint32_t goal);
+  // The recording's time from `from` to `to` along the fewest-hops path.
+  double recordedTime(uint32_t from, uint32_t to) const;
   int lost_frames_ = 0;
   // γ tracking: the rotation since the previous frame (many matches, little parallax) predicts γ;
   // the node's own measurement corrects it when it agrees (see Guide::step).
@@ -163,6 +170,9 @@ class Guide {
   FeatureSet still_ref_;
   double still_ref_at_s_ = -1;
   double blocked_seen_s_ = -1;  // when the check last ran
+  double blocked_at_s_ = -1e9;  // when it last found the view not moving while the belt said go
+  bool view_still_ = false;     // ... and whether its last look found that
+  int still_looks_ = 0;         // ... how many looks in a row have
   double retreat_until_s_ = -1;
   uint32_t retreat_node_ = kNoNode;
   double sidestep_until_s_ = -1;  // held on the spot: stepping aside until then

@@ -82,6 +82,10 @@ struct Tuning {
     // the goal's view is within every gate metres off (the estimate takes the goal at its
     // neighbour's spot, 4-6 m away), while in a small room a node is a second's walk. 0: off.
     double arrive_edge_share = 1;
+    // Nor before this share of the recording's time from the node the estimate left two hops
+    // off to the goal has passed since it left (along a corridor the goal's view is within the
+    // gate metres off, and the estimate can jump from two hops off onto the goal). 0: off.
+    double arrive_ring_share = 0;
     // ... or within this factor of it once the goal has held the belief for arrive_dwell_s and
     // the parallax has not improved for as long (in a small room 4° is ~0.2 m: the person
     // circles round the spot without reaching it); 0: no dwell rule.
@@ -113,6 +117,10 @@ struct Tuning {
     // side for sidestep_s, to the other side the next time; 0: off.
     double sidestep_deg = 0;
     double sidestep_s = 1.5;
+    // ... once this many looks in a row (every blocked_s) found the view not moving: walking a
+    // corridor one look now and then does (the landmarks that moved are the ones no longer
+    // matched), a person held at a door jamb every look.
+    int sidestep_looks = 1;
     // Approach: while the view's median parallax against the estimated node's own view is over
     // approach_parallax_deg (the estimate moved on metres before the node's spot, in a hall) and
     // the way to the spot (reactive heading) is within approach_max_turn_deg of the node's way

@@ -268,6 +268,25 @@ class ChainGraph : public ::testing::Test {
         if (g.step(revisit(places[n], rng, 0.7), 0.1).cue.kind == CueKind::Arrived) return true;
     return false;
   }
+  // After approachGoal8 (seeded), walks `cycles` times through the views of `cycle_nodes`,
+  // counting in `on_watched` the frames estimated on `watched`: the frame (from 1) it said
+  // "arrived" on, 0 if it never did, -1 if it did on the way.
+  int cycleAtGoal8(unsigned seed, int cycles, const std::vector<uint32_t>& cycle_nodes,
+                   uint32_t watched, int& on_watched) {
+    std::mt19937 rng(seed);
+    Guide g(*graph, rig, tuning);
+    on_watched = 0;
+    if (approachGoal8(g, rng)) return -1;
+    int frame = 0;
+    for (int cycle = 0; cycle < cycles; ++cycle)
+      for (const uint32_t n : cycle_nodes) {
+        const GuideStep st = g.step(revisit(places[n], rng, 0.7), 0.1);
+        on_watched += st.node == watched;
+        ++frame;
+        if (st.cue.kind == CueKind::Arrived) return frame;
+      }
+    return 0;
+  }
   Tuning tuning;
   RigModel rig = flatRig();
   std::vector<FeatureSet> places;
@@ -490,6 +509,26 @@ TEST_F(ChainGraph, StepsAsideWhenHeldOnTheSpotItself) {
     }
     EXPECT_GE(still_by_median, 2) << "variant " << variant << ": the median parallax says still";
   }
+}
+
+// guide.sidestep_looks: the step aside waits for that many looks in a row (every blocked_s) that
+// found the view not moving; walking a corridor, one look now and then does.
+TEST_F(ChainGraph, StepsAsideOnlyAfterEnoughLooksInARow) {
+  tuning.guide.blocked_s = 2.0;
+  tuning.guide.sidestep_deg = 60;
+  auto firstAside = [&](int looks) {
+    tuning.guide.sidestep_looks = looks;
+    std::mt19937 rng(23);
+    Guide g(*graph, rig, tuning);
+    walkToNode3(g, rng);
+    for (int k = 0; k < 120; ++k)  // 12 s held at node 3's spot
+      if (g.step(revisit(places[3], rng, 0.8), 0.1).sidestep) return k;
+    return -1;
+  };
+  const int one = firstAside(1), three = firstAside(3);
+  ASSERT_GE(one, 0);
+  EXPECT_GE(three, one + 38) << "two more looks, 2 s apart";
+  EXPECT_LE(three, one + 42);
 }
 
 // In a hall the estimate moves on to a node metres before its spot, off to one side of it, and
@@ -749,6 +788,27 @@ TEST_F(ChainGraph, ArrivesWhenWalkingPastTheGoal) {
   }
 }
 
+// Held beside the goal (an obstacle between the person and its spot), sliding along the obstacle
+// slowly: the parallax falls and rises again, but the view moves too little to be walking past.
+TEST_F(ChainGraph, SlidingSlowlyPastTheSpotIsNotWalkingPast) {
+  tuning.guide.arrive_frames = 1000;  // only the walking-past rule
+  tuning.guide.arrive_dwell_s = 0;
+  auto walk = [&](double blocked_s) {
+    tuning.guide.blocked_s = blocked_s;
+    std::mt19937 rng(21);
+    Guide g(*graph, rig, tuning);
+    if (approachGoal8(g, rng)) return -1;
+    for (int i = 0; i < 140; ++i) {  // 14 s: from 8 down to 1 and up to 8 again
+      const double p = 1 + std::fabs(i - 70) * 0.1;
+      const GuideStep st = g.step(parallaxed(revisit(places[8], rng, 0.7), rig, p, &rng, 90), 0.1);
+      if (st.cue.kind == CueKind::Arrived) return i;
+    }
+    return -2;
+  };
+  EXPECT_EQ(walk(2), -2);
+  EXPECT_GT(walk(0), 70) << "without the check that the view moves, the rule fires";
+}
+
 // "Arrived" at the spot takes arrive_frames (5) in a row with the view within the parallax gate: a
 // view that dips under it now and then (from a few metres off, in an open hall) is not there.
 TEST_F(ChainGraph, ArrivesOnlyAfterARunOfFramesAtTheSpot) {
@@ -801,6 +861,88 @@ TEST_F(ChainGraph, WaitsItsShareOfTheEdgeBeforeArriving) {
   EXPECT_GE(walk(1), 29);  // 3 s
 }
 
+// guide.arrive_ring_share: no "arrived" sooner after the estimate came within a hop of the goal
+// than that share of the recording's time from the node it left (node 10, two hops off; the
+// chain's nodes are 3 s apart) to the goal: in a corridor the goal's view is within the gate
+// metres off, and the estimate can jump from two hops off onto the goal.
+TEST_F(ChainGraph, WaitsItsShareOfTheWayFromTwoHopsOff) {
+  tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
+  auto walk = [&](double share, bool via9) {
+    tuning.guide.arrive_ring_share = share;
+    std::mt19937 rng(22);
+    Guide g(*graph, rig, tuning);
+    g.start(11, 8);
+    std::vector<uint32_t> nodes = {11, 10};
+    if (via9) nodes.push_back(9);
+    for (uint32_t n : nodes)
+      for (int k = 0; k < 5; ++k)
+        if (g.step(revisit(places[n], rng, 0.7), 0.1).cue.kind == CueKind::Arrived) return -1;
+    for (int i = 0; i < 100; ++i) {
+      const GuideStep st = g.step(parallaxed(revisit(places[8], rng, 0.7), rig, -1, &rng), 0.1);
+      if (st.cue.kind == CueKind::Arrived) return i;
+    }
+    return -2;
+  };
+  for (const bool via9 : {true, false}) {
+    EXPECT_EQ(walk(0, via9), 4) << "off: the fifth frame at the spot";
+    // 3 s from leaving node 10, 0.5 s of which on node 9 when it was seen.
+    const int half = walk(0.5, via9);
+    EXPECT_GE(half, via9 ? 24 : 29) << via9;
+    EXPECT_LE(half, via9 ? 27 : 32) << via9;
+  }
+}
+
+// Circling the goal's spot without reaching its view (the parallax within arrive_dwell_factor of
+// the gate, not under it), the unit says "arrived" once the goal has held the belief for
+// arrive_dwell_s and the parallax has stopped improving; not while the person is held (the view
+// does not move while the belt says go): that is an obstacle between them and the spot.
+TEST_F(ChainGraph, ArrivesAfterADwellRoundTheSpotButNotWhileHeld) {
+  tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
+  auto walk = [&](double step_turn_deg) {
+    std::mt19937 rng(20);
+    Guide g(*graph, rig, tuning);
+    if (approachGoal8(g, rng)) return -1;
+    for (int i = 0; i < 300; ++i) {  // 30 s off the goal's view: over the gate, within 3 of it
+      const FeatureSet v = revisit(places[8], rng, 0.7);
+      const GuideStep st = g.step(parallaxed(v, rig, 11, &rng, 90 + i * step_turn_deg), 0.1);
+      EXPECT_GT(st.goal_parallax_deg, tuning.guide.arrive_parallax_deg) << "frame " << i;
+      EXPECT_LT(st.goal_parallax_deg, 3 * tuning.guide.arrive_parallax_deg) << "frame " << i;
+      if (st.cue.kind == CueKind::Arrived) return i;
+    }
+    return -2;
+  };
+  const int circling = walk(7);  // the step turns 7° a frame: round the spot in 5 s
+  EXPECT_GE(circling, 49) << "not before arrive_dwell_s (5 s)";  // (68)
+  EXPECT_LE(circling, 100);
+  EXPECT_EQ(walk(0), -2) << "held: the same view for 30 s";  // (frame 105 without the gate)
+  tuning.guide.arrive_dwell_s = 0;
+  EXPECT_EQ(walk(7), -2) << "the dwell rule off";
+}
+
+// Circling a goal in the middle of a hall, the estimate moves between the goal and its
+// neighbours: a frame on a neighbour (the belief off the goal) holds the wait, it does not start
+// it again; a frame two hops off does.
+TEST_F(ChainGraph, AFrameOnANeighbourHoldsTheWaitBeforeArriving) {
+  tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
+  tuning.guide.arrive_dwell_s = 0;
+  tuning.guide.arrive_near_gap_s = 1.0;  // no close neighbours: the belief on 9 is off the goal
+  tuning.guide.arrive_edge_share = 0.5;  // 1.5 s: fifteen frames on the goal
+  auto walk = [&](const std::vector<uint32_t>& cycle_nodes, uint32_t away) {
+    int off = 0;
+    const int arrived = cycleAtGoal8(19, 8, cycle_nodes, away, off);
+    if (arrived == 0) {
+      EXPECT_GT(off, 4) << "the estimate must move to node " << away << " in this test";
+    }
+    return arrived;
+  };
+  const std::vector<uint32_t> beside = {8, 8, 8, 8, 8, 8, 8, 9, 9, 9};
+  const int held = walk(beside, 9u);
+  EXPECT_GT(held, 15) << "the goal's frames add up to the wait";
+  EXPECT_LT(held, 35);
+  EXPECT_EQ(walk({8, 8, 8, 8, 8, 8, 8, 10, 10, 10}, 10u), 0)
+      << "two hops off: the wait starts again";
+}
+
 // Beside the spot the estimate moves between the goal and a close neighbour every few frames:
 // a frame on a neighbour made within arrive_near_gap_s of the goal while recording does not
 // break the run of frames at the spot while the goal has most of the run; one farther off does.
@@ -809,19 +951,12 @@ TEST_F(ChainGraph, AFrameOnACloseNeighbourDoesNotBreakTheRunAtTheSpot) {
   tuning.guide.arrive_dwell_s = 0;
   auto walk = [&](double gap_s, const std::vector<uint32_t>& cycle_nodes) {
     tuning.guide.arrive_near_gap_s = gap_s;
-    std::mt19937 rng(18);
-    Guide g(*graph, rig, tuning);
-    if (approachGoal8(g, rng)) return -1;
-    int frame = 0, on_neighbour = 0;
-    for (int cycle = 0; cycle < 6; ++cycle)
-      for (const uint32_t n : cycle_nodes) {
-        const GuideStep st = g.step(revisit(places[n], rng, 0.7), 0.1);
-        on_neighbour += st.node == 9u;
-        ++frame;
-        if (st.cue.kind == CueKind::Arrived) return frame;
-      }
-    EXPECT_GT(on_neighbour, 4) << "the estimate must move to the neighbour in this test";
-    return 0;
+    int on_neighbour = 0;
+    const int arrived = cycleAtGoal8(18, 6, cycle_nodes, 9u, on_neighbour);
+    if (arrived == 0) {
+      EXPECT_GT(on_neighbour, 4) << "the estimate must move to the neighbour in this test";
+    }
+    return arrived;
   };
   // The nodes were made 3 s apart.
   EXPECT_GT(walk(3.5, {8, 8, 9, 9}), 0) << "arrived, the neighbour's frames between the goal's";
