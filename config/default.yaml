@@ -91,6 +91,15 @@ guide:
                           # said "arrived" 2.41 m out; home point-to-point 101 and office-loop
                           # replay 100 lost: in home the nodes are a second apart and the
                           # estimate is two hops off now and then). Not adopted [0, 10]
+  arrive_ring_off_s: 0    # ... where "two hops off" is for this long in a row: a shorter stay
+                          # neither starts the wait again nor stops its count; 0: one frame.
+                          # 1 with arrive_ring_share 1, tuning seeds 100-102: 20 of 27 as
+                          # off (office-loop 9 of 9, replay 100 home 0.8 m out; home 3 of 9:
+                          # point-to-point 101 circled 0.5-1 m round the spot for 35 s, the
+                          # walking-past rule fired 0.5 s before the wait was out). Share 0.5:
+                          # home point-to-point 101 home again, office-loop point-to-point 102
+                          # "arrived" 2.38 m out (the wait ran out a frame before). Not
+                          # adopted [0, 60]
   arrive_dwell_s: 5       # ... or within arrive_dwell_factor of it once the goal has held the
                           # belief this long and its parallax has not improved for as long (in
                           # a small room the person circles the spot); 0: off [0, 600]

@@ -156,7 +156,8 @@ void Guide::setGoal(uint32_t goal) {
   goal_around_s_ = arrive_wait_s_ = 0;
   ring_s_ = ring_wait_s_ = 0;
   ring_from_ = kNoNode;
-  in_ring_ = false;
+  off_ring_s_ = 0;
+  ring_fresh_ = true;
   if (goal < g_.size()) {
     const Node& n = g_.node(goal);
     double edge_s = -1;  // the recording's time from the goal to its nearest neighbour
@@ -298,16 +299,26 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   // the node it left to the goal: in a corridor the goal's view is within the gate 2.4 m off,
   // and the estimate went from two hops off to the goal in 0.2 s of walking (the recording took
   // 1.5 s; office-loop point-to-point 102).
+  // Off the ring for under arrive_ring_off_s is a flicker, not a way in: circling a goal in a
+  // small room (home), the estimate is two hops off for a frame or two now and then.
   if (!ring) {
     ring_from_ = est.node;
-    ring_s_ = 0;
-  } else if (!in_ring_) {  // (ring_s_ is 0: cleared off the ring, or by setGoal)
+    off_ring_s_ += dt_s;
+    if (off_ring_s_ >= t_.guide.arrive_ring_off_s) {
+      ring_s_ = 0;
+      ring_fresh_ = true;
+    } else {
+      ring_s_ += dt_s;
+    }
+  } else if (ring_fresh_) {  // (ring_s_ is 0: cleared off the ring, or by setGoal)
+    off_ring_s_ = 0;
+    ring_fresh_ = false;
     const double share = t_.guide.arrive_ring_share;
     ring_wait_s_ = share > 0 && ring_from_ != kNoNode ? share * recordedTime(ring_from_, goal_) : 0;
   } else {
+    off_ring_s_ = 0;
     ring_s_ += dt_s;
   }
-  in_ring_ = ring;
   if (est.node == goal_) {
     // Arrived only when the goal is the MAP node and holds the belief (with its close neighbours
     // only, which share it beside the spot: atrium replay 102, seven frames 0.8-1.0 m from the

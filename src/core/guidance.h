@@ -142,7 +142,8 @@ class Guide {
   // that asks for before "arrived" (guide.arrive_ring_share).
   double ring_s_ = 0, ring_wait_s_ = 0;
   uint32_t ring_from_ = kNoNode;
-  bool in_ring_ = false;
+  double off_ring_s_ = 0;   // how long the estimate has been two hops off or more, in a row
+  bool ring_fresh_ = true;  // the next frame on the ring is a way in: its wait is measured
   double goal_held_s_ = 0;  // how long the goal node has held the belief
   double goal_best_parallax_ = -1, goal_best_at_s_ = 0;  // least parallax at the goal, and when
   // This visit of the goal (while it holds the belief): the last parallaxes measured (a ring),

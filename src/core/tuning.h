@@ -86,6 +86,9 @@ struct Tuning {
     // off to the goal has passed since it left (along a corridor the goal's view is within the
     // gate metres off, and the estimate can jump from two hops off onto the goal). 0: off.
     double arrive_ring_share = 0;
+    // ... where "two hops off" is for this long in a row; a shorter stay is a flicker that
+    // neither starts the wait again nor stops its count. 0: a single frame.
+    double arrive_ring_off_s = 0;
     // ... or within this factor of it once the goal has held the belief for arrive_dwell_s and
     // the parallax has not improved for as long (in a small room 4° is ~0.2 m: the person
     // circles round the spot without reaching it); 0: no dwell rule.

@@ -943,6 +943,28 @@ TEST_F(ChainGraph, AFrameOnANeighbourHoldsTheWaitBeforeArriving) {
       << "two hops off: the wait starts again";
 }
 
+// Circling a goal in a small room the estimate is two hops off for a frame or two now and then:
+// with guide.arrive_ring_off_s such a flicker neither starts the ring wait again nor stops its
+// count; without it, every flicker does.
+TEST_F(ChainGraph, ABriefFrameTwoHopsOffDoesNotStartTheRingWaitAgain) {
+  tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
+  tuning.guide.arrive_dwell_s = 0;
+  tuning.guide.arrive_edge_share = 0;     // the ring wait alone
+  tuning.guide.arrive_ring_share = 0.25;  // from node 10 (two hops off), 6 s: 1.5 s
+  auto walk = [&](double off_s) {
+    tuning.guide.arrive_ring_off_s = off_s;
+    int off = 0;
+    const int arrived = cycleAtGoal8(23, 8, {8, 8, 8, 8, 8, 8, 8, 8, 10, 10}, 10u, off);
+    EXPECT_GE(off, arrived == 0 ? 8 : 1) << "the estimate must move to node 10 in this test";
+    return arrived;
+  };
+  EXPECT_EQ(walk(0), 0) << "every stay on node 10 starts the 1.5 s again: eight frames are 0.8 s";
+  const int tolerant = walk(0.5);
+  EXPECT_GT(tolerant, 10) << "1.5 s from the way in (0.5 s on node 9)";
+  EXPECT_LT(tolerant, 30);
+  EXPECT_EQ(walk(0.1), 0) << "two frames two hops off are over 0.1 s";
+}
+
 // Beside the spot the estimate moves between the goal and a close neighbour every few frames:
 // a frame on a neighbour made within arrive_near_gap_s of the goal while recording does not
 // break the run of frames at the spot while the goal has most of the run; one farther off does.
