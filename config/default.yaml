@@ -125,6 +125,15 @@ guide:
   blocked_parallax_deg: 2 # [0, 45]
   blocked_share: 0.2      # [0, 1]
   retreat_s: 6            # [0, 60]
+  retreat_min_s: 0        # ... and not back on the spot sooner than this after the lead back
+                          # began (in a small room the parallax to a node's view 1.3 m off
+                          # was 0.7-1.8°: the lead back ended on its first frame, home homing
+                          # 102 held 1 m east of the kitchen door); 0: no minimum. 1.5,
+                          # tuning seeds 100-102: 20 of 27 as 0 (home replay 101 home 0.37 m
+                          # out, it had been held 80 s at the kitchen door; office-loop replay
+                          # 102 "arrived" 2.38 m out). Home homing 102 was led to the door,
+                          # then the estimate (node 2 at node 1's spot) led back into the
+                          # kitchen. Not adopted [0, 60]
   sidestep_deg: 0         # blocked on the node's spot itself (a door jamb beside the way):
                           # the cue turns this far to one side for sidestep_s, to the other
                           # side the next time; 0: off. 60, tuning seeds: gets home replay 101

@@ -537,6 +537,7 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
       if (still) blocked_at_s_ = clock_s_;
       if (still && retreat_until_s_ < clock_s_) {
         retreat_node_ = node;
+        retreat_from_s_ = clock_s_;
         retreat_until_s_ = clock_s_ + t_.guide.retreat_s;
         // Held, for a step aside: even the near landmarks (the 80th percentile) did not move,
         // and the belt said "straight on" all along. Walking a corridor, the far ones barely
@@ -556,7 +557,11 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
     // parallax.)
     const bool measured = back.valid || back.landmarks >= 4;
     if (measured) out.retreat_parallax_deg = back.parallax_deg;
-    if (measured && back.parallax_deg <= t_.guide.arrive_parallax_deg) {
+    // (Not before retreat_min_s: in a small room the parallax to a node's view 1.3 m off was
+    // 0.7-1.8°, and the retreat ended on its first frame; home homing 102, held 1 m beside the
+    // kitchen door against the hall wall.)
+    if (measured && back.parallax_deg <= t_.guide.arrive_parallax_deg &&
+        clock_s_ - retreat_from_s_ >= t_.guide.retreat_min_s - 1e-9) {
       retreat_until_s_ = -1;  // back on the spot: on again
       // Held on the spot itself (a door jamb beside the way; a wall a metre beside a corridor's
       // mouth in a hall, where the parallax says "on the spot" 2 m off): a step to one side,

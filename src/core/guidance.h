@@ -174,7 +174,7 @@ class Guide {
   double blocked_at_s_ = -1e9;  // when it last found the view not moving while the belt said go
   bool view_still_ = false;     // ... and whether its last look found that
   int still_looks_ = 0;         // ... how many looks in a row have
-  double retreat_until_s_ = -1;
+  double retreat_until_s_ = -1, retreat_from_s_ = -1;
   uint32_t retreat_node_ = kNoNode;
   double sidestep_until_s_ = -1;  // held on the spot: stepping aside until then
   bool held_ = false;             // the last blocked check: nothing in view moved at all

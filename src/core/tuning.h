@@ -116,6 +116,9 @@ struct Tuning {
     double blocked_parallax_deg = 2;
     double blocked_share = 0.2;
     double retreat_s = 6;
+    // ... and no sooner than retreat_min_s after it began, whatever the parallax says (in a
+    // small room the parallax to a node's view a metre off is under the gate). 0: no minimum.
+    double retreat_min_s = 0;
     // Blocked on the node's spot itself (nothing to retreat to): the cue turns this far to one
     // side for sidestep_s, to the other side the next time; 0: off.
     double sidestep_deg = 0;

@@ -454,6 +454,38 @@ TEST_F(ChainGraph, LeadsBackToTheNodesSpotWhenBlocked) {
   }
 }
 
+// Held a little ahead of the node's spot, where the parallax to its view is already under
+// arrive_parallax_deg (in a small room, a metre off): the lead back ends on its first frame,
+// unless guide.retreat_min_s asks for that long of it first.
+TEST_F(ChainGraph, LeadsBackForAtLeastRetreatMinSeconds) {
+  auto nearby = [this](std::mt19937& rng) {
+    return parallaxed(revisit(places[3], rng, 0.8), rig, 2.5);
+  };
+  for (const double min_s : {0.0, 1.0}) {
+    tuning.guide.retreat_min_s = min_s;
+    std::mt19937 rng(17);
+    Guide g(*graph, rig, tuning);
+    walkToNode3(g, rng);
+    int retreat_frames = 0, measured = 0;
+    for (int k = 0; k < 40; ++k) {  // held there 4 s: one look after 2 s finds the view still
+      const GuideStep s = g.step(nearby(rng), 0.1);
+      ASSERT_EQ(s.node, 3u);
+      retreat_frames += s.retreat;
+      if (s.retreat_parallax_deg >= 0) {
+        ++measured;
+        EXPECT_LT(s.retreat_parallax_deg, tuning.guide.arrive_parallax_deg) << "under the gate";
+      }
+    }
+    EXPECT_GE(measured, 1) << "min " << min_s;
+    if (min_s > 0) {
+      EXPECT_GE(retreat_frames, 8) << "led back for a second";
+      EXPECT_LE(retreat_frames, 11);
+    } else {
+      EXPECT_EQ(retreat_frames, 0) << "on the spot by the parallax: on again at once";
+    }
+  }
+}
+
 // Held on the node's spot itself (a door jamb beside the way): there is no spot to lead back to,
 // so with guide.sidestep_deg the cue turns to one side for sidestep_s, and to the other side
 // the next time it is held; without it the cue keeps saying straight on.
