@@ -301,23 +301,17 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   // 1.5 s; office-loop point-to-point 102).
   // Off the ring for under arrive_ring_off_s is a flicker, not a way in: circling a goal in a
   // small room (home), the estimate is two hops off for a frame or two now and then.
-  if (!ring) {
-    ring_from_ = est.node;
-    off_ring_s_ += dt_s;
-    if (off_ring_s_ >= t_.guide.arrive_ring_off_s) {
-      ring_s_ = 0;
-      ring_fresh_ = true;
-    } else {
-      ring_s_ += dt_s;
-    }
-  } else if (ring_fresh_) {  // (ring_s_ is 0: cleared off the ring, or by setGoal)
-    off_ring_s_ = 0;
+  off_ring_s_ = ring ? 0 : off_ring_s_ + dt_s;
+  if (!ring) ring_from_ = est.node;
+  if (!ring && off_ring_s_ >= t_.guide.arrive_ring_off_s) {
+    ring_s_ = 0;
+    ring_fresh_ = true;
+  } else if (ring && ring_fresh_) {  // (ring_s_ is 0: cleared off the ring, or by setGoal)
     ring_fresh_ = false;
     const double share = t_.guide.arrive_ring_share;
     ring_wait_s_ = share > 0 && ring_from_ != kNoNode ? share * recordedTime(ring_from_, goal_) : 0;
   } else {
-    off_ring_s_ = 0;
-    ring_s_ += dt_s;
+    ring_s_ += dt_s;  // on the ring, or a flicker off it
   }
   if (est.node == goal_) {
     // Arrived only when the goal is the MAP node and holds the belief (with its close neighbours
