@@ -100,6 +100,10 @@ guide:
                           # home point-to-point 101 home again, office-loop point-to-point 102
                           # "arrived" 2.38 m out (the wait ran out a frame before). Not
                           # adopted [0, 60]
+  arrive_needs_view: false # a frame whose view of the goal cannot be compared (under
+                          # homing_min_matches matches) does not count toward arrive_frames
+                          # (7.7 m from the goal the estimate sat on it on 8-16 matches of 600:
+                          # office-loop homing 7 said "arrived"); false: it counts
   arrive_dwell_s: 5       # ... or within arrive_dwell_factor of it once the goal has held the
                           # belief this long and its parallax has not improved for as long (in
                           # a small room the person circles the spot); 0: off [0, 600]

@@ -323,7 +323,8 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     const bool held = around;
     goal_held_s_ = held ? goal_held_s_ + dt_s : 0;
     if (!held) dwell_frames_ = 0;
-    bool on_spot = !goal_view.valid;  // a view that cannot be compared does not hold it back
+    // A view that cannot be compared does not hold it back, unless arrive_needs_view.
+    bool on_spot = !goal_view.valid && !t_.guide.arrive_needs_view;
     bool dwelt = false;
     if (goal_view.valid) {
       out.goal_parallax_deg = goal_view.parallax_deg;

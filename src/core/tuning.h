@@ -89,6 +89,11 @@ struct Tuning {
     // ... where "two hops off" is for this long in a row; a shorter stay is a flicker that
     // neither starts the wait again nor stops its count. 0: a single frame.
     double arrive_ring_off_s = 0;
+    // A frame whose view of the goal cannot be compared (fewer than homing_min_matches matches,
+    // or no rotation found) counts toward the run at the spot unless this is set: 7.7 m from
+    // the goal, against a wall in a room beside it, the estimate sat on the goal on 8-16
+    // matches of 600 and the unit said "arrived" (office-loop homing 7).
+    bool arrive_needs_view = false;
     // ... or within this factor of it once the goal has held the belief for arrive_dwell_s and
     // the parallax has not improved for as long (in a small room 4° is ~0.2 m: the person
     // circles round the spot without reaching it); 0: no dwell rule.

@@ -997,6 +997,38 @@ TEST_F(ChainGraph, ABriefFrameTwoHopsOffDoesNotStartTheRingWaitAgain) {
   EXPECT_EQ(walk(0.1), 0) << "two frames two hops off are over 0.1 s";
 }
 
+// A view of the goal too thin to compare with the goal's (under homing_min_matches matches) counts
+// toward the run at the spot by default; with guide.arrive_needs_view it does not: against a
+// wall 7.7 m from the goal the estimate sat on the goal on a few matches of 600 and the unit
+// said "arrived" (office-loop homing 7).
+TEST_F(ChainGraph, AViewTooThinToCompareIsNotTheSpotWhenTheViewIsNeeded) {
+  tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
+  tuning.guide.arrive_dwell_s = 0;
+  auto walk = [&](bool needs_view) {
+    tuning.guide.arrive_needs_view = needs_view;
+    std::mt19937 rng(29);
+    Guide g(*graph, rig, tuning);
+    if (approachGoal8(g, rng)) return -1;
+    int on_goal = 0, uncompared = 0;
+    for (int i = 0; i < 30; ++i) {
+      const GuideStep st = g.step(revisit(places[8], rng, 0.08), 0.1);  // ~16 of 200 features
+      on_goal += st.node == 8u;
+      uncompared += st.goal_parallax_deg < 0;
+      if (st.cue.kind == CueKind::Arrived) {
+        EXPECT_GE(on_goal, 5);
+        return i + 1;
+      }
+    }
+    EXPECT_GE(on_goal, 20) << "the estimate must stay on the goal in this test";
+    EXPECT_GE(uncompared, 20) << "the goal's view must be too thin to compare in this test";
+    return 0;
+  };
+  const int by_default = walk(false);
+  EXPECT_GE(by_default, 5) << "five frames on the goal make the run";
+  EXPECT_LE(by_default, 15);
+  EXPECT_EQ(walk(true), 0) << "no frame compared the view: never at the spot";
+}
+
 // Beside the spot the estimate moves between the goal and a close neighbour every few frames:
 // a frame on a neighbour made within arrive_near_gap_s of the goal while recording does not
 // break the run of frames at the spot while the goal has most of the run; one farther off does.
