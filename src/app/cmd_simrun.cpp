@@ -519,7 +519,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           "t %.1f pos %.2f,%.2f yaw %.0f | node %u (true %u) conf %.2f next %u gamma %.1f (true "
           "%.1f) src %d meas %.1f/%d vo %.1f dir %.0f kind %d goal %.1f m par %.1f lat %.1f av %d "
           "mv %.1f rt %d share %.2f bp "
-          "%.1f\n",
+          "%.1f/%.1f p80 %.1f\n",
           t, p.x_m, p.y_m, yaw_deg, gs.node, nearest, gs.confidence, gs.next, gs.gamma_deg,
           gs.node != core::kNoNode ? core::wrapDeg(yaw_deg - node_pose[gs.node].yaw_deg) : 0.0,
           gs.gamma_source, gs.meas_gamma_deg, gs.meas_votes, gs.turned_deg,
@@ -531,7 +531,8 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           : gs.detour   ? 3
           : gs.approach ? 4
                         : 0,
-          gs.moved_share, gs.retreat_parallax_deg);
+          gs.moved_share, gs.retreat_parallax_deg, gs.retreat_parallax_p80_deg,
+          gs.goal_parallax_p80_deg);
     if (trace && nav.guide())
       for (const auto& sc : nav.guide()->filter().lastScores())
         std::fprintf(stderr, "    node %u (%.1f m away): %d matches of %zu, psi %.1f, lik %.1f\n",

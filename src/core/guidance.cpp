@@ -328,6 +328,7 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     bool dwelt = false;
     if (goal_view.valid) {
       out.goal_parallax_deg = goal_view.parallax_deg;
+      out.goal_parallax_p80_deg = goal_view.parallax_p80_deg;
       on_spot = goal_view.parallax_deg <= t_.guide.arrive_parallax_deg;
       if (goal_best_parallax_ < 0 || goal_view.parallax_deg < goal_best_parallax_ - 0.5) {
         goal_best_parallax_ = goal_view.parallax_deg;
@@ -551,7 +552,10 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
     // (On the spot exactly, no landmark's bearing changed and there is no heading, only the
     // parallax.)
     const bool measured = back.valid || back.landmarks >= 4;
-    if (measured) out.retreat_parallax_deg = back.parallax_deg;
+    if (measured) {
+      out.retreat_parallax_deg = back.parallax_deg;
+      out.retreat_parallax_p80_deg = back.parallax_p80_deg;
+    }
     // (Not before retreat_min_s: in a small room the parallax to a node's view 1.3 m off was
     // 0.7-1.8°, and the retreat ended on its first frame; home homing 102, held 1 m beside the
     // kitchen door against the hall wall.)

@@ -76,7 +76,8 @@ struct GuideStep {
   bool gamma_valid = false;
   double raw_direction_deg = 0;  // before smoothing
   double confidence = 0;
-  double goal_parallax_deg = -1;  // median parallax against the goal's view (-1: not measured)
+  double goal_parallax_deg = -1;      // median parallax against the goal's view (-1: not measured)
+  double goal_parallax_p80_deg = -1;  // ... its 80th percentile (the near landmarks)
   double lateral_deg = 0;  // rotation ahead − tracked: a sideways offset's parallax (0: none)
   int ahead_votes = -1;    // matches that voted for the rotation ahead (-1: not measured)
   double moved_deg = -1;   // parallax against the view blocked_s ago (-1: not measured now)
@@ -84,8 +85,9 @@ struct GuideStep {
   bool sidestep = false;   // blocked on the spot itself: stepping to one side
   bool detour = false;     // no step nearer the goal for a while: round an obstacle
   bool approach = false;   // far from the node's own spot: toward it before its way on
-  double retreat_parallax_deg = -1;  // ... the parallax to that spot (-1: not measured)
-  double moved_share = -1;           // share of the view matched again in the view blocked_s ago
+  double retreat_parallax_deg = -1;      // ... the parallax to that spot (-1: not measured)
+  double retreat_parallax_p80_deg = -1;  // ... its 80th percentile
+  double moved_share = -1;  // share of the view matched again in the view blocked_s ago
   // Where γ came from: 0 none, 1 the tracked prediction corrected by the node, 2 the prediction
   // alone, 3 the node's measurement alone.
   int gamma_source = 0;
