@@ -138,6 +138,10 @@ guide:
                           # 102 "arrived" 2.38 m out). Home homing 102 was led to the door,
                           # then the estimate (node 2 at node 1's spot) led back into the
                           # kitchen. Not adopted [0, 60]
+  retreat_end_p80_deg: 0  # ... nor while the near landmarks disagree: the 80th percentile of
+                          # the parallax to the spot over this (home replay 100, 1.3 m off
+                          # node 6 against a wall: median 2.9-3.6°, under the gate, 80th
+                          # percentile 24-33°); 0: the median alone [0, 180]
   sidestep_deg: 0         # blocked on the node's spot itself (a door jamb beside the way):
                           # the cue turns this far to one side for sidestep_s, to the other
                           # side the next time; 0: off. 60, tuning seeds: gets home replay 101

@@ -559,7 +559,12 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
     // (Not before retreat_min_s: in a small room the parallax to a node's view 1.3 m off was
     // 0.7-1.8°, and the retreat ended on its first frame; home homing 102, held 1 m beside the
     // kitchen door against the hall wall.)
-    if (measured && back.parallax_deg <= t_.guide.arrive_parallax_deg &&
+    // (Nor while the near landmarks still disagree, with retreat_end_p80_deg: home replay 100,
+    // held 1.3 m off node 6 against the living room's south wall, the median was 2.9-3.6° when
+    // the lead back ended, the 80th percentile 24-33°, and the person turned back to the wall.)
+    const bool near_agree =
+        t_.guide.retreat_end_p80_deg <= 0 || back.parallax_p80_deg <= t_.guide.retreat_end_p80_deg;
+    if (measured && back.parallax_deg <= t_.guide.arrive_parallax_deg && near_agree &&
         clock_s_ - retreat_from_s_ >= t_.guide.retreat_min_s - 1e-9) {
       retreat_until_s_ = -1;  // back on the spot: on again
       // Held on the spot itself (a door jamb beside the way; a wall a metre beside a corridor's

@@ -124,6 +124,10 @@ struct Tuning {
     // ... and no sooner than retreat_min_s after it began, whatever the parallax says (in a
     // small room the parallax to a node's view a metre off is under the gate). 0: no minimum.
     double retreat_min_s = 0;
+    // ... and only once the near landmarks agree (the 80th percentile of the parallax at most
+    // this; a metre off a node in a small room the median was 3-5° and under the gate while
+    // the 80th percentile was 9-36°). 0: the median alone.
+    double retreat_end_p80_deg = 0;
     // Blocked on the node's spot itself (nothing to retreat to): the cue turns this far to one
     // side for sidestep_s, to the other side the next time; 0: off.
     double sidestep_deg = 0;

@@ -486,6 +486,44 @@ TEST_F(ChainGraph, LeadsBackForAtLeastRetreatMinSeconds) {
   }
 }
 
+// Held a little off the node's spot, where the median parallax to its view is under
+// arrive_parallax_deg but the near landmarks still disagree: with guide.retreat_end_p80_deg
+// under their 80th percentile the lead back goes on (to retreat_s); over it, or off, it ends
+// on its first frame as before.
+TEST_F(ChainGraph, LeadsBackUntilTheNearLandmarksAgreeWhenAsked) {
+  auto nearby = [this](std::mt19937& rng) {
+    return parallaxed(revisit(places[3], rng, 0.8), rig, 2.5);
+  };
+  for (const double p80 : {0.0, 1.0, 20.0}) {
+    tuning.guide.retreat_end_p80_deg = p80;
+    std::mt19937 rng(17);
+    Guide g(*graph, rig, tuning);
+    walkToNode3(g, rng);
+    int retreat_frames = 0, measured = 0;
+    double p80_min = 1e9, p80_max = -1;
+    for (int k = 0; k < 40; ++k) {  // held there 4 s: one look after 2 s finds the view still
+      const GuideStep s = g.step(nearby(rng), 0.1);
+      ASSERT_EQ(s.node, 3u);
+      retreat_frames += s.retreat;
+      if (s.retreat_parallax_deg >= 0) {
+        ++measured;
+        EXPECT_LT(s.retreat_parallax_deg, tuning.guide.arrive_parallax_deg) << "under the gate";
+        p80_min = std::min(p80_min, s.retreat_parallax_p80_deg);
+        p80_max = std::max(p80_max, s.retreat_parallax_p80_deg);
+      }
+    }
+    ASSERT_GE(measured, 1) << "p80 gate " << p80;
+    // The view's near landmarks: between the two gates tried.
+    EXPECT_GT(p80_min, 1.0);
+    EXPECT_LT(p80_max, 20.0);
+    if (p80 == 1.0) {
+      EXPECT_GE(retreat_frames, 15) << "led back while the near landmarks disagree";
+    } else {
+      EXPECT_EQ(retreat_frames, 0) << "gate " << p80 << ": on the spot, on again at once";
+    }
+  }
+}
+
 // Held on the node's spot itself (a door jamb beside the way): there is no spot to lead back to,
 // so with guide.sidestep_deg the cue turns to one side for sidestep_s, and to the other side
 // the next time it is held; without it the cue keeps saying straight on.
