@@ -310,8 +310,8 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     ring_fresh_ = false;
     const double share = t_.guide.arrive_ring_share;
     ring_wait_s_ = share > 0 && ring_from_ != kNoNode ? share * recordedTime(ring_from_, goal_) : 0;
-  } else {
-    ring_s_ += dt_s;  // on the ring, or a flicker off it
+  } else if (!ring_fresh_) {
+    ring_s_ += dt_s;  // on the ring, or a flicker off it (not one before the first way on)
   }
   if (est.node == goal_) {
     // Arrived only when the goal is the MAP node and holds the belief (with its close neighbours

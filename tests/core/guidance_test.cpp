@@ -1035,6 +1035,27 @@ TEST_F(ChainGraph, ABriefFrameTwoHopsOffDoesNotStartTheRingWaitAgain) {
   EXPECT_EQ(walk(0.1), 0) << "two frames two hops off are over 0.1 s";
 }
 
+// The tolerance of guide.arrive_ring_off_s is for flickers off the ring after a way onto it: the
+// frames before the first way on (from two and three hops off) do not count toward the ring wait.
+TEST_F(ChainGraph, TheRingWaitStartsAtTheFirstWayOntoTheRingWhateverTheTolerance) {
+  tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
+  tuning.guide.arrive_dwell_s = 0;
+  tuning.guide.arrive_edge_share = 0;     // the ring wait alone
+  tuning.guide.arrive_ring_share = 0.25;  // from node 10 (two hops off), 6 s: 1.5 s
+  auto walk = [&](double off_s) {
+    tuning.guide.arrive_ring_off_s = off_s;
+    int on_goal = 0;
+    // The approach: 0.5 s on node 11, 0.5 s on node 10, 0.5 s on node 9 (on the ring).
+    const int arrived = cycleAtGoal8(31, 30, {8}, 8u, on_goal);
+    EXPECT_GE(on_goal, arrived > 0 ? arrived - 1 : 25) << "the estimate must be on the goal";
+    return arrived;
+  };
+  const int strict = walk(0);
+  EXPECT_GT(strict, 7) << "1.5 s from the way onto the ring, 0.5 s of it on node 9";
+  EXPECT_LT(strict, 14);
+  EXPECT_EQ(walk(100), strict) << "a second off the ring before it is no flicker to count";
+}
+
 // A view of the goal too thin to compare with the goal's (under homing_min_matches matches) counts
 // toward the run at the spot by default; with guide.arrive_needs_view it does not: against a
 // wall 7.7 m from the goal the estimate sat on the goal on a few matches of 600 and the unit
