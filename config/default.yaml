@@ -104,6 +104,11 @@ guide:
                           # homing_min_matches matches) does not count toward arrive_frames
                           # (7.7 m from the goal the estimate sat on it on 8-16 matches of 600:
                           # office-loop homing 7 said "arrived"); false: it counts
+  arrive_sparse_s: 0      # ... or on arrive_frames frames at the spot not in a row, all within
+                          # this long, while the estimate stayed within two hops of the goal
+                          # (0.5 m from the goal in a small room, the estimate on nodes one
+                          # and two hops off through a wall on most frames for 30 s: home
+                          # homing 102); 0: off [0, 600]
   arrive_dwell_s: 5       # ... or within arrive_dwell_factor of it once the goal has held the
                           # belief this long and its parallax has not improved for as long (in
                           # a small room the person circles the spot); 0: off [0, 600]

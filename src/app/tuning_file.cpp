@@ -82,6 +82,7 @@ core::Tuning read(config::Reader& r) {
     t.guide.arrive_ring_share = s->number("arrive_ring_share", 0, 10, t.guide.arrive_ring_share);
     t.guide.arrive_ring_off_s = s->number("arrive_ring_off_s", 0, 60, t.guide.arrive_ring_off_s);
     t.guide.arrive_needs_view = s->boolean("arrive_needs_view", t.guide.arrive_needs_view);
+    t.guide.arrive_sparse_s = s->number("arrive_sparse_s", 0, 600, t.guide.arrive_sparse_s);
     t.guide.arrive_near_gap_s = s->number("arrive_near_gap_s", 0, 60, t.guide.arrive_near_gap_s);
     t.guide.blocked_s = s->number("blocked_s", 0, 60, t.guide.blocked_s);
     t.guide.blocked_parallax_deg =

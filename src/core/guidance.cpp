@@ -158,6 +158,7 @@ void Guide::setGoal(uint32_t goal) {
   ring_from_ = kNoNode;
   off_ring_s_ = 0;
   ring_fresh_ = true;
+  sparse_frames_ = 0;
   if (goal < g_.size()) {
     const Node& n = g_.node(goal);
     double edge_s = -1;  // the recording's time from the goal to its nearest neighbour
@@ -313,6 +314,13 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   } else if (!ring_fresh_) {
     ring_s_ += dt_s;  // on the ring, or a flicker off it (not one before the first way on)
   }
+  // The stay within two hops of the goal (guide.arrive_sparse_s) ends on a frame farther off.
+  if (t_.guide.arrive_sparse_s > 0 && !ring) {
+    bool two_hops = false;
+    if (goal_ < g_.size())
+      for (const Edge& e : g_.node(goal_).edges) two_hops = two_hops || g_.edge(e.to, est.node);
+    if (!two_hops) sparse_frames_ = 0;
+  }
   if (est.node == goal_) {
     // Arrived only when the goal is the MAP node and holds the belief (with its close neighbours
     // only, which share it beside the spot: atrium replay 102, seven frames 0.8-1.0 m from the
@@ -323,8 +331,12 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
     const bool held = around;
     goal_held_s_ = held ? goal_held_s_ + dt_s : 0;
     if (!held) dwell_frames_ = 0;
-    // A view that cannot be compared does not hold it back, unless arrive_needs_view.
-    bool on_spot = !goal_view.valid && !t_.guide.arrive_needs_view;
+    // A view that cannot be compared does not hold it back, unless arrive_needs_view. (On the
+    // spot exactly no landmark's bearing changed and there is no heading, only the parallax.)
+    bool on_spot =
+        !goal_view.valid &&
+        (!t_.guide.arrive_needs_view ||
+         (comparedView(goal_view) && goal_view.parallax_deg <= t_.guide.arrive_parallax_deg));
     bool dwelt = false;
     if (goal_view.valid) {
       out.goal_parallax_deg = goal_view.parallax_deg;
@@ -376,6 +388,10 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
       arrive_frames_ = beside_frames_ = 0;
     if ((arrive_frames_ >= t_.guide.arrive_frames || dwelt || passed) &&
         goal_around_s_ >= arrive_wait_s_ && ring_s_ >= ring_wait_s_) {
+      out.cue.kind = CueKind::Arrived;
+      return out;
+    }
+    if (sparseArrival(goal_view, est.confidence)) {
       out.cue.kind = CueKind::Arrived;
       return out;
     }
@@ -487,6 +503,24 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   return out;
 }
 
+bool Guide::sparseArrival(const Homing& goal_view, double confidence) {
+  // (Only a view that was compared: a frame on the goal whose view matched too little is no
+  // sign of the spot, and with the estimate moving among the nodes there, belief alone is
+  // none either.)
+  if (t_.guide.arrive_sparse_s <= 0 || !comparedView(goal_view) ||
+      goal_view.parallax_deg > t_.guide.arrive_parallax_deg ||
+      confidence < t_.guide.arrive_confidence)
+    return false;
+  const int k = std::clamp(t_.guide.arrive_frames, 1, kMaxSparseFrames);
+  if (sparse_frames_ == 0) sparse_first_s_ = clock_s_;
+  sparse_at_s_[sparse_frames_++ % k] = clock_s_;
+  if (sparse_frames_ < k) return false;
+  const double oldest = sparse_at_s_[sparse_frames_ % k];  // the k-th last, overwritten next
+  return clock_s_ - oldest <= t_.guide.arrive_sparse_s + 1e-9 &&
+         clock_s_ - sparse_first_s_ >= arrive_wait_s_ - 1e-9 && ring_s_ >= ring_wait_s_ &&
+         !view_still_;
+}
+
 double Guide::recordedTime(uint32_t from, uint32_t to) const {
   // The recording's time along the fewest-hops path: each step's gap in creation time. A gap of
   // over kClosureGapS is an edge loop closure made between visits far apart in time; its own
@@ -551,7 +585,7 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
     const Homing back = homingTo(obs, node, filter_.mapMatches());
     // (On the spot exactly, no landmark's bearing changed and there is no heading, only the
     // parallax.)
-    const bool measured = back.valid || back.landmarks >= 4;
+    const bool measured = comparedView(back);
     if (measured) {
       out.retreat_parallax_deg = back.parallax_deg;
       out.retreat_parallax_p80_deg = back.parallax_p80_deg;

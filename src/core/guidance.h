@@ -114,6 +114,11 @@ struct Homing {
 Homing homingDirection(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
                        const std::vector<Match>& matches, double inlier_deg = 45.0,
                        size_t max_landmarks = 160);
+// The views were compared: a heading, or (on the spot exactly, where no bearing changed and
+// there is no heading) enough landmarks for the parallax.
+inline bool comparedView(const Homing& h) {
+  return h.valid || h.landmarks >= 4;
+}
 
 class Guide {
  public:
@@ -155,8 +160,17 @@ class Guide {
   int visit_frames_ = 0;
   double visit_best_ = -1;
   std::vector<uint32_t> near_;  // the goal's close neighbours (guide.arrive_near_gap_s)
+  // This stay within two hops of the goal (guide.arrive_sparse_s): the times of its last
+  // frames at the spot (a ring), how many, and the time of its first.
+  static constexpr int kMaxSparseFrames = 32;
+  double sparse_at_s_[kMaxSparseFrames] = {};
+  int sparse_frames_ = 0;
+  double sparse_first_s_ = 0;
   // A new walk to goal: clears what start and startLost share (clock, arrival, blocked, tracking).
   void setGoal(uint32_t goal);
+  // guide.arrive_sparse_s: counts a frame on the goal at its spot into this stay, and says
+  // whether the stay has now arrived.
+  bool sparseArrival(const Homing& goal_view, double confidence);
   // The recording's time from `from` to `to` along the fewest-hops path.
   double recordedTime(uint32_t from, uint32_t to) const;
   int lost_frames_ = 0;

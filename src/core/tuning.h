@@ -94,6 +94,14 @@ struct Tuning {
     // the goal, against a wall in a room beside it, the estimate sat on the goal on 8-16
     // matches of 600 and the unit said "arrived" (office-loop homing 7).
     bool arrive_needs_view = false;
+    // ... or at the spot on arrive_frames frames not in a row, all within the last
+    // arrive_sparse_s, while the estimate stayed within two hops of the goal: standing 0.5 m
+    // from the goal in a small room, the estimate moved between the goal and nodes one and two
+    // hops off (through a wall) every few frames for 30 s, and no run of five on the goal came
+    // (home homing 102). The first of them at least the edge wait (arrive_edge_share) before
+    // the last, and not while a look found the view still (held). 0: off. At most 32 frames
+    // (arrive_frames over that asks for 32).
+    double arrive_sparse_s = 0;
     // ... or within this factor of it once the goal has held the belief for arrive_dwell_s and
     // the parallax has not improved for as long (in a small room 4° is ~0.2 m: the person
     // circles round the spot without reaching it); 0: no dwell rule.

@@ -1056,6 +1056,41 @@ TEST_F(ChainGraph, TheRingWaitStartsAtTheFirstWayOntoTheRingWhateverTheTolerance
   EXPECT_EQ(walk(100), strict) << "a second off the ring before it is no flicker to count";
 }
 
+// Beside the goal in a small room the estimate sits on nodes one and two hops off on most frames
+// and on the goal one frame in five: no run of arrive_frames on the goal comes. With
+// guide.arrive_sparse_s the frames at the spot count within that time while the estimate stays
+// within two hops, and not before the edge wait from the first of them; a frame three hops off
+// ends the stay.
+TEST_F(ChainGraph, ArrivesOnFramesAtTheSpotNotInARowWhenAsked) {
+  tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
+  tuning.guide.arrive_dwell_s = 0;
+  tuning.guide.arrive_edge_share = 0.5;  // 3 s from the goal to its neighbours: a 1.5 s wait
+  tuning.guide.blocked_s = 0;            // (the cycle's views repeat: no look for a still view)
+  // Twenty cycles of five frames; the share of them the estimate must spend on `watched`.
+  auto walk = [&](double sparse_s, const std::vector<uint32_t>& cycle, uint32_t watched,
+                  int per_cycle) {
+    tuning.guide.arrive_sparse_s = sparse_s;
+    int on_watched = 0;
+    const int arrived = cycleAtGoal8(37, 20, cycle, watched, on_watched);
+    const int frames = arrived > 0 ? arrived : 100;
+    EXPECT_GE(on_watched, frames / 5 * per_cycle - 1)
+        << "the estimate must follow the view to node " << watched << " in this test";
+    return arrived;
+  };
+  const std::vector<uint32_t> two_off = {8, 9, 10, 10, 9};  // one and two hops off
+  EXPECT_EQ(walk(0, two_off, 10u, 2), 0) << "off: no run of five frames on the goal";
+  // The goal's frames come at 1, 6, 11, ...: the fifth, 2 s after the first, is past the wait.
+  EXPECT_EQ(walk(5, two_off, 10u, 2), 21);
+  tuning.guide.arrive_edge_share = 1;  // a 3 s wait: the seventh
+  EXPECT_EQ(walk(5, two_off, 10u, 2), 31);
+  EXPECT_EQ(walk(1, two_off, 10u, 2), 0) << "five frames at the spot are 2 s apart: not within 1 s";
+  EXPECT_EQ(walk(5, {8, 9, 10, 11, 10}, 11u, 1), 0) << "three hops off each time: the stay ends";
+  // The same views over and over: a look (every blocked_s) finds the view still, as held at
+  // an obstacle beside the goal, and the frames at the spot do not arrive while it does.
+  tuning.guide.blocked_s = 2;
+  EXPECT_EQ(walk(5, two_off, 10u, 2), 0) << "held";
+}
+
 // A view of the goal too thin to compare with the goal's (under homing_min_matches matches) counts
 // toward the run at the spot by default; with guide.arrive_needs_view it does not: against a
 // wall 7.7 m from the goal the estimate sat on the goal on a few matches of 600 and the unit
@@ -1063,14 +1098,14 @@ TEST_F(ChainGraph, TheRingWaitStartsAtTheFirstWayOntoTheRingWhateverTheTolerance
 TEST_F(ChainGraph, AViewTooThinToCompareIsNotTheSpotWhenTheViewIsNeeded) {
   tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
   tuning.guide.arrive_dwell_s = 0;
-  auto walk = [&](bool needs_view) {
+  auto walk = [&](bool needs_view, float share = 0.08f) {
     tuning.guide.arrive_needs_view = needs_view;
     std::mt19937 rng(29);
     Guide g(*graph, rig, tuning);
     if (approachGoal8(g, rng)) return -1;
     int on_goal = 0, uncompared = 0;
     for (int i = 0; i < 30; ++i) {
-      const GuideStep st = g.step(revisit(places[8], rng, 0.08), 0.1);  // ~16 of 200 features
+      const GuideStep st = g.step(revisit(places[8], rng, share), 0.1);  // 0.08: ~16 of 200
       on_goal += st.node == 8u;
       uncompared += st.goal_parallax_deg < 0;
       if (st.cue.kind == CueKind::Arrived) {
@@ -1079,13 +1114,19 @@ TEST_F(ChainGraph, AViewTooThinToCompareIsNotTheSpotWhenTheViewIsNeeded) {
       }
     }
     EXPECT_GE(on_goal, 20) << "the estimate must stay on the goal in this test";
-    EXPECT_GE(uncompared, 20) << "the goal's view must be too thin to compare in this test";
+    if (share < 0.1f)
+      EXPECT_GE(uncompared, 20) << "the goal's view must be too thin to compare in this test";
     return 0;
   };
   const int by_default = walk(false);
   EXPECT_GE(by_default, 5) << "five frames on the goal make the run";
   EXPECT_LE(by_default, 15);
   EXPECT_EQ(walk(true), 0) << "no frame compared the view: never at the spot";
+  // The goal's own view, seen from its spot exactly (no bearing changed: no heading, only the
+  // parallax, 0): compared, and at the spot.
+  const int full = walk(true, 0.7f);
+  EXPECT_GE(full, 5);
+  EXPECT_LE(full, 15);
 }
 
 // Beside the spot the estimate moves between the goal and a close neighbour every few frames:
