@@ -46,7 +46,8 @@ filter:
   epsilon: 1.0
   likelihood_exponent: 1.0  # each frame's likelihood to this power (frames 0.1 s apart are not
                             # independent views; 0.3 with transition_sigma_hops 0.6 raised node
-                            # accuracy in home, not yet checked elsewhere) [0.01, 1]
+                            # accuracy in home; with both, tuning seeds 100-102: home 1 of 9
+                            # against 4 of 9. Not adopted [0.01, 1]
   lost_confidence: 0.25   # below: "lost" [0, 1]
   widen_matches: 0        # a weak view (the estimate's node shares fewer matches than this):
                           # the next frame also weighs the vocabulary's best hits beyond the
@@ -54,6 +55,10 @@ filter:
                           # off the map's way while the belief stays sure; 0: off (not yet
                           # measured over the worlds) [0, 2000]
   widen_prior: 0.05       # [1e-6, 1]
+  advance_bias: 0         # while the belt says go, the person walks toward the goal: the
+                          # prediction from a node to one a hop nearer the goal is weighted
+                          # by e^this (a directed motion prior: in home the estimate lagged a
+                          # node behind at the kitchen door); 0: symmetric in hops [0, 5]
 guide:
   smoothing_s: 0.8        # cue direction time constant [0, 10]
   hysteresis_deg: 12      # belt moves to another motor only past this [0, 90]

@@ -54,6 +54,7 @@ core::Tuning read(config::Reader& r) {
     t.filter.widen_matches =
         static_cast<int>(s->integer("widen_matches", 0, 2000, t.filter.widen_matches));
     t.filter.widen_prior = s->number("widen_prior", 1e-6, 1, t.filter.widen_prior);
+    t.filter.advance_bias = s->number("advance_bias", 0, 5, t.filter.advance_bias);
   }
   if (auto s = r.optionalChild("guide")) {
     t.guide.smoothing_s = s->number("smoothing_s", 0, 10, t.guide.smoothing_s);

@@ -32,6 +32,13 @@ void NodeFilter::reset(uint32_t node) {
   weak_ = false;
 }
 
+void NodeFilter::setGoal(uint32_t goal) {
+  goal_hops_.assign(g_.size(), -1);
+  if (goal >= g_.size()) return;
+  g_.neighbours(goal, static_cast<int>(g_.size()), near_);
+  for (const auto& [i, h] : near_) goal_hops_[i] = h;
+}
+
 void NodeFilter::resetUniform() {
   std::fill(belief_.begin(), belief_.end(), 0.0);
   for (size_t i = 0; i < g_.size(); ++i) belief_[i] = 1.0 / static_cast<double>(g_.size());
@@ -96,8 +103,15 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
     for (uint32_t j : window_) {
       if (belief_[j] < 1e-9) continue;
       g_.neighbours(j, 3, near_);
-      for (const auto& [i, h] : near_)
-        if (in_window_[i] == stamp_) prior_[i] += belief_[j] * std::exp(-h * h / s2);
+      const double bias = advancing_ ? t_.filter.advance_bias : 0.0;
+      const int dj = j < goal_hops_.size() ? goal_hops_[j] : -1;
+      for (const auto& [i, h] : near_) {
+        if (in_window_[i] != stamp_) continue;
+        double w = -h * h / s2;
+        if (bias > 0 && dj >= 0 && i < goal_hops_.size() && goal_hops_[i] >= 0)
+          w += bias * (dj - goal_hops_[i]);
+        prior_[i] += belief_[j] * std::exp(w);
+      }
     }
   }
   if (!global && window_.size() > local) {
@@ -145,6 +159,8 @@ Guide::Guide(const PlaceGraph& g, const RigModel& rig, const Tuning& t)
 
 void Guide::setGoal(uint32_t goal) {
   goal_ = goal;
+  filter_.setGoal(goal);
+  filter_.setAdvancing(false);
   clock_s_ = 0;
   goal_held_s_ = 0;
   dwell_frames_ = 0;
@@ -196,6 +212,12 @@ void Guide::startLost(uint32_t goal) {
 }
 
 GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
+  const GuideStep out = stepOnce(obs, dt_s);
+  filter_.setAdvancing(out.cue.kind == CueKind::Go && !view_still_ && clock_s_ >= retreat_until_s_);
+  return out;
+}
+
+GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   GuideStep out;
   clock_s_ += dt_s;
   const FilterEstimate est = filter_.update(obs);

@@ -28,6 +28,11 @@ class NodeFilter {
   // With a vocabulary, relocalization compares against its best hits and their neighbours
   // instead of every node.
   void setVocabulary(const Vocabulary* v) { vocab_ = v; }
+  // The goal the person is led to, for the directed motion prior (filter.advance_bias): hop
+  // counts to it are taken once, here; kNoNode: none.
+  void setGoal(uint32_t goal);
+  // Whether the next update expects the person to walk toward the goal (the belt says go).
+  void setAdvancing(bool on) { advancing_ = on; }
   FilterEstimate update(const FeatureSet& obs);
   const std::vector<double>& belief() const { return belief_; }
   // The matches of the last update against the MAP node (for the rotation).
@@ -49,6 +54,8 @@ class NodeFilter {
   const Vocabulary* vocab_ = nullptr;
   std::vector<Vocabulary::Hit> hits_;
   std::vector<double> belief_, prior_, lik_;
+  std::vector<int> goal_hops_;  // per node, hops to the goal (-1: unreachable or no goal)
+  bool advancing_ = false;
   std::vector<uint32_t> window_;
   std::vector<std::pair<uint32_t, int>> near_;  // BFS scratch
   std::vector<uint32_t> in_window_;             // stamp per node: in this frame's window
@@ -131,6 +138,8 @@ class Guide {
   uint32_t goal() const { return goal_; }
 
  private:
+  // One frame; step() then tells the filter whether the person is expected to walk on.
+  GuideStep stepOnce(const FeatureSet& obs, double dt_s);
   const PlaceGraph& g_;
   const RigModel& rig_;
   const Tuning& t_;

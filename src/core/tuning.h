@@ -58,6 +58,11 @@ struct Tuning {
     // recorded) while the belief, relative to the neighbours, stays sure. 0: off.
     int widen_matches = 0;
     double widen_prior = 0.05;
+    // While guiding, the person walks toward the goal: the prediction from node j to node i is
+    // weighted by exp(advance_bias × (hops(j → goal) − hops(i → goal))), a directed motion
+    // prior, on frames where the belt says go and the view is not held still (0: the
+    // symmetric Gaussian in hops alone).
+    double advance_bias = 0;
   } filter;
   struct Guide {
     double smoothing_s = 0.8;

@@ -767,6 +767,45 @@ TEST_F(ChainGraph, FilterConvergesAndFollowsTheWalk) {
   EXPECT_EQ(e.node, 7u);
 }
 
+// Between two nodes on the way to the goal (node 0), the view shares as much with node 5 as
+// with node 4. With filter.advance_bias, on frames the person is expected to walk on, the
+// belief moves toward the goal's side sooner; while not advancing, the bias changes nothing; a
+// clear view of node 5 holds the estimate there whatever the bias.
+TEST_F(ChainGraph, TheBeliefLeansTowardTheGoalWhileThePersonWalksOn) {
+  struct Variant {
+    double bias;
+    bool advancing;
+  };
+  std::vector<double> on4;
+  std::vector<uint32_t> est;
+  for (const Variant v : {Variant{0, true}, Variant{1, false}, Variant{1, true}}) {
+    Tuning t = tuning;
+    t.filter.advance_bias = v.bias;
+    std::mt19937 rng(21);
+    NodeFilter f(*graph, t);
+    f.reset(5);
+    f.setGoal(0);
+    f.setAdvancing(v.advancing);
+    FilterEstimate e;
+    for (int k = 0; k < 3; ++k) {
+      e = f.update(revisit(places[5], rng, 0.6));
+      ASSERT_EQ(e.node, 5u) << v.bias << " " << v.advancing << ": a clear view of node 5";
+    }
+    for (int k = 0; k < 2; ++k) {
+      const FeatureSet a = revisit(places[5], rng, 0.35), b = revisit(places[4], rng, 0.35);
+      FeatureSet mixed(DescriptorKind::Orb, a.size() + b.size());
+      for (const FeatureSet* src : {&a, &b})
+        for (size_t i = 0; i < src->size(); ++i) mixed.push(src->feature(i), src->descriptor(i));
+      e = f.update(mixed);
+    }
+    on4.push_back(f.belief()[4]);
+    est.push_back(e.node);
+  }
+  EXPECT_DOUBLE_EQ(on4[1], on4[0]) << "not advancing: no bias";
+  EXPECT_GT(on4[2], on4[0] + 0.1) << "advancing: the belief leans toward node 4";
+  EXPECT_EQ(est[2], 4u);
+}
+
 // The person is at node 9 while the filter is sure of node 1 (a walk off the map's way, beyond
 // the 4-hop window): views of place 9 match nothing near node 1. With filter.widen_matches, a
 // weak view makes the next frames look at the vocabulary's hits too, and the estimate moves to
@@ -1114,8 +1153,9 @@ TEST_F(ChainGraph, AViewTooThinToCompareIsNotTheSpotWhenTheViewIsNeeded) {
       }
     }
     EXPECT_GE(on_goal, 20) << "the estimate must stay on the goal in this test";
-    if (share < 0.1f)
+    if (share < 0.1f) {
       EXPECT_GE(uncompared, 20) << "the goal's view must be too thin to compare in this test";
+    }
     return 0;
   };
   const int by_default = walk(false);
