@@ -58,7 +58,11 @@ filter:
   advance_bias: 0         # while the belt says go, the person walks toward the goal: the
                           # prediction from a node to one a hop nearer the goal is weighted
                           # by e^this (a directed motion prior: in home the estimate lagged a
-                          # node behind at the kitchen door); 0: symmetric in hops [0, 5]
+                          # node behind at the kitchen door); 0: symmetric in hops. 0.3,
+                          # tuning seeds 100-102: 18 of 27 against 20 (home 3 against 4,
+                          # point-to-point 100 lost; atrium replay 101 lost); home homing's
+                          # node accuracy rose (0.36 -> 0.61, 0.26 -> 0.80) yet none of the
+                          # three arrived: the lag is not what fails them. Not adopted [0, 5]
 guide:
   smoothing_s: 0.8        # cue direction time constant [0, 10]
   hysteresis_deg: 12      # belt moves to another motor only past this [0, 90]
