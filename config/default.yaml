@@ -63,6 +63,9 @@ filter:
                           # point-to-point 100 lost; atrium replay 101 lost); home homing's
                           # node accuracy rose (0.36 -> 0.61, 0.26 -> 0.80) yet none of the
                           # three arrived: the lag is not what fails them. Not adopted [0, 5]
+  verify_bin_deg: 0       # geometric check: only the matches that agree (within two bins this
+                          # wide) on the rotation they imply count toward a node's likelihood
+                          # (a look-alike place's matches scatter); 0: all count [0, 45]
 guide:
   smoothing_s: 0.8        # cue direction time constant [0, 10]
   hysteresis_deg: 12      # belt moves to another motor only past this [0, 90]

@@ -55,6 +55,7 @@ core::Tuning read(config::Reader& r) {
         static_cast<int>(s->integer("widen_matches", 0, 2000, t.filter.widen_matches));
     t.filter.widen_prior = s->number("widen_prior", 1e-6, 1, t.filter.widen_prior);
     t.filter.advance_bias = s->number("advance_bias", 0, 5, t.filter.advance_bias);
+    t.filter.verify_bin_deg = s->number("verify_bin_deg", 0, 45, t.filter.verify_bin_deg);
   }
   if (auto s = r.optionalChild("guide")) {
     t.guide.smoothing_s = s->number("smoothing_s", 0, 10, t.guide.smoothing_s);

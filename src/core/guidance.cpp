@@ -50,10 +50,17 @@ void NodeFilter::resetUniform() {
 void NodeFilter::score(uint32_t node, const FeatureSet& obs, double& lik) {
   matchFeatures(obs, g_.node(node).features, static_cast<float>(t_.features.ratio), scratch_);
   const Similarity s = similarity(scratch_, t_.features.min_matches);
-  const double m = std::isfinite(s.psi) ? s.matches : 0.0;
+  double m = std::isfinite(s.psi) ? s.matches : 0.0;
+  int agreeing = -1;
+  if (m > 0 && rig_ && t_.filter.verify_bin_deg > 0) {
+    const Rotation r =
+        relativeRotation(*rig_, obs, g_.node(node).features, scratch_, t_.filter.verify_bin_deg);
+    agreeing = r.valid ? r.votes : 0;
+    m = agreeing;
+  }
   lik = std::pow((1.0 + m * m) / (t_.filter.epsilon + (std::isfinite(s.psi) ? s.psi : 100.0)),
                  t_.filter.likelihood_exponent);
-  scores_.push_back({node, s.matches, s.psi, lik});
+  scores_.push_back({node, s.matches, s.psi, lik, agreeing});
   if (node == map_) map_matches_ = scratch_;
 }
 
@@ -152,6 +159,7 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
 
 Guide::Guide(const PlaceGraph& g, const RigModel& rig, const Tuning& t)
     : g_(g), rig_(rig), t_(t), filter_(g, t) {
+  filter_.setRig(&rig_);
   vo_matches_.reserve(t.features.per_camera * 16);
   homing_matches_.reserve(t.features.per_camera * 16);
   ahead_matches_.reserve(t.features.per_camera * 16);

@@ -28,6 +28,9 @@ class NodeFilter {
   // With a vocabulary, relocalization compares against its best hits and their neighbours
   // instead of every node.
   void setVocabulary(const Vocabulary* v) { vocab_ = v; }
+  // The rig's bearing model, for the geometric check of the matches (filter.verify_bin_deg);
+  // without one every match counts.
+  void setRig(const RigModel* rig) { rig_ = rig; }
   // The goal the person is led to, for the directed motion prior (filter.advance_bias): hop
   // counts to it are taken once, here; kNoNode: none.
   void setGoal(uint32_t goal);
@@ -41,6 +44,7 @@ class NodeFilter {
     uint32_t node;
     int matches;
     double psi, likelihood;
+    int agreeing = -1;  // matches that agree on the rotation (-1: not checked)
   };
   // What the last update measured for each node of its window (for inspection and tests).
   const std::vector<Score>& lastScores() const { return scores_; }
@@ -52,6 +56,7 @@ class NodeFilter {
   const PlaceGraph& g_;
   const Tuning& t_;
   const Vocabulary* vocab_ = nullptr;
+  const RigModel* rig_ = nullptr;
   std::vector<Vocabulary::Hit> hits_;
   std::vector<double> belief_, prior_, lik_;
   std::vector<int> goal_hops_;  // per node, hops to the goal (-1: unreachable or no goal)

@@ -63,6 +63,12 @@ struct Tuning {
     // prior, on frames where the belt says go and the view is not held still (0: the
     // symmetric Gaussian in hops alone).
     double advance_bias = 0;
+    // A geometric check of each node's matches: the rotation each match implies (through the
+    // rig's bearing model) is voted in bins this wide, and only the matches within two bins of
+    // the peak count toward the likelihood. Matches to a place that only looks alike (the same
+    // texture seen elsewhere: the two ends of a corridor) imply rotations scattered around the
+    // circle; those to the same place agree up to the parallax. 0: every match counts.
+    double verify_bin_deg = 0;
   } filter;
   struct Guide {
     double smoothing_s = 0.8;

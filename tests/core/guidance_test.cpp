@@ -806,6 +806,49 @@ TEST_F(ChainGraph, TheBeliefLeansTowardTheGoalWhileThePersonWalksOn) {
   EXPECT_EQ(est[2], 4u);
 }
 
+// The person is at node 5, turned 30° from its frame, and sees a little of it; most of the view
+// is the look of node 4 (the same texture elsewhere) with none of its layout: each of those
+// matches implies another rotation. Counting every match the estimate moves to node 4; with
+// filter.verify_bin_deg only the matches that agree on one rotation count, and it stays on 5.
+TEST_F(ChainGraph, MatchesThatDisagreeOnTheRotationDoNotCount) {
+  for (const double bin : {0.0, 5.0}) {
+    Tuning t = tuning;
+    t.filter.verify_bin_deg = bin;
+    std::mt19937 rng(8);
+    NodeFilter f(*graph, t);
+    f.setRig(&rig);
+    f.reset(5);
+    FilterEstimate e;
+    for (int k = 0; k < 5; ++k) {
+      FeatureSet view(DescriptorKind::Orb, 400);
+      addTurned(revisit(places[5], rng, 0.35), 30, view);
+      const FeatureSet look = revisit(places[4], rng, 0.8);
+      for (size_t i = 0; i < look.size(); ++i) {
+        Feature ft = look.feature(i);
+        ft.camera = static_cast<uint8_t>(rng() % 4);
+        ft.x = static_cast<float>(rng() % 640);
+        view.push(ft, look.descriptor(i));
+      }
+      e = f.update(view);
+    }
+    const NodeFilter::Score *s4 = nullptr, *s5 = nullptr;
+    for (const auto& s : f.lastScores()) {
+      if (s.node == 4) s4 = &s;
+      if (s.node == 5) s5 = &s;
+    }
+    ASSERT_TRUE(s4 && s5) << bin;
+    EXPECT_GT(s4->matches, s5->matches) << bin << ": more matches to the look-alike";
+    if (bin == 0) {
+      EXPECT_EQ(s4->agreeing, -1);
+      EXPECT_EQ(e.node, 4u) << "every match counts";
+    } else {
+      EXPECT_LT(s4->agreeing, s4->matches / 4) << "the look-alike's matches scatter";
+      EXPECT_GT(s5->agreeing, s5->matches * 3 / 4) << "the place's own agree";
+      EXPECT_EQ(e.node, 5u) << "only the agreeing matches count";
+    }
+  }
+}
+
 // The person is at node 9 while the filter is sure of node 1 (a walk off the map's way, beyond
 // the 4-hop window): views of place 9 match nothing near node 1. With filter.widen_matches, a
 // weak view makes the next frames look at the vocabulary's hits too, and the estimate moves to
