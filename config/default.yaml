@@ -65,7 +65,14 @@ filter:
                           # three arrived: the lag is not what fails them. Not adopted [0, 5]
   verify_bin_deg: 0       # geometric check: only the matches that agree (within two bins this
                           # wide) on the rotation they imply count toward a node's likelihood
-                          # (a look-alike place's matches scatter); 0: all count [0, 45]
+                          # (a look-alike place's matches scatter); 0: all count. Home, tuning
+                          # seeds 100-102: 5 -> 2 of 9, 15 -> 3 of 9 against 4 (replay 101
+                          # through the kitchen door with 15; point-to-point 100 and replay
+                          # 102 lost, node accuracy 0.92 -> 0.28, 0.90 -> 0.22: a room's
+                          # walls alike match coherently under a wrong rotation, 53° off, and
+                          # the true node's matches spread by the parallax count less). Home
+                          # homing's node accuracy rose (0.36 -> 0.83 at 5) yet none arrived.
+                          # Not adopted [0, 45]
 guide:
   smoothing_s: 0.8        # cue direction time constant [0, 10]
   hysteresis_deg: 12      # belt moves to another motor only past this [0, 90]
