@@ -73,6 +73,10 @@ filter:
                           # the true node's matches spread by the parallax count less). Home
                           # homing's node accuracy rose (0.36 -> 0.83 at 5) yet none arrived.
                           # Not adopted [0, 45]
+  verify_track_deg: 0     # only the matches within this of the rotation the guidance tracks
+                          # (carried to each node through the edges' frame rotations) count
+                          # toward its likelihood: look-alike walls match under a wrong
+                          # rotation; 0: off [0, 180]
 guide:
   smoothing_s: 0.8        # cue direction time constant [0, 10]
   hysteresis_deg: 12      # belt moves to another motor only past this [0, 90]

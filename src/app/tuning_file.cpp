@@ -56,6 +56,7 @@ core::Tuning read(config::Reader& r) {
     t.filter.widen_prior = s->number("widen_prior", 1e-6, 1, t.filter.widen_prior);
     t.filter.advance_bias = s->number("advance_bias", 0, 5, t.filter.advance_bias);
     t.filter.verify_bin_deg = s->number("verify_bin_deg", 0, 45, t.filter.verify_bin_deg);
+    t.filter.verify_track_deg = s->number("verify_track_deg", 0, 180, t.filter.verify_track_deg);
   }
   if (auto s = r.optionalChild("guide")) {
     t.guide.smoothing_s = s->number("smoothing_s", 0, 10, t.guide.smoothing_s);

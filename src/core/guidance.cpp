@@ -22,6 +22,36 @@ NodeFilter::NodeFilter(const PlaceGraph& g, const Tuning& t) : g_(g), t_(t) {
   scratch_.reserve(t.features.per_camera * 16);
   scores_.reserve(t.graph.max_nodes);
   map_matches_.reserve(t.features.per_camera * 16);
+  pred_rot_.assign(t.graph.max_nodes, 0.0);
+  pred_stamp_.assign(t.graph.max_nodes, 0);
+  bfs_.reserve(t.graph.max_nodes);
+  bfs_hops_.reserve(t.graph.max_nodes);
+}
+
+void NodeFilter::predictRotations() {
+  // One BFS from the tracked node over the edges with a known frame rotation, up to a few hops
+  // past the window (the window is centred on the estimate, which may have moved on from it).
+  if (pred_node_ >= g_.size() || !g_.node(pred_node_).active()) return;
+  const int limit = t_.filter.neighbourhood_hops + 3;
+  bfs_.clear();
+  bfs_.push_back(pred_node_);
+  pred_stamp_[pred_node_] = stamp_;
+  pred_rot_[pred_node_] = 0;
+  std::vector<int>& hops = bfs_hops_;
+  hops.clear();
+  hops.push_back(0);
+  for (size_t k = 0; k < bfs_.size(); ++k) {
+    const uint32_t v = bfs_[k];
+    if (hops[k] >= limit) continue;
+    for (const Edge& e : g_.node(v).edges) {
+      if (e.to >= g_.size() || pred_stamp_[e.to] == stamp_ || std::isnan(e.frame_rotation_deg))
+        continue;
+      pred_stamp_[e.to] = stamp_;
+      pred_rot_[e.to] = pred_rot_[v] + e.frame_rotation_deg;  // yaw(to) − yaw(pred_node_)
+      bfs_.push_back(e.to);
+      hops.push_back(hops[k] + 1);
+    }
+  }
 }
 
 void NodeFilter::reset(uint32_t node) {
@@ -52,7 +82,13 @@ void NodeFilter::score(uint32_t node, const FeatureSet& obs, double& lik) {
   const Similarity s = similarity(scratch_, t_.features.min_matches);
   double m = std::isfinite(s.psi) ? s.matches : 0.0;
   int agreeing = -1;
-  if (m > 0 && rig_ && t_.filter.verify_bin_deg > 0) {
+  if (m > 0 && rig_ && use_pred_ && pred_stamp_[node] == stamp_) {
+    // γ(node) = yaw_now − yaw_node = γ(tracked node) − (yaw_node − yaw_tracked)
+    agreeing = matchesAgreeingWith(*rig_, obs, g_.node(node).features, scratch_,
+                                   wrapDeg(pred_gamma_deg_ - pred_rot_[node]),
+                                   t_.filter.verify_track_deg);
+    m = agreeing;
+  } else if (m > 0 && rig_ && t_.filter.verify_bin_deg > 0) {
     const Rotation r =
         relativeRotation(*rig_, obs, g_.node(node).features, scratch_, t_.filter.verify_bin_deg);
     agreeing = r.valid ? r.votes : 0;
@@ -99,8 +135,14 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
   // window_[local..] are the nodes beyond the local window a weak view looks at.
   const size_t local = window_.size();
   if (!global && weak_) lookWider(obs);
-  if (++stamp_ == 0) std::fill(in_window_.begin(), in_window_.end(), 0), stamp_ = 1;
+  if (++stamp_ == 0) {
+    std::fill(in_window_.begin(), in_window_.end(), 0);
+    std::fill(pred_stamp_.begin(), pred_stamp_.end(), 0);
+    stamp_ = 1;
+  }
   for (uint32_t i : window_) in_window_[i] = stamp_;
+  use_pred_ = !global && rig_ && t_.filter.verify_track_deg > 0 && pred_node_ != kNoNode;
+  if (use_pred_) predictRotations();
   // Prediction: Gaussian over hops from every node with belief.
   const double s2 = 2 * t_.filter.transition_sigma_hops * t_.filter.transition_sigma_hops;
   for (uint32_t i : window_) prior_[i] = 0;
@@ -228,6 +270,18 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
 GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   GuideStep out;
   clock_s_ += dt_s;
+  // The rotation since the last frame (tracking): it also predicts, for the filter's check of
+  // each node's matches (filter.verify_track_deg), the view's rotation against the tracked node.
+  Rotation d;
+  if (prev_obs_.size() > 0)
+    d = frameRotation(rig_, obs, prev_obs_, static_cast<float>(t_.features.ratio),
+                      t_.features.track_cone_deg,
+                      t_.features.max_turn_rate_deg_s * std::max(dt_s, 0.02), vo_matches_,
+                      t_.features.track_axis_search);
+  if (track_valid_ && d.valid)
+    filter_.setPredictedRotation(track_node_, wrapDeg(track_gamma_deg_ + d.gamma_deg));
+  else
+    filter_.setPredictedRotation(kNoNode, 0);
   const FilterEstimate est = filter_.update(obs);
   out.node = est.node;
   out.confidence = est.confidence;
@@ -242,12 +296,6 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   // known; the node's own measurement corrects the prediction when the two agree.
   bool predicted = false;
   double pred = 0;
-  Rotation d;
-  if (prev_obs_.size() > 0)
-    d = frameRotation(rig_, obs, prev_obs_, static_cast<float>(t_.features.ratio),
-                      t_.features.track_cone_deg,
-                      t_.features.max_turn_rate_deg_s * std::max(dt_s, 0.02), vo_matches_,
-                      t_.features.track_axis_search);
   if (d.valid) turned_deg_ = wrapDeg(turned_deg_ + d.gamma_deg);
   out.turned_deg = turned_deg_;
   if (track_valid_ && prev_obs_.size() > 0) {

@@ -31,6 +31,12 @@ class NodeFilter {
   // The rig's bearing model, for the geometric check of the matches (filter.verify_bin_deg);
   // without one every match counts.
   void setRig(const RigModel* rig) { rig_ = rig; }
+  // The rotation of the view the next update compares, relative to `node`'s frame, as tracked
+  // (filter.verify_track_deg); kNoNode: none known.
+  void setPredictedRotation(uint32_t node, double gamma_deg) {
+    pred_node_ = node;
+    pred_gamma_deg_ = gamma_deg;
+  }
   // The goal the person is led to, for the directed motion prior (filter.advance_bias): hop
   // counts to it are taken once, here; kNoNode: none.
   void setGoal(uint32_t goal);
@@ -57,6 +63,15 @@ class NodeFilter {
   const Tuning& t_;
   const Vocabulary* vocab_ = nullptr;
   const RigModel* rig_ = nullptr;
+  uint32_t pred_node_ = kNoNode;
+  double pred_gamma_deg_ = 0;
+  // Per node, the rotation predicted for this update (valid where pred_stamp_ == stamp_): one
+  // bounded BFS from pred_node_ composing the edges' frame rotations.
+  std::vector<double> pred_rot_;
+  std::vector<uint32_t> pred_stamp_, bfs_;
+  std::vector<int> bfs_hops_;
+  bool use_pred_ = false;  // this update checks the matches against pred_rot_
+  void predictRotations();
   std::vector<Vocabulary::Hit> hits_;
   std::vector<double> belief_, prior_, lik_;
   std::vector<int> goal_hops_;  // per node, hops to the goal (-1: unreachable or no goal)

@@ -273,6 +273,20 @@ Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const Feat
   return r;
 }
 
+int matchesAgreeingWith(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
+                        const std::vector<Match>& matches, double expected_deg, double tol_deg) {
+  if (!rig.valid()) return 0;
+  int n = 0;
+  for (const auto& m : matches) {
+    const Feature& fn = now.feature(m.a);
+    const Feature& ft = then.feature(m.b);
+    const double g =
+        rig.cameras[ft.camera].bearingDeg(ft.x) - rig.cameras[fn.camera].bearingDeg(fn.x);
+    n += std::fabs(wrapDeg(g - expected_deg)) <= tol_deg;
+  }
+  return n;
+}
+
 Rotation walkAxisRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
                           const std::vector<Match>& matches, double axis_cone_deg) {
   Rotation d = relativeRotation(rig, now, then, matches, 2.0, axis_cone_deg);

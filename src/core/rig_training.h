@@ -61,6 +61,11 @@ Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const Feat
                           const std::vector<Match>& matches, double bin_deg = 2.0,
                           double axis_cone_deg = 90.0);
 
+// How many of the matches imply a rotation (as relativeRotation measures it per match) within
+// tol_deg of expected_deg.
+int matchesAgreeingWith(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
+                        const std::vector<Match>& matches, double expected_deg, double tol_deg);
+
 // relativeRotation along the walk's axis, not taken to be the body's: a person sliding along a
 // wall, or turned while stepping through a door, walks at an angle to where they face, and the
 // features straight ahead then move with every step (office-loop replay 102: 1° a frame too far

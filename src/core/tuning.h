@@ -69,6 +69,13 @@ struct Tuning {
     // texture seen elsewhere: the two ends of a corridor) imply rotations scattered around the
     // circle; those to the same place agree up to the parallax. 0: every match counts.
     double verify_bin_deg = 0;
+    // A check of each node's matches against the rotation the guidance tracks: the tracked γ
+    // (frame to frame since the last node, carried to each window node through the edges'
+    // frame rotations) predicts the rotation the node's true matches imply; only the matches
+    // within this of it count toward the likelihood. A room's walls alike match coherently,
+    // but under a rotation tens of degrees off (home: 53°), which verify_bin_deg cannot tell.
+    // A node with no known rotation path is not checked. 0: off.
+    double verify_track_deg = 0;
   } filter;
   struct Guide {
     double smoothing_s = 0.8;

@@ -849,6 +849,66 @@ TEST_F(ChainGraph, MatchesThatDisagreeOnTheRotationDoNotCount) {
   }
 }
 
+// Node 2 holds twice node 1's look, but turned by 90° (a room's walls alike: the view matches it
+// coherently, under a rotation 90° off); every frame rotation along 0-1-2 is 0. The person is at
+// node 1 facing as it did. Counting every match, or without a tracked rotation, the estimate
+// moves to node 2; with filter.verify_track_deg and the tracked rotation (0 against node 1),
+// only node 1's matches agree with the rotation predicted for them, and it stays on node 1.
+TEST(NodeFilterTrackCheck, MatchesUnderAWrongRotationDoNotCount) {
+  Tuning t;
+  t.graph.max_nodes = 8;
+  t.features.per_camera = 50;
+  std::mt19937 rng(31);
+  const FeatureSet other = place(rng), look = place(rng);
+  std::vector<Node> nodes(3);
+  nodes[0].features = other;
+  nodes[1].features = FeatureSet(DescriptorKind::Orb, look.size());
+  nodes[2].features = FeatureSet(DescriptorKind::Orb, look.size());
+  for (size_t i = 0; i < look.size(); ++i) {
+    if (i < look.size() / 2) nodes[1].features.push(look.feature(i), look.descriptor(i));
+    Feature f = look.feature(i);
+    f.camera = static_cast<uint8_t>((f.camera + 1) % 4);
+    nodes[2].features.push(f, look.descriptor(i));
+  }
+  for (uint32_t i = 0; i < 3; ++i) {
+    nodes[i].id = i;
+    nodes[i].created_s = i;
+    if (i > 0) nodes[i].edges.push_back({i - 1, 180.0, 0.0});
+    if (i < 2) nodes[i].edges.push_back({i + 1, 0.0, 0.0});
+  }
+  PlaceGraph g(t, DescriptorKind::Orb);
+  g.restore(nodes);
+  const RigModel rig = flatRig();
+  struct Variant {
+    double tol;
+    bool predicted;
+    uint32_t expect;
+  };
+  for (const Variant v : {Variant{0, true, 2}, Variant{20, false, 2}, Variant{20, true, 1}}) {
+    Tuning tv = t;
+    tv.filter.verify_track_deg = v.tol;
+    NodeFilter f(g, tv);
+    f.setRig(&rig);
+    f.reset(1);
+    FilterEstimate e;
+    for (int k = 0; k < 3; ++k) {
+      f.setPredictedRotation(v.predicted ? 1 : kNoNode, 0.0);
+      e = f.update(revisit(look, rng, 0.8));
+    }
+    EXPECT_EQ(e.node, v.expect) << v.tol << " " << v.predicted;
+    for (const auto& s : f.lastScores()) {
+      const bool checked = v.tol > 0 && v.predicted;
+      if (!checked) {
+        EXPECT_EQ(s.agreeing, -1) << "not checked";
+      } else if (s.node == 2) {
+        EXPECT_LT(s.agreeing, 5) << "90° off";
+      } else if (s.node == 1) {
+        EXPECT_GT(s.agreeing, s.matches * 9 / 10);
+      }
+    }
+  }
+}
+
 // The person is at node 9 while the filter is sure of node 1 (a walk off the map's way, beyond
 // the 4-hop window): views of place 9 match nothing near node 1. With filter.widen_matches, a
 // weak view makes the next frames look at the vocabulary's hits too, and the estimate moves to
