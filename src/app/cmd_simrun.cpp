@@ -535,11 +535,11 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           gs.goal_parallax_p80_deg);
     if (trace && nav.guide())
       for (const auto& sc : nav.guide()->filter().lastScores())
-        std::fprintf(stderr, "    node %u (%.1f m away): %d matches of %zu, psi %.1f, lik %.1f, agree %d\n",
-                     sc.node,
-                     std::hypot(node_pose[sc.node].x - p.x_m, node_pose[sc.node].y - p.y_m),
-                     sc.matches, nav.graph().node(sc.node).features.size(), sc.psi, sc.likelihood,
-                     sc.agreeing);
+        std::fprintf(
+            stderr, "    node %u (%.1f m away): %d matches of %zu, psi %.1f, lik %.1f, agree %d\n",
+            sc.node, std::hypot(node_pose[sc.node].x - p.x_m, node_pose[sc.node].y - p.y_m),
+            sc.matches, nav.graph().node(sc.node).features.size(), sc.psi, sc.likelihood,
+            sc.agreeing);
     person.feel(t, readBelt(*st, belt_az));
     if (gs.cue.kind == core::CueKind::Arrived) {
       arrived = true;

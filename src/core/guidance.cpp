@@ -84,13 +84,15 @@ void NodeFilter::score(uint32_t node, const FeatureSet& obs, double& lik) {
   int agreeing = -1;
   if (m > 0 && rig_ && use_pred_ && pred_stamp_[node] == stamp_) {
     // γ(node) = yaw_now − yaw_node = γ(tracked node) − (yaw_node − yaw_tracked)
-    agreeing = matchesAgreeingWith(*rig_, obs, g_.node(node).features, scratch_,
-                                   wrapDeg(pred_gamma_deg_ - pred_rot_[node]),
-                                   t_.filter.verify_track_deg);
+    agreeing =
+        matchesAgreeingWith(*rig_, obs, g_.node(node).features, scratch_,
+                            wrapDeg(pred_gamma_deg_ - pred_rot_[node]), t_.filter.verify_track_deg);
     m = agreeing;
-  } else if (m > 0 && rig_ && t_.filter.verify_bin_deg > 0) {
-    const Rotation r =
-        relativeRotation(*rig_, obs, g_.node(node).features, scratch_, t_.filter.verify_bin_deg);
+  } else if (m > 0 && rig_ && (use_pred_ || t_.filter.verify_bin_deg > 0)) {
+    // (A node with no known rotation path from the tracked one is checked about its own peak,
+    // the window as wide: left unchecked, it kept every match and outweighed the checked.)
+    const double bin = use_pred_ ? t_.filter.verify_track_deg / 2 : t_.filter.verify_bin_deg;
+    const Rotation r = relativeRotation(*rig_, obs, g_.node(node).features, scratch_, bin);
     agreeing = r.valid ? r.votes : 0;
     m = agreeing;
   }

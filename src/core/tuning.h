@@ -74,7 +74,8 @@ struct Tuning {
     // frame rotations) predicts the rotation the node's true matches imply; only the matches
     // within this of it count toward the likelihood. A room's walls alike match coherently,
     // but under a rotation tens of degrees off (home: 53°), which verify_bin_deg cannot tell.
-    // A node with no known rotation path is not checked. 0: off.
+    // A node with no known rotation path is checked as verify_bin_deg checks, about its own
+    // peak, within as much. 0: off.
     double verify_track_deg = 0;
   } filter;
   struct Guide {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <tuple>
 
@@ -907,6 +908,24 @@ TEST(NodeFilterTrackCheck, MatchesUnderAWrongRotationDoNotCount) {
       }
     }
   }
+  // With the rotation between nodes 1 and 2 unknown, node 2 is checked about its own peak.
+  nodes[1].edges[1].frame_rotation_deg = std::numeric_limits<double>::quiet_NaN();
+  nodes[2].edges[0].frame_rotation_deg = std::numeric_limits<double>::quiet_NaN();
+  g.restore(nodes);
+  Tuning tv = t;
+  tv.filter.verify_track_deg = 20;
+  NodeFilter f(g, tv);
+  f.setRig(&rig);
+  f.reset(1);
+  f.setPredictedRotation(1, 0.0);
+  f.update(revisit(look, rng, 0.8));
+  bool seen = false;
+  for (const auto& s : f.lastScores())
+    if (s.node == 2) {
+      seen = true;
+      EXPECT_GT(s.agreeing, s.matches * 9 / 10) << "coherent about its own peak";
+    }
+  EXPECT_TRUE(seen);
 }
 
 // The person is at node 9 while the filter is sure of node 1 (a walk off the map's way, beyond
