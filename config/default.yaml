@@ -76,7 +76,14 @@ filter:
   verify_track_deg: 0     # only the matches within this of the rotation the guidance tracks
                           # (carried to each node through the edges' frame rotations) count
                           # toward its likelihood: look-alike walls match under a wrong
-                          # rotation; 0: off [0, 180]
+                          # rotation; 0: off. 30, tuning seeds 100-102: 19 of 27 against 20:
+                          # office-loop 9 of 9 against 8 (point-to-point 102 home 0.22 m, it
+                          # had said "arrived" 2.41 m out; homings 101, 102 in 161, 135 s
+                          # against 265, 250 s; node accuracy 95 %), atrium 7 against 8
+                          # (replay 101 lost 2.3 m out), home 3 against 4 (replay 101 through
+                          # the kitchen door; point-to-point 100 and replay 102 lost, node
+                          # accuracy 0.92 -> 0.29, 0.90 -> 0.28). 60: home 3 of 9 (homing
+                          # 100 "arrived" 4.2 m out). Not adopted [0, 180]
 guide:
   smoothing_s: 0.8        # cue direction time constant [0, 10]
   hysteresis_deg: 12      # belt moves to another motor only past this [0, 90]
