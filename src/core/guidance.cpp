@@ -37,19 +37,18 @@ void NodeFilter::predictRotations() {
   bfs_.push_back(pred_node_);
   pred_stamp_[pred_node_] = stamp_;
   pred_rot_[pred_node_] = 0;
-  std::vector<int>& hops = bfs_hops_;
-  hops.clear();
-  hops.push_back(0);
+  bfs_hops_.clear();
+  bfs_hops_.push_back(0);
   for (size_t k = 0; k < bfs_.size(); ++k) {
     const uint32_t v = bfs_[k];
-    if (hops[k] >= limit) continue;
+    if (bfs_hops_[k] >= limit) continue;
     for (const Edge& e : g_.node(v).edges) {
       if (e.to >= g_.size() || pred_stamp_[e.to] == stamp_ || std::isnan(e.frame_rotation_deg))
         continue;
       pred_stamp_[e.to] = stamp_;
       pred_rot_[e.to] = pred_rot_[v] + e.frame_rotation_deg;  // yaw(to) − yaw(pred_node_)
       bfs_.push_back(e.to);
-      hops.push_back(hops[k] + 1);
+      bfs_hops_.push_back(bfs_hops_[k] + 1);
     }
   }
 }
@@ -82,7 +81,7 @@ void NodeFilter::score(uint32_t node, const FeatureSet& obs, double& lik) {
   const Similarity s = similarity(scratch_, t_.features.min_matches);
   double m = std::isfinite(s.psi) ? s.matches : 0.0;
   int agreeing = -1;
-  if (m > 0 && rig_ && use_pred_ && pred_stamp_[node] == stamp_) {
+  if (m > 0 && use_pred_ && pred_stamp_[node] == stamp_) {  // (use_pred_: with a rig)
     // γ(node) = yaw_now − yaw_node = γ(tracked node) − (yaw_node − yaw_tracked)
     agreeing =
         matchesAgreeingWith(*rig_, obs, g_.node(node).features, scratch_,

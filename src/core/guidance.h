@@ -28,8 +28,8 @@ class NodeFilter {
   // With a vocabulary, relocalization compares against its best hits and their neighbours
   // instead of every node.
   void setVocabulary(const Vocabulary* v) { vocab_ = v; }
-  // The rig's bearing model, for the geometric check of the matches (filter.verify_bin_deg);
-  // without one every match counts.
+  // The rig's bearing model, for the checks of the matches (filter.verify_bin_deg,
+  // filter.verify_track_deg); without one every match counts.
   void setRig(const RigModel* rig) { rig_ = rig; }
   // The rotation of the view the next update compares, relative to `node`'s frame, as tracked
   // (filter.verify_track_deg); kNoNode: none known.
