@@ -91,6 +91,16 @@ guide:
   gamma_gate_deg: 15      # a node's rotation is used when within this of the tracked one [1, 180]
   gamma_gain: 0.15        # share of the disagreement corrected per frame [0, 1]
                           # (both also correct the rotation tracked while recording)
+  gamma_reanchor_frames: 0  # re-anchoring: within 3x this many frames after a jump of the
+                          # estimate of two hops or more, when the last this many confident
+                          # measurements of the node's rotation mostly agree
+                          # (gamma_reanchor_share within gamma_gate_deg of their median) on a
+                          # disagreement past the gate, the tracked rotation takes it at once
+                          # (a jump carries it along the edges' frame rotations, whose errors
+                          # add up: home homing 101, 38° off after a two-hop jump at a corner,
+                          # held there by measurements that now and then fell within the
+                          # gate); 0: off [0, 64]
+  gamma_reanchor_share: 0.8  # [0.5, 1]
   homing_weight: 0        # reactive heading (Şahin) toward the next via point's view, blended
                           # with departure − γ at this weight; 0: off (not yet an improvement
                           # in the worlds) [0, 100]

@@ -64,6 +64,10 @@ core::Tuning read(config::Reader& r) {
     t.guide.arrive_confidence = s->number("arrive_confidence", 0, 1, t.guide.arrive_confidence);
     t.guide.gamma_gate_deg = s->number("gamma_gate_deg", 1, 180, t.guide.gamma_gate_deg);
     t.guide.gamma_gain = s->number("gamma_gain", 0, 1, t.guide.gamma_gain);
+    t.guide.gamma_reanchor_frames =
+        static_cast<int>(s->integer("gamma_reanchor_frames", 0, 64, t.guide.gamma_reanchor_frames));
+    t.guide.gamma_reanchor_share =
+        s->number("gamma_reanchor_share", 0.5, 1, t.guide.gamma_reanchor_share);
     t.guide.homing_weight = s->number("homing_weight", 0, 100, t.guide.homing_weight);
     t.guide.homing_min_consistency =
         s->number("homing_min_consistency", 0, 1, t.guide.homing_min_consistency);

@@ -247,6 +247,8 @@ void Guide::setGoal(uint32_t goal) {
   detour_until_s_ = -1;
   detour_legs_ = 0;
   window_turn_deg_ = 0;
+  innov_n_ = innov_at_ = 0;
+  since_jump_ = -1;
   track_valid_ = false;
   have_dir_ = false;
   arrive_frames_ = beside_frames_ = lost_frames_ = 0;
@@ -266,6 +268,33 @@ GuideStep Guide::step(const FeatureSet& obs, double dt_s) {
   const GuideStep out = stepOnce(obs, dt_s);
   filter_.setAdvancing(out.cue.kind == CueKind::Go && !view_still_ && clock_s_ >= retreat_until_s_);
   return out;
+}
+
+bool Guide::reanchor(double innovation_deg, double& shift) {
+  const int n = std::min(t_.guide.gamma_reanchor_frames, kMaxReanchor);
+  innov_[innov_at_] = innovation_deg;
+  innov_at_ = (innov_at_ + 1) % n;
+  if (innov_n_ < n) ++innov_n_;
+  if (innov_n_ < n) return false;
+  // The circular median (the member with the least summed distance to the others: n ≤ 64).
+  double best = 0, best_cost = 1e300;
+  for (int i = 0; i < n; ++i) {
+    double cost = 0;
+    for (int j = 0; j < n; ++j) cost += std::fabs(wrapDeg(innov_[j] - innov_[i]));
+    if (cost < best_cost) best_cost = cost, best = innov_[i];
+  }
+  if (std::fabs(best) <= t_.guide.gamma_gate_deg) return false;
+  int near = 0;
+  double sum = 0;
+  for (int j = 0; j < n; ++j) {
+    const double d = wrapDeg(innov_[j] - best);
+    if (std::fabs(d) <= t_.guide.gamma_gate_deg) ++near, sum += d;
+  }
+  if (near < t_.guide.gamma_reanchor_share * n) return false;
+  shift = wrapDeg(best + sum / near);
+  innov_n_ = 0;  // the disagreements were with the old anchor
+  since_jump_ = -1;
+  return true;
 }
 
 GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
@@ -309,20 +338,34 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
         // and all (home: 33° off after a jump between the two sides of a merged doorway).
         const double r =
             g_.pathRotation(track_node_, est.node, static_cast<size_t>(t_.guide.track_jump_hops));
-        if (std::isfinite(r))
+        if (std::isfinite(r)) {
           pred -= r;
-        else
+          // A jump of two hops or more arms the re-anchoring (guide.gamma_reanchor_frames).
+          if (t_.guide.gamma_reanchor_frames > 0 && !g_.edge(track_node_, est.node))
+            since_jump_ = 0, innov_n_ = 0;
+        } else {
           predicted = false;
+        }
       }
     }
   }
+  if (since_jump_ >= 0 && ++since_jump_ > 3 * t_.guide.gamma_reanchor_frames)
+    since_jump_ = -1;  // long after the jump: the tracked γ is trusted again
   const bool meas_ok = meas.valid && meas.votes >= 5;
   if (meas.valid) out.meas_gamma_deg = meas.gamma_deg, out.meas_votes = meas.votes;
   const bool meas_strong = meas.confident();
   double gamma = 0;
   bool gamma_ok = false;
-  if (predicted && meas_strong &&
-      std::fabs(wrapDeg(meas.gamma_deg - pred)) <= t_.guide.gamma_gate_deg) {
+  double shift = 0;
+  if (!predicted) innov_n_ = 0;  // a new anchor: earlier disagreements were with another
+  if (predicted && meas_strong && since_jump_ >= 0 &&
+      reanchor(wrapDeg(meas.gamma_deg - pred), shift)) {
+    gamma = wrapDeg(pred + shift);
+    gamma_ok = true;
+    rejected_ = 0;
+    out.gamma_source = 4;
+  } else if (predicted && meas_strong &&
+             std::fabs(wrapDeg(meas.gamma_deg - pred)) <= t_.guide.gamma_gate_deg) {
     gamma = wrapDeg(pred + t_.guide.gamma_gain * wrapDeg(meas.gamma_deg - pred));
     gamma_ok = true;
     rejected_ = 0;

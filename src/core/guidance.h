@@ -116,7 +116,8 @@ struct GuideStep {
   double retreat_parallax_p80_deg = -1;  // ... its 80th percentile
   double moved_share = -1;  // share of the view matched again in the view blocked_s ago
   // Where γ came from: 0 none, 1 the tracked prediction corrected by the node, 2 the prediction
-  // alone, 3 the node's measurement alone.
+  // alone, 3 the node's measurement alone, 4 re-anchored on the node's recent measurements
+  // (guide.gamma_reanchor_frames).
   int gamma_source = 0;
   double meas_gamma_deg = 0;  // the node's own measurement of γ (meas_votes 0: none)
   int meas_votes = 0;
@@ -240,6 +241,14 @@ class Guide {
   double detour_until_s_ = -1;  // this leg turns aside until then
   int detour_legs_ = 0;         // legs since the last step
   double detour_sign_ = -1;     // the side of the last leg (+1 left)
+  // guide.gamma_reanchor_frames: the last confident measurements' disagreements with the
+  // tracked γ (a ring), and how many.
+  static constexpr int kMaxReanchor = 64;
+  double innov_[kMaxReanchor] = {};
+  int innov_n_ = 0, innov_at_ = 0;
+  int since_jump_ = -1;  // frames since a jump of two hops or more armed it (-1: not armed)
+  // Adds a disagreement; true with `shift` set when the ring, full, agrees on one past the gate.
+  bool reanchor(double innovation_deg, double& shift);
   bool track_valid_ = false;
   double track_gamma_deg_ = 0;
   uint32_t track_node_ = kNoNode;

@@ -84,6 +84,16 @@ struct Tuning {
     double arrive_confidence = 0.5;
     double gamma_gate_deg = 15;  // node measurement accepted within this of the tracked γ
     double gamma_gain = 0.15;    // share of the disagreement corrected per frame
+    // Re-anchoring: within 3× this many frames after a jump of the estimate of two hops or
+    // more, when the last this many confident node measurements (the frames without one do not
+    // count) mostly agree with each other on a disagreement with the tracked γ past
+    // gamma_gate_deg, the tracked γ takes it at once. A jump carries γ along the edges' frame
+    // rotations, whose errors add up (home: 38° off after a two-hop jump at a corner); one
+    // noisy measurement that happens to fall within the gate no longer restarts the wait.
+    // Anywhere else, a run of agreeing measurements against the tracked γ is more often a
+    // wrong peak that persists (office-loop corridors). 0: off.
+    int gamma_reanchor_frames = 0;
+    double gamma_reanchor_share = 0.8;  // ... share of them within gamma_gate_deg of their median
     // Reactive heading (Şahin) toward the next via point's view, blended with departure − γ:
     // its weight relative to the departure bearing (0: off), and the least consistency
     // (|Σ u_ij| / pairs) and matches it needs to count.

@@ -1311,3 +1311,58 @@ TEST_F(ChainGraph, AFrameOnACloseNeighbourDoesNotBreakTheRunAtTheSpot) {
   EXPECT_EQ(walk(1.0, {8, 8, 9, 9}), 0) << "the neighbour is not close: its frames break the run";
   EXPECT_EQ(walk(3.5, {8, 9, 9, 9}), 0) << "the neighbour has most of the frames: not there";
 }
+
+// A jump of the estimate carries γ along the edges' frame rotations; one measured 40° wrong
+// (an error of the recording's tracking) leaves the tracked γ 40° off where the estimate lands,
+// whose own measurement says so on every frame. The old rule waits 30 rejected frames for it;
+// with guide.gamma_reanchor_frames the tracked γ takes it once that many agree, after a jump of
+// two hops (not after a step along one edge: a run of measurements against the tracked γ there
+// is more often a wrong peak that persists).
+TEST_F(ChainGraph, ReanchorsTheTrackedRotationAfterAJump) {
+  std::vector<Node> nodes = graph->nodes();
+  auto setRotation = [&](uint32_t a, uint32_t b, double deg) {
+    for (Edge& e : nodes[a].edges)
+      if (e.to == b) e.frame_rotation_deg = deg;
+    for (Edge& e : nodes[b].edges)
+      if (e.to == a) e.frame_rotation_deg = -deg;
+  };
+  setRotation(4, 5, 40);  // truly 0: the places' views are not turned
+  setRotation(5, 6, 0);
+  PlaceGraph wrong(tuning, DescriptorKind::Orb);
+  wrong.restore(nodes);
+  // Walks 0..4, then on to `to`; the frames at `to` until γ is within 5° of the truth (0): -1
+  // when it stayed 40° off for 20 frames, -3 when the wrong rotation was not carried.
+  auto framesToSettle = [&](int reanchor, uint32_t to) {
+    Tuning t = tuning;
+    t.guide.gamma_reanchor_frames = reanchor;
+    Guide g(wrong, rig, t);
+    g.start(0, 11);
+    std::mt19937 rng(21);
+    for (uint32_t n : {0u, 1u, 2u, 3u, 4u})
+      for (int k = 0; k < 4; ++k) g.step(revisit(places[n], rng, 0.9), 0.1);
+    // On the way the view holds both for a moment (the rotation frame to frame needs a view
+    // shared with the last frame).
+    for (int k = 0; k < 2; ++k) {
+      const FeatureSet a = revisit(places[4], rng, 0.9), b = revisit(places[to], rng, 0.9);
+      FeatureSet both(DescriptorKind::Orb, a.size() + b.size());
+      for (const FeatureSet* v : {&a, &b})
+        for (size_t i = 0; i < v->size(); ++i) both.push(v->feature(i), v->descriptor(i));
+      g.step(both, 0.1);
+    }
+    bool carried = false;
+    for (int k = 1; k <= 20; ++k) {
+      const GuideStep s = g.step(revisit(places[to], rng, 0.9), 0.1);
+      if (s.node != to) continue;
+      if (!s.gamma_valid) return -2;
+      if (std::fabs(wrapDeg(s.gamma_deg + 40.0)) < 3.0) carried = true;
+      if (carried && std::fabs(s.gamma_deg) < 5.0) return k;
+    }
+    return carried ? -1 : -3;
+  };
+  EXPECT_EQ(framesToSettle(0, 6), -1) << "the old rule waits 30 frames";
+  const int with = framesToSettle(10, 6);
+  // Ten measurements that agree: the frames seeing both places count among them.
+  EXPECT_GE(with, 5) << "not on the first disagreeing frames";
+  EXPECT_LE(with, 10);
+  EXPECT_EQ(framesToSettle(10, 5), -1) << "one step along an edge does not arm it";
+}
