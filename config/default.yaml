@@ -28,7 +28,12 @@ graph:
                           # is more than this off the way walked; else straight behind (home
                           # seed 100: two ways back 31-33° off the true bearing, at 15° of
                           # turn). 10, tuning seeds 100-102: 20 of 27 either way (home homing
-                          # 102 3.8 -> 5.2 m out): not adopted [0, 180]
+                          # 102 3.8 -> 5.2 m out): not adopted. 0 (always turned): on home
+                          # homing 100's map the ways back's error falls from a median of 9.5°
+                          # (max 33°) to 5.7° (max 22°), yet home's tuning seeds give 3 of 9
+                          # against 4 (point-to-point 100 lost 3.1 m out; homing's node
+                          # accuracy 0.36/0.26/0.77 -> 0.48/0.59/0.53, none home): not adopted
+                          # [0, 180]
   max_node_interval_s: 0  # a new node at least this often (s) however little the view changed
                           # (open halls: nodes 7-16 m apart, a turn's node took over metres
                           # early); 0: off. 2 s, tuning seeds: atrium 7 -> 8 of 9, office-loop
@@ -99,7 +104,14 @@ guide:
                           # (a jump carries it along the edges' frame rotations, whose errors
                           # add up: home homing 101, 38° off after a two-hop jump at a corner,
                           # held there by measurements that now and then fell within the
-                          # gate); 0: off [0, 64]
+                          # gate); 0: off. 10, tuning seeds 100-102: 14 of 25 runs against 18
+                          # with it off (home 3 of 9 against 4: homing 101 ends 2.9 m out
+                          # against 6.6, but point-to-point 101 is not home in time; office-
+                          # loop 5 of 9 against 8: homings 101, 102 and replay 102, near the
+                          # time limit with it off, run out of it; atrium 6 of 7 run: replay
+                          # 101 "arrived" 2.05 m out). Armed everywhere, not only after a jump:
+                          # office-loop 6 of 9 (homing 100 led into a side room). Not adopted
+                          # [0, 64]
   gamma_reanchor_share: 0.8  # [0.5, 1]
   homing_weight: 0        # reactive heading (Şahin) toward the next via point's view, blended
                           # with departure − γ at this weight; 0: off (not yet an improvement
