@@ -34,6 +34,11 @@ graph:
                           # against 4 (point-to-point 100 lost 3.1 m out; homing's node
                           # accuracy 0.36/0.26/0.77 -> 0.48/0.59/0.53, none home): not adopted
                           # [0, 180]
+  new_node_turn_deg: 0    # a new node once the body has turned this far from the last node's
+                          # frame: in a hall a turn barely changes the view, and an edge round
+                          # a corner led along its chord, across what the walk went round
+                          # (mezzanine homing 101: held 130 s, then for good, at the library's
+                          # reading tables, on an L of 16 m between two nodes); 0: off [0, 180]
   max_node_interval_s: 0  # a new node at least this often (s) however little the view changed
                           # (open halls: nodes 7-16 m apart, a turn's node took over metres
                           # early); 0: off. 2 s, tuning seeds: atrium 7 -> 8 of 9, office-loop

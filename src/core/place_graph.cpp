@@ -63,7 +63,12 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
   const bool moved_on = r.sim.matches < t_.graph.new_node_overlap * ref_matches_;
   const bool long_since =
       t_.graph.max_node_interval_s > 0 && t_s - last_made_s_ >= t_.graph.max_node_interval_s;
-  if ((r.sim.psi > t_.graph.new_node_similarity || unrelated || moved_on || long_since) &&
+  // A turn: the body has turned this far from the last node's frame (tracked up to the last
+  // frame). In a hall the view barely changes when the walk turns a corner, and an edge round
+  // the corner would lead along its chord, across whatever the walk went round.
+  const bool turned = t_.graph.new_node_turn_deg > 0 && track_valid_ &&
+                      std::fabs(track_deg_) > t_.graph.new_node_turn_deg;
+  if ((r.sim.psi > t_.graph.new_node_similarity || unrelated || moved_on || long_since || turned) &&
       !full()) {
     // The rotation between the two frames: the tracked one, else this frame's own (weak) one.
     const bool known = updateTrack(obs, t_s, rot, rig);

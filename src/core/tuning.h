@@ -42,6 +42,11 @@ struct Tuning {
     // The way back along an edge is turned by the tracked frame rotation only when that is
     // more than this off the way walked (a clear turn); else it is straight behind.
     double back_turn_deg = 20;
+    // A new node once the body has turned this far from the last node's frame: in a hall a
+    // turn barely changes the view, and the edge round a corner led along its chord, across
+    // what the walk went round (mezzanine: an L of 16 m round the library's reading tables).
+    // 0: off.
+    double new_node_turn_deg = 0;
   } graph;
   struct Filter {
     int neighbourhood_hops = 4;

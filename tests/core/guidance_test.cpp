@@ -420,6 +420,30 @@ TEST_F(PlaceGraphEdges, ANodeAtLeastEveryIntervalWhileTheViewChangesLittle) {
   }
 }
 
+// In a hall a turn barely changes the view: the edge round a corner led along its chord. With
+// graph.new_node_turn_deg a node is made once the body has turned that far from the last one's
+// frame, and its edge's frame rotation is the turn.
+TEST_F(PlaceGraphEdges, ANodeAtATurnWhileTheViewChangesLittle) {
+  for (const double turn : {0.0, 35.0}) {
+    tuning.graph.new_node_turn_deg = turn;
+    ASSERT_NO_FATAL_FAILURE(startAt(100, 16));
+    for (int k = 1; k <= 6; ++k) {  // turning left, 10° a frame, the same place in view
+      FeatureSet view(DescriptorKind::Orb, p.size());
+      addTurned(revisit(p, rng, 0.95), 10.0 * k, view);
+      graph->observe(view, 0.3 + 0.1 * k, rig);
+    }
+    if (turn == 0) {
+      EXPECT_EQ(graph->size(), 1u) << "the same place: no new node";
+      continue;
+    }
+    // 35° passed on the 4th frame (the turn tracked as of the frame before): a node on the 5th.
+    ASSERT_EQ(graph->size(), 2u);
+    const Edge* fwd = graph->edge(0, 1);
+    ASSERT_TRUE(fwd && graph->edge(1, 0));
+    EXPECT_NEAR(fwd->frame_rotation_deg, 50.0, 3.0);
+  }
+}
+
 // A person held by a wall (a step beside the taught path, the way on pointing through the wall)
 // sees the same view while the belt says go: after guide.blocked_s the belt leads back to the
 // node's own spot instead of on into the wall.
