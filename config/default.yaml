@@ -38,7 +38,17 @@ graph:
                           # frame: in a hall a turn barely changes the view, and an edge round
                           # a corner led along its chord, across what the walk went round
                           # (mezzanine homing 101: held 130 s, then for good, at the library's
-                          # reading tables, on an L of 16 m between two nodes); 0: off [0, 180]
+                          # reading tables, on an L of 16 m between two nodes); 0: off. 45:
+                          # mezzanine homing 101 goes round the upper desk now, but is held at
+                          # the lower one and then at the library's south wall beside C2's
+                          # door, 111 m out (124 m off); home 0 of 9 against 4 (node accuracy
+                          # 51 %, 34 nodes against 23-26: nodes on the spot at every turn).
+                          # Not adopted [0, 180]
+  new_node_turn_min_s: 0  # ... when the last node is at least this old (s): in small rooms the
+                          # nodes are a second apart and turn on the spot. 3 with the turn at
+                          # 45: home 2 of 9 against 4 (seed 100's map unchanged and its runs
+                          # the same; seed 102's one node more, point-to-point 102 ends 1.9 m
+                          # out, and point-to-point 101 is lost). Not adopted [0, 600]
   max_node_interval_s: 0  # a new node at least this often (s) however little the view changed
                           # (open halls: nodes 7-16 m apart, a turn's node took over metres
                           # early); 0: off. 2 s, tuning seeds: atrium 7 -> 8 of 9, office-loop

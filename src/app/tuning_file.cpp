@@ -38,6 +38,8 @@ core::Tuning read(config::Reader& r) {
         s->integer("finish_min_frames", 0, 1000, static_cast<long>(t.graph.finish_min_frames)));
     t.graph.back_turn_deg = s->number("back_turn_deg", 0, 180, t.graph.back_turn_deg);
     t.graph.new_node_turn_deg = s->number("new_node_turn_deg", 0, 180, t.graph.new_node_turn_deg);
+    t.graph.new_node_turn_min_s =
+        s->number("new_node_turn_min_s", 0, 600, t.graph.new_node_turn_min_s);
     t.graph.max_node_interval_s =
         s->number("max_node_interval_s", 0, 600, t.graph.max_node_interval_s);
     t.graph.features_per_node = static_cast<size_t>(

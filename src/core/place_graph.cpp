@@ -67,7 +67,8 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
   // frame). In a hall the view barely changes when the walk turns a corner, and an edge round
   // the corner would lead along its chord, across whatever the walk went round.
   const bool turned = t_.graph.new_node_turn_deg > 0 && track_valid_ &&
-                      std::fabs(track_deg_) > t_.graph.new_node_turn_deg;
+                      std::fabs(track_deg_) > t_.graph.new_node_turn_deg &&
+                      t_s - last_made_s_ >= t_.graph.new_node_turn_min_s;
   if ((r.sim.psi > t_.graph.new_node_similarity || unrelated || moved_on || long_since || turned) &&
       !full()) {
     // The rotation between the two frames: the tracked one, else this frame's own (weak) one.

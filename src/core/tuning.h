@@ -47,6 +47,7 @@ struct Tuning {
     // what the walk went round (mezzanine: an L of 16 m round the library's reading tables).
     // 0: off.
     double new_node_turn_deg = 0;
+    double new_node_turn_min_s = 0;  // ... when the last node is at least this old (s)
   } graph;
   struct Filter {
     int neighbourhood_hops = 4;

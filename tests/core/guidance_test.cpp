@@ -422,18 +422,23 @@ TEST_F(PlaceGraphEdges, ANodeAtLeastEveryIntervalWhileTheViewChangesLittle) {
 
 // In a hall a turn barely changes the view: the edge round a corner led along its chord. With
 // graph.new_node_turn_deg a node is made once the body has turned that far from the last one's
-// frame, and its edge's frame rotation is the turn.
+// frame (and, with graph.new_node_turn_min_s, the last one is that old), and its edge's frame
+// rotation is the turn.
 TEST_F(PlaceGraphEdges, ANodeAtATurnWhileTheViewChangesLittle) {
-  for (const double turn : {0.0, 35.0}) {
+  for (const auto& [turn, min_s] :
+       std::vector<std::pair<double, double>>{{0, 0}, {35, 0}, {35, 1}}) {
     tuning.graph.new_node_turn_deg = turn;
+    tuning.graph.new_node_turn_min_s = min_s;
     ASSERT_NO_FATAL_FAILURE(startAt(100, 16));
     for (int k = 1; k <= 6; ++k) {  // turning left, 10° a frame, the same place in view
       FeatureSet view(DescriptorKind::Orb, p.size());
       addTurned(revisit(p, rng, 0.95), 10.0 * k, view);
       graph->observe(view, 0.3 + 0.1 * k, rig);
     }
-    if (turn == 0) {
-      EXPECT_EQ(graph->size(), 1u) << "the same place: no new node";
+    if (turn == 0 || min_s > 0) {
+      // The last frame is 0.9 s after the node: with new_node_turn_min_s 1, too soon.
+      EXPECT_EQ(graph->size(), 1u)
+          << "the same place: no new node (" << turn << "°, " << min_s << " s)";
       continue;
     }
     // 35° passed on the 4th frame (the turn tracked as of the frame before): a node on the 5th.
