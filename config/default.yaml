@@ -119,14 +119,14 @@ guide:
                           # (a jump carries it along the edges' frame rotations, whose errors
                           # add up: home homing 101, 38° off after a two-hop jump at a corner,
                           # held there by measurements that now and then fell within the
-                          # gate); 0: off. 10, tuning seeds 100-102: 14 of 25 runs against 18
+                          # gate); 0: off. 10, tuning seeds 100-102: 14 of 25 runs against 19
                           # with it off (home 3 of 9 against 4: homing 101 ends 2.9 m out
                           # against 6.6, but point-to-point 101 is not home in time; office-
-                          # loop 5 of 9 against 8: homings 101, 102 and replay 102, near the
-                          # time limit with it off, run out of it; atrium 6 of 7 run: replay
-                          # 101 "arrived" 2.05 m out). Armed everywhere, not only after a jump:
-                          # office-loop 6 of 9 (homing 100 led into a side room). Not adopted
-                          # [0, 64]
+                          # loop 5 of 9 against 8: homings 101 and 102, near the time limit
+                          # with it off, and replay 102 run out of it; atrium 6 of the 7 run
+                          # against 7: replay 101 "arrived" 2.05 m out). Armed everywhere, not
+                          # only after a jump: office-loop 6 of 9 (homing 100 led into a side
+                          # room). Not adopted [0, 64]
   gamma_reanchor_share: 0.8  # [0.5, 1]
   homing_weight: 0        # reactive heading (Şahin) toward the next via point's view, blended
                           # with departure − γ at this weight; 0: off (not yet an improvement
