@@ -214,6 +214,11 @@ guide:
                           # the parallax to the spot over this (home replay 100, 1.3 m off
                           # node 6 against a wall: median 2.9-3.6°, under the gate, 80th
                           # percentile 24-33°); 0: the median alone [0, 180]
+  retreat_hold_hops: 0    # ... and the lead back goes on to the node it began on while the
+                          # estimate moves to a node within this many hops of it (held against
+                          # a wall between two nodes, the estimate moved between them every
+                          # second or two and each move ended the lead back); 0: it ends when
+                          # the estimate leaves the node [0, 4]
   sidestep_deg: 0         # blocked on the node's spot itself (a door jamb beside the way):
                           # the cue turns this far to one side for sidestep_s, to the other
                           # side the next time; 0: off. 60, tuning seeds: gets home replay 101

@@ -691,6 +691,9 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
         retreat_node_ = node;
         retreat_from_s_ = clock_s_;
         retreat_until_s_ = clock_s_ + t_.guide.retreat_s;
+        retreat_near_.clear();
+        if (t_.guide.retreat_hold_hops > 0)
+          g_.neighbours(node, t_.guide.retreat_hold_hops, retreat_near_);
         // Held, for a step aside: even the near landmarks (the 80th percentile) did not move,
         // and the belt said "straight on" all along. Walking a corridor, the far ones barely
         // move (office-loop point-to-point 101: "blocked" at 1 m/s, and a step aside led into
@@ -703,8 +706,19 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
     still_ref_at_s_ = clock_s_;
     window_turn_deg_ = 0;
   }
-  if (clock_s_ < retreat_until_s_ && node == retreat_node_) {
-    const Homing back = homingTo(obs, node, filter_.mapMatches());
+  // (With retreat_hold_hops, on as long as the estimate stays near the node it began on.)
+  const bool on_retreat_node =
+      node == retreat_node_ ||
+      std::any_of(retreat_near_.begin(), retreat_near_.end(),
+                  [node](const std::pair<uint32_t, int>& n) { return n.first == node; });
+  if (clock_s_ < retreat_until_s_ && on_retreat_node) {
+    const std::vector<Match>* matches = &filter_.mapMatches();
+    if (node != retreat_node_) {  // the estimate moved on: the view against the node's own
+      matchFeatures(obs, g_.node(retreat_node_).features, static_cast<float>(t_.features.ratio),
+                    retreat_matches_);
+      matches = &retreat_matches_;
+    }
+    const Homing back = homingTo(obs, retreat_node_, *matches);
     // (On the spot exactly, no landmark's bearing changed and there is no heading, only the
     // parallax.)
     const bool measured = comparedView(back);

@@ -222,6 +222,10 @@ class Guide {
   int still_looks_ = 0;         // ... how many looks in a row have
   double retreat_until_s_ = -1, retreat_from_s_ = -1;
   uint32_t retreat_node_ = kNoNode;
+  // guide.retreat_hold_hops: the nodes near retreat_node_ on which the lead back goes on, and
+  // the view's matches with retreat_node_ when the estimate is on one of them.
+  std::vector<std::pair<uint32_t, int>> retreat_near_;
+  std::vector<Match> retreat_matches_;
   double sidestep_until_s_ = -1;  // held on the spot: stepping aside until then
   bool held_ = false;             // the last blocked check: nothing in view moved at all
   double window_turn_deg_ = 0;    // the largest |cue| since the last blocked check

@@ -171,6 +171,12 @@ struct Tuning {
     // this; a metre off a node in a small room the median was 3-5° and under the gate while
     // the 80th percentile was 9-36°). 0: the median alone.
     double retreat_end_p80_deg = 0;
+    // ... and it keeps leading to the node it began on (matched on its own) while the estimate
+    // moves to a node within this many hops of it: held against a wall between two nodes, the
+    // estimate moved between them every second or two, and each move ended the lead back on
+    // its first frames (home homings: held 60 s a metre from the goal across the hall's wall,
+    // the door 1.5 m west). 0: it ends as soon as the estimate leaves the node.
+    int retreat_hold_hops = 0;
     // Blocked on the node's spot itself (nothing to retreat to): the cue turns this far to one
     // side for sidestep_s, to the other side the next time; 0: off.
     double sidestep_deg = 0;

@@ -484,6 +484,51 @@ TEST_F(ChainGraph, LeadsBackToTheNodesSpotWhenBlocked) {
   }
 }
 
+// Held against a wall between two nodes, the estimate moves between them: with
+// guide.retreat_hold_hops the lead back to the node it began on goes on (matched on its own)
+// while the estimate is on a neighbour; without, it ends as soon as the estimate leaves.
+TEST_F(ChainGraph, LeadsBackToTheNodeItBeganOnWhileTheEstimateMovesNextDoor) {
+  auto ahead = [this](std::mt19937& rng) {
+    return seenFromAhead(revisit(places[3], rng, 0.8), rig);
+  };
+  // Place 3 still seen from ahead (fewer of its landmarks), and place 4's in view.
+  auto between = [this](std::mt19937& rng) {
+    FeatureSet v(DescriptorKind::Orb, places[3].size() + places[4].size());
+    addTurned(seenFromAhead(revisit(places[3], rng, 0.6), rig), 0, v);
+    addTurned(revisit(places[4], rng, 0.9), 0, v);
+    return v;
+  };
+  for (const int hops : {0, 1}) {
+    tuning.guide.retreat_hold_hops = hops;
+    std::mt19937 rng(17);
+    Guide g(*graph, rig, tuning);
+    walkToNode3(g, rng);
+    GuideStep s;
+    bool retreated = false;
+    for (int k = 0; k < 25 && !retreated; ++k) {  // held there until the lead back begins
+      s = g.step(ahead(rng), 0.1);
+      retreated = s.retreat;
+    }
+    ASSERT_TRUE(retreated) << "hops " << hops;
+    ASSERT_EQ(s.node, 3u);
+    int on4 = 0, led_back_on4 = 0;
+    for (int k = 0; k < 15; ++k) {  // 1.5 s, within retreat_s
+      s = g.step(between(rng), 0.1);
+      if (s.node != 4u) continue;
+      ++on4;
+      if (s.retreat) {
+        ++led_back_on4;
+        EXPECT_GT(std::fabs(s.raw_direction_deg), 120.0) << "back to node 3's spot, behind";
+      }
+    }
+    ASSERT_GE(on4, 10) << "the estimate moved to node 4 (hops " << hops << ")";
+    if (hops > 0)
+      EXPECT_EQ(led_back_on4, on4) << "led back to node 3 all along";
+    else
+      EXPECT_EQ(led_back_on4, 0) << "the lead back ended with the estimate on node 4";
+  }
+}
+
 // Held a little ahead of the node's spot, where the parallax to its view is already under
 // arrive_parallax_deg (in a small room, a metre off): the lead back ends on its first frame,
 // unless guide.retreat_min_s asks for that long of it first.
