@@ -175,7 +175,11 @@ guide:
                           # this long, while the estimate stayed within two hops of the goal
                           # (0.5 m from the goal in a small room, the estimate on nodes one
                           # and two hops off through a wall on most frames for 30 s: home
-                          # homing 102); 0: off [0, 600]
+                          # homing 102); 0: off. 10 with retreat_end_p80_deg 8 and
+                          # retreat_hold_hops 1: home homing 102 home (0.55 m out, 52 s), home
+                          # homings 100-107 3 of 8; tuning seeds 100-105 36 of 54 against 38
+                          # (office-loop replay 102 "arrived" 3.10 m out). Not adopted
+                          # [0, 600]
   arrive_dwell_s: 5       # ... or within arrive_dwell_factor of it once the goal has held the
                           # belief this long and its parallax has not improved for as long (in
                           # a small room the person circles the spot); 0: off [0, 600]
@@ -213,12 +217,22 @@ guide:
   retreat_end_p80_deg: 0  # ... nor while the near landmarks disagree: the 80th percentile of
                           # the parallax to the spot over this (home replay 100, 1.3 m off
                           # node 6 against a wall: median 2.9-3.6°, under the gate, 80th
-                          # percentile 24-33°); 0: the median alone [0, 180]
+                          # percentile 24-33°); 0: the median alone. 8: home homings 100-107
+                          # 0 -> 2 of 8 (103, 105: held 0.95 m from the goal across the hall's
+                          # wall, the door 1.5 m west; median 0.2-2.5°, 80th percentile
+                          # 8-33°); tuning seeds 100-105 (home, office-loop, atrium) 38 of 54
+                          # either way: office-loop homing 102 lost (held 40 s against the
+                          # inner wall with the defaults too, home at 250 s of 270), atrium
+                          # homing 103 lost (2.40 m out). Not adopted yet [0, 180]
   retreat_hold_hops: 0    # ... and the lead back goes on to the node it began on while the
                           # estimate moves to a node within this many hops of it (held against
                           # a wall between two nodes, the estimate moved between them every
                           # second or two and each move ended the lead back); 0: it ends when
-                          # the estimate leaves the node [0, 4]
+                          # the estimate leaves the node. 1: home homings 100-107 0 of 8
+                          # alone; with retreat_end_p80_deg 8, 2 of 8 (105, 107), tuning
+                          # seeds 100-105 36 of 54 against 38 (home point-to-point 103 led
+                          # back to node 20 while the estimate moved to 19 and 21, and lost;
+                          # office-loop homings 101, 102 out of time). Not adopted [0, 4]
   sidestep_deg: 0         # blocked on the node's spot itself (a door jamb beside the way):
                           # the cue turns this far to one side for sidestep_s, to the other
                           # side the next time; 0: off. 60, tuning seeds: gets home replay 101
@@ -242,7 +256,8 @@ guide:
                           # 2.4 m out) in the first 6 home runs; mezzanine replay 100 held in
                           # the entrance hall's corner with or without it (the node's view
                           # matched by 16-29 features: the way to the spot measured on 29 of
-                          # ~4500 frames). Not adopted [0, 90]
+                          # ~4500 frames); home homings 100-107 1 of 8 against 0 (105 home,
+                          # 103 held at a door jamb 6.4 m out). Not adopted [0, 90]
   approach_max_turn_deg: 100  # [10, 180]
   detour_after_s: 0       # detour: no step nearer the goal (the fewest hops from the estimate
                           # to it) for this long, the person is caught at an obstacle the way
