@@ -72,8 +72,12 @@ filter:
   widen_matches: 0        # a weak view (the estimate's node shares fewer matches than this):
                           # the next frame also weighs the vocabulary's best hits beyond the
                           # local window, at widen_prior of its best prior, for a person led
-                          # off the map's way while the belief stays sure; 0: off (not yet
-                          # measured over the worlds) [0, 2000]
+                          # off the map's way while the belief stays sure; 0: off. 50: home
+                          # replay 104 home (0.50 m out; node accuracy 0.85 against 0.05, the
+                          # estimate had sat on node 2 for 45 s at 43 matches against 26-33
+                          # for the rest), home seeds 100-105 7 of 18 against 6; seeds 100-102
+                          # office-loop 7 of 9 against 8, atrium 6 of 9 against 8 ("arrived"
+                          # 2.01 and 2.40 m out), 16 of 27 against 20. Not adopted [0, 2000]
   widen_prior: 0.05       # [1e-6, 1]
   advance_bias: 0         # while the belt says go, the person walks toward the goal: the
                           # prediction from a node to one a hop nearer the goal is weighted
