@@ -254,6 +254,10 @@ class ChainGraph : public ::testing::Test {
         graph->observe(revisit(places[static_cast<size_t>(i)], rng, 0.9), i * 3.0 + k, rig);
     }
   }
+  // Place 3 seen from a step ahead of where its node was made.
+  FeatureSet place3FromAhead(std::mt19937& rng) const {
+    return seenFromAhead(revisit(places[3], rng, 0.8), rig);
+  }
   // Guides from node 0 to node 11, walking four frames at each of 0, 1, 2 and 3.
   void walkToNode3(Guide& g, std::mt19937& rng) {
     g.start(0, 11);
@@ -453,24 +457,20 @@ TEST_F(PlaceGraphEdges, ANodeAtATurnWhileTheViewChangesLittle) {
 // sees the same view while the belt says go: after guide.blocked_s the belt leads back to the
 // node's own spot instead of on into the wall.
 TEST_F(ChainGraph, LeadsBackToTheNodesSpotWhenBlocked) {
-  // Place 3 seen from a step ahead of where its node was made.
-  auto ahead = [this](std::mt19937& rng) {
-    return seenFromAhead(revisit(places[3], rng, 0.8), rig);
-  };
   for (const double blocked_s : {2.0, 0.0}) {
     tuning.guide.blocked_s = blocked_s;
     std::mt19937 rng(17);
     Guide g(*graph, rig, tuning);
     walkToNode3(g, rng);
     GuideStep s;
-    for (int k = 0; k < 15; ++k) s = g.step(ahead(rng), 0.1);  // held there 1.5 s
+    for (int k = 0; k < 15; ++k) s = g.step(place3FromAhead(rng), 0.1);  // held there 1.5 s
     ASSERT_EQ(s.node, 3u);
     ASSERT_EQ(s.cue.kind, CueKind::Go);
     EXPECT_FALSE(s.retreat);
     EXPECT_NEAR(s.cue.direction_body_deg, 0.0, 15.0) << "on along the chain";
     bool retreated = false;
     for (int k = 0; k < 25; ++k) {  // 4 s in all
-      s = g.step(ahead(rng), 0.1);
+      s = g.step(place3FromAhead(rng), 0.1);
       retreated = retreated || s.retreat;
     }
     EXPECT_EQ(retreated, blocked_s > 0) << "blocked_s " << blocked_s;
@@ -488,9 +488,6 @@ TEST_F(ChainGraph, LeadsBackToTheNodesSpotWhenBlocked) {
 // guide.retreat_hold_hops the lead back to the node it began on goes on (matched on its own)
 // while the estimate is on a neighbour; without, it ends as soon as the estimate leaves.
 TEST_F(ChainGraph, LeadsBackToTheNodeItBeganOnWhileTheEstimateMovesNextDoor) {
-  auto ahead = [this](std::mt19937& rng) {
-    return seenFromAhead(revisit(places[3], rng, 0.8), rig);
-  };
   // Place 3 still seen from ahead (fewer of its landmarks), and place 4's in view.
   auto between = [this](std::mt19937& rng) {
     FeatureSet v(DescriptorKind::Orb, places[3].size() + places[4].size());
@@ -506,7 +503,7 @@ TEST_F(ChainGraph, LeadsBackToTheNodeItBeganOnWhileTheEstimateMovesNextDoor) {
     GuideStep s;
     bool retreated = false;
     for (int k = 0; k < 25 && !retreated; ++k) {  // held there until the lead back begins
-      s = g.step(ahead(rng), 0.1);
+      s = g.step(place3FromAhead(rng), 0.1);
       retreated = s.retreat;
     }
     ASSERT_TRUE(retreated) << "hops " << hops;
@@ -686,9 +683,6 @@ TEST_F(ChainGraph, ApproachesTheNodesSpotFromBesideIt) {
   auto beside = [this](std::mt19937& rng) {
     return parallaxed(revisit(places[3], rng, 0.8), rig, 12, nullptr, 90);
   };
-  auto ahead = [this](std::mt19937& rng) {
-    return seenFromAhead(revisit(places[3], rng, 0.8), rig);
-  };
   tuning.guide.blocked_s = 0;
   tuning.guide.ahead_gain = 0;  // the way on alone, straight along the chain
   for (const double gate : {8.0, 0.0}) {
@@ -718,7 +712,7 @@ TEST_F(ChainGraph, ApproachesTheNodesSpotFromBesideIt) {
     Guide lag(*graph, rig, tuning);
     walkToNode3(lag, rng);
     for (int k = 0; k < 20; ++k) {
-      const GuideStep s = lag.step(ahead(rng), 0.1);
+      const GuideStep s = lag.step(place3FromAhead(rng), 0.1);
       ASSERT_EQ(s.node, 3u);
       EXPECT_FALSE(s.approach) << "frame " << k;
       EXPECT_NEAR(s.raw_direction_deg, 0.0, 15.0) << "frame " << k;
@@ -788,20 +782,17 @@ TEST_F(ChainGraph, DetoursToAlternateSidesWhileNoStepIsMade) {
 // the blocked check afresh: standing still through it is not being blocked, until the person
 // stands for blocked_s with the belt saying go again.
 TEST_F(ChainGraph, BlockedCheckStartsAfreshAfterAPause) {
-  auto ahead = [this](std::mt19937& rng) {
-    return seenFromAhead(revisit(places[3], rng, 0.8), rig);
-  };
   tuning.guide.blocked_s = 2.0;
   std::mt19937 rng(18);
   Guide g(*graph, rig, tuning);
   walkToNode3(g, rng);
-  for (int k = 0; k < 15; ++k) ASSERT_FALSE(g.step(ahead(rng), 0.1).retreat);
+  for (int k = 0; k < 15; ++k) ASSERT_FALSE(g.step(place3FromAhead(rng), 0.1).retreat);
   const FeatureSet nothing(DescriptorKind::Orb, 0);  // the cameras see nothing for a second
   for (int k = 0; k < 10; ++k) ASSERT_NE(g.step(nothing, 0.1).cue.kind, CueKind::Arrived);
   for (int k = 0; k < 15; ++k)
-    ASSERT_FALSE(g.step(ahead(rng), 0.1).retreat) << "frame " << k << " after the pause";
+    ASSERT_FALSE(g.step(place3FromAhead(rng), 0.1).retreat) << "frame " << k << " after the pause";
   bool retreated = false;
-  for (int k = 0; k < 10; ++k) retreated = g.step(ahead(rng), 0.1).retreat || retreated;
+  for (int k = 0; k < 10; ++k) retreated = g.step(place3FromAhead(rng), 0.1).retreat || retreated;
   EXPECT_TRUE(retreated) << "still held there 2 s after the pause";
 }
 
