@@ -263,6 +263,13 @@ guide:
                           # ~4500 frames); home homings 100-107 1 of 8 against 0 (105 home,
                           # 103 held at a door jamb 6.4 m out). Not adopted [0, 90]
   approach_max_turn_deg: 100  # [10, 180]
+  turn_spot_deg: 0        # turn spot: at a node where the way on turns at least this far from
+                          # the way in, the cue leads by the reactive heading to the node's own
+                          # spot until it is passed (the heading to it more than 90° off the way
+                          # in) or turn_spot_max_s have gone; 0: off [0, 180]
+  turn_spot_max_s: 4      # [0.5, 60]
+  turn_spot_cone_deg: 90  # ... leading only while the heading to the spot is within this of the
+                          # way in [10, 90]
   detour_after_s: 0       # detour: no step nearer the goal (the fewest hops from the estimate
                           # to it) for this long, the person is caught at an obstacle the way
                           # points through (a table in a hall, the wall beside a door): the cue

@@ -152,6 +152,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     return makeError("world '" + world.name + "' needs a spin route and a path route");
 
   Navigator nav(board, tuning);
+  nav.setGuideDiagnostics(trace);
   Stats ms_frame;
   // 1. Rig training: turn in place twice at the world's spin point.
   nav.startTraining(spin->turns);
@@ -519,20 +520,22 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           "t %.1f pos %.2f,%.2f yaw %.0f | node %u (true %u) conf %.2f next %u gamma %.1f (true "
           "%.1f) src %d meas %.1f/%d vo %.1f dir %.0f kind %d goal %.1f m par %.1f lat %.1f av %d "
           "mv %.1f rt %d share %.2f bp "
-          "%.1f/%.1f p80 %.1f\n",
+          "%.1f/%.1f p80 %.1f np %.1f/%.1f nd %.1f %.2f\n",
           t, p.x_m, p.y_m, yaw_deg, gs.node, nearest, gs.confidence, gs.next, gs.gamma_deg,
           gs.node != core::kNoNode ? core::wrapDeg(yaw_deg - node_pose[gs.node].yaw_deg) : 0.0,
           gs.gamma_source, gs.meas_gamma_deg, gs.meas_votes, gs.turned_deg,
           gs.cue.direction_body_deg, static_cast<int>(gs.cue.kind),
           std::hypot(goal_pose.x - p.x_m, goal_pose.y - p.y_m), gs.goal_parallax_deg,
           gs.lateral_deg, gs.ahead_votes, gs.moved_deg,
-          gs.retreat    ? 1
-          : gs.sidestep ? 2
-          : gs.detour   ? 3
-          : gs.approach ? 4
-                        : 0,
+          gs.retreat     ? 1
+          : gs.sidestep  ? 2
+          : gs.detour    ? 3
+          : gs.approach  ? 4
+          : gs.turn_spot ? 5
+                         : 0,
           gs.moved_share, gs.retreat_parallax_deg, gs.retreat_parallax_p80_deg,
-          gs.goal_parallax_p80_deg);
+          gs.goal_parallax_p80_deg, gs.node_parallax_deg, gs.node_parallax_p80_deg,
+          gs.node_heading_deg, gs.node_consistency);
     if (trace && nav.guide())
       for (const auto& sc : nav.guide()->filter().lastScores())
         std::fprintf(

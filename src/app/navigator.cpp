@@ -179,6 +179,7 @@ Status Navigator::guideTo(uint32_t goal, uint32_t from) {
   goal = graph_->resolve(goal);
   if (from != core::kNoNode) from = graph_->resolve(from);
   guide_ = std::make_unique<core::Guide>(*graph_, rig_, tuning_);
+  guide_->setDiagnostics(guide_diagnostics_);
   if (closer_) guide_->setVocabulary(&closer_->vocabulary());
   if (from == core::kNoNode)
     guide_->startLost(goal);

@@ -82,6 +82,8 @@ class Navigator {
   const core::Cue& lastCue() const { return last_cue_; }
   size_t framesProcessed() const { return frames_; }
   const core::Guide* guide() const { return guide_.get(); }
+  // Guides made from now on measure their diagnostics (core::Guide::setDiagnostics).
+  void setGuideDiagnostics(bool on) { guide_diagnostics_ = on; }
   const core::LoopCloser* loopCloser() const { return closer_.get(); }
   // What loop closure did over the last recording (the loop closer is rebuilt from the map when
   // the recording stops, for guidance to relocalize with).
@@ -105,6 +107,7 @@ class Navigator {
   double train_t0_ = -1;
   std::unique_ptr<core::PlaceGraph> graph_;
   std::unique_ptr<core::Guide> guide_;
+  bool guide_diagnostics_ = false;
   std::unique_ptr<core::LoopCloser> closer_;
   ClosureCounts closure_counts_;
   Mode mode_ = Mode::Idle;

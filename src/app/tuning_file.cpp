@@ -110,6 +110,10 @@ core::Tuning read(config::Reader& r) {
         s->number("approach_parallax_deg", 0, 90, t.guide.approach_parallax_deg);
     t.guide.approach_max_turn_deg =
         s->number("approach_max_turn_deg", 10, 180, t.guide.approach_max_turn_deg);
+    t.guide.turn_spot_deg = s->number("turn_spot_deg", 0, 180, t.guide.turn_spot_deg);
+    t.guide.turn_spot_max_s = s->number("turn_spot_max_s", 0.5, 60, t.guide.turn_spot_max_s);
+    t.guide.turn_spot_cone_deg =
+        s->number("turn_spot_cone_deg", 10, 90, t.guide.turn_spot_cone_deg);
     t.guide.detour_after_s = s->number("detour_after_s", 0, 600, t.guide.detour_after_s);
     t.guide.detour_deg = s->number("detour_deg", 10, 135, t.guide.detour_deg);
     t.guide.detour_s = s->number("detour_s", 0.5, 60, t.guide.detour_s);

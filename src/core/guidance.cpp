@@ -252,6 +252,10 @@ void Guide::setGoal(uint32_t goal) {
   track_valid_ = false;
   have_dir_ = false;
   arrive_frames_ = beside_frames_ = lost_frames_ = 0;
+  last_node_ = came_from_ = turn_node_ = kNoNode;
+  turn_passed_ = false;
+  turn_s_ = turn_seen_s_ = 0;
+  turn_behind_ = 0;
 }
 
 void Guide::start(uint32_t from, uint32_t goal) {
@@ -315,6 +319,7 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   const FilterEstimate est = filter_.update(obs);
   out.node = est.node;
   out.confidence = est.confidence;
+  if (est.node != last_node_) came_from_ = last_node_, last_node_ = est.node;
   if (est.node == kNoNode) {
     out.cue.kind = CueKind::Lost;
     return out;
@@ -351,6 +356,12 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   }
   if (since_jump_ >= 0 && ++since_jump_ > 3 * t_.guide.gamma_reanchor_frames)
     since_jump_ = -1;  // long after the jump: the tracked γ is trusted again
+  if (diagnostics_) {
+    const Homing hn = homingTo(obs, est.node, filter_.mapMatches());
+    if (comparedView(hn))
+      out.node_parallax_deg = hn.parallax_deg, out.node_parallax_p80_deg = hn.parallax_p80_deg;
+    if (hn.valid) out.node_heading_deg = hn.direction_deg, out.node_consistency = hn.consistency;
+  }
   const bool meas_ok = meas.valid && meas.votes >= 5;
   if (meas.valid) out.meas_gamma_deg = meas.gamma_deg, out.meas_votes = meas.votes;
   const bool meas_strong = meas.confident();
@@ -560,6 +571,8 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
     // Leading back to the node's spot (checkBlocked).
   } else if (goal_view.valid && goal_view.consistency >= t_.guide.homing_min_consistency) {
     raw = goal_view.direction_deg;  // the last metres: toward the goal's own spot
+  } else if (turnSpot(obs, est.node, out.next, rot.gamma_deg, dt_s, raw, out)) {
+    // Toward a turn node's own spot before its way on (guide.turn_spot_deg).
   } else if (approach(obs, est.node, raw, out)) {
     // Toward the node's own spot first (guide.approach_parallax_deg).
   } else {
@@ -815,6 +828,57 @@ bool Guide::approach(const FeatureSet& obs, uint32_t node, double& raw, GuideSte
     return false;
   raw = to.direction_deg;
   out.approach = true;
+  return true;
+}
+
+bool Guide::turnSpot(const FeatureSet& obs, uint32_t node, uint32_t next, double gamma, double dt_s,
+                     double& raw, GuideStep& out) {
+  if (t_.guide.turn_spot_deg <= 0 || next >= g_.size() || next == node) return false;
+  const Edge* on = g_.edge(node, next);
+  if (!on) return false;
+  // The way in: from the node the estimate came from, or (when it came back from the way on,
+  // the estimate moving to and fro between two nodes) from the node's one other neighbour.
+  const Edge* back = nullptr;
+  int others = 0;
+  for (const Edge& e : g_.node(node).edges) {
+    if (e.to == next) continue;
+    ++others;
+    if (e.to == came_from_) back = &e;
+  }
+  if (!back && others == 1)
+    for (const Edge& e : g_.node(node).edges)
+      if (e.to != next) back = &e;
+  if (!back) return false;
+  const double in = wrapDeg(back->departure_bearing_deg + 180.0);  // in the node's frame
+  if (std::fabs(wrapDeg(on->departure_bearing_deg - in)) < t_.guide.turn_spot_deg) return false;
+  // (Back on the same turn node within a few seconds, as the estimate moves to and fro, the
+  // approach goes on where it was, and a spot passed stays passed.)
+  if (node != turn_node_ || clock_s_ - turn_seen_s_ > 2 * t_.guide.turn_spot_max_s) {
+    turn_node_ = node;
+    turn_passed_ = false;
+    turn_s_ = 0;
+    turn_behind_ = 0;
+  }
+  turn_seen_s_ = clock_s_;
+  if (turn_passed_) return false;
+  turn_s_ += dt_s;
+  if (turn_s_ > t_.guide.turn_spot_max_s) {
+    turn_passed_ = true;
+    return false;
+  }
+  const Homing to = homingTo(obs, node, filter_.mapMatches());
+  if (!to.valid || to.consistency < t_.guide.homing_min_consistency) return false;
+  // Passed: the spot lies behind along the way in (on the spot itself the heading is noise,
+  // and two frames in a row end it soon).
+  const double off_in = std::fabs(wrapDeg(to.direction_deg - wrapDeg(in - gamma)));
+  if (off_in > 90.0) {
+    if (++turn_behind_ >= 2) turn_passed_ = true;
+    return false;
+  }
+  turn_behind_ = 0;
+  if (off_in > t_.guide.turn_spot_cone_deg) return false;
+  raw = to.direction_deg;
+  out.turn_spot = true;
   return true;
 }
 

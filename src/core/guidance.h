@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "place_graph.h"
@@ -112,6 +113,7 @@ struct GuideStep {
   bool sidestep = false;   // blocked on the spot itself: stepping to one side
   bool detour = false;     // no step nearer the goal for a while: round an obstacle
   bool approach = false;   // far from the node's own spot: toward it before its way on
+  bool turn_spot = false;  // at a turn: toward the node's own spot before its way on
   double retreat_parallax_deg = -1;      // ... the parallax to that spot (-1: not measured)
   double retreat_parallax_p80_deg = -1;  // ... its 80th percentile
   double moved_share = -1;  // share of the view matched again in the view blocked_s ago
@@ -122,6 +124,10 @@ struct GuideStep {
   double meas_gamma_deg = 0;  // the node's own measurement of γ (meas_votes 0: none)
   int meas_votes = 0;
   double turned_deg = 0;  // the body's turning since the walk began, frame to frame
+  // With Guide::setDiagnostics: the view against the estimated node's own (the reactive
+  // heading to its spot and the parallax; -1 and NaN: not measured).
+  double node_parallax_deg = -1, node_parallax_p80_deg = -1;
+  double node_heading_deg = std::numeric_limits<double>::quiet_NaN(), node_consistency = -1;
 };
 
 // Reactive heading (Şahin, design notes): from matched features seen now and in a target view,
@@ -157,6 +163,9 @@ class Guide {
   const NodeFilter& filter() const { return filter_; }
   void setVocabulary(const Vocabulary* v) { filter_.setVocabulary(v); }
   uint32_t goal() const { return goal_; }
+  // Also measures, every frame, the view against the estimated node's own (GuideStep::node_*):
+  // for traces, not for guidance.
+  void setDiagnostics(bool on) { diagnostics_ = on; }
 
  private:
   // One frame; step() then tells the filter whether the person is expected to walk on.
@@ -233,6 +242,19 @@ class Guide {
   // Approach (guide.approach_parallax_deg): sets `raw` toward `node`'s own spot while the view is
   // far from its own and the spot is not behind the way on; false when it does not apply.
   bool approach(const FeatureSet& obs, uint32_t node, double& raw, GuideStep& out) const;
+  // Turn spot (guide.turn_spot_deg): sets `raw` toward `node`'s own spot at a turn until the
+  // spot is passed; false when it does not apply. `next` is the via point after it, `gamma`
+  // the rotation against the node's frame.
+  bool turnSpot(const FeatureSet& obs, uint32_t node, uint32_t next, double gamma, double dt_s,
+                double& raw, GuideStep& out);
+  bool diagnostics_ = false;
+  uint32_t last_node_ = kNoNode;  // the estimate's node on the last frame
+  uint32_t came_from_ = kNoNode;  // ... and the one before the present one
+  uint32_t turn_node_ = kNoNode;  // the turn node being approached, or passed
+  bool turn_passed_ = false;      // ... its spot passed (or the time spent)
+  double turn_s_ = 0;             // ... time led toward it
+  double turn_seen_s_ = 0;        // ... when the estimate was last on it
+  int turn_behind_ = 0;           // ... frames in a row with the spot behind the way in
   // Detour (guide.detour_after_s): turns `raw` aside from it (from `way`, the plain way on,
   // during a retreat) while no step nearer the goal (`hops` from the estimate) has been made
   // for a while.

@@ -191,6 +191,19 @@ struct Tuning {
     // on, the cue leads to the spot first; 0: off.
     double approach_parallax_deg = 0;
     double approach_max_turn_deg = 100;
+    // Turn spot: at a node where the way on turns at least this far from the way in (from the
+    // node the estimate came from), the cue leads by the reactive heading to the node's own spot
+    // until the spot is passed (the heading to it two frames in a row more than 90° off the way
+    // in) or turn_spot_max_s have gone, and only then along the way on. The estimate takes a
+    // node half an edge before its spot, and a turn taken there (or half a metre late) meets
+    // the wall beside the door (home). The heading to a spot within 1.75 m was within 45° of
+    // the true bearing on 77-97 % of frames, while the parallax hardly told 0.25 m from
+    // 1.5 m. 0: off.
+    double turn_spot_deg = 0;
+    double turn_spot_max_s = 4;
+    // ... and leads only while the heading to the spot is within this of the way in (a spot
+    // further aside is an estimate that lags a walk beside the way, not a turn taken early).
+    double turn_spot_cone_deg = 90;
     // Detour: no step nearer the goal (the fewest hops from the estimate to it on the shortest
     // path, since the walk began or the last step) for detour_after_s of being guided, the
     // person is caught at an obstacle the cue points through (a table in a hall, the wall

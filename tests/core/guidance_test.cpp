@@ -453,6 +453,68 @@ TEST_F(PlaceGraphEdges, ANodeAtATurnWhileTheViewChangesLittle) {
   }
 }
 
+// A chain whose recording turned left at place 3 (the node made on its first frame, then the
+// body turned 90° in 15° steps before walking on): at node 3 the way on turns from the way in.
+// Seen from a step before the spot, with guide.turn_spot_deg the cue leads on toward the spot
+// (straight on) instead of turning there; once a view from a step past it shows the spot
+// behind, the cue takes the turn.
+TEST_F(ChainGraph, LeadsToATurnNodesSpotBeforeTurning) {
+  std::mt19937 rng(31);
+  PlaceGraph turning(tuning, DescriptorKind::Orb);
+  double t = 0;
+  for (int i = 0; i < 7; ++i) {
+    const FeatureSet& pl = places[static_cast<size_t>(i)];
+    for (int k = 0; k < 3; ++k, t += 0.1) turning.observe(revisit(pl, rng, 0.9), t, rig);
+    if (i != 3) continue;
+    for (int k = 1; k <= 12; ++k, t += 0.1) {  // turning, then on the way on
+      FeatureSet v(DescriptorKind::Orb, pl.size());
+      addTurned(revisit(pl, rng, 0.9), 15.0 * std::min(k, 6), v);
+      turning.observe(v, t, rig);
+    }
+  }
+  ASSERT_EQ(turning.size(), 7u);
+  const Edge* on = turning.edge(3, 4);
+  const Edge* in = turning.edge(3, 2);
+  ASSERT_TRUE(on && in);
+  EXPECT_GT(on->departure_bearing_deg, 45.0) << "the way on turns left";
+  EXPECT_NEAR(std::fabs(in->departure_bearing_deg), 180.0, 5.0) << "the way in is straight";
+  auto behind = [&] { return parallaxed(revisit(places[3], rng, 0.8), rig, -12, &rng); };
+  auto past = [&] { return parallaxed(revisit(places[3], rng, 0.8), rig, 12, &rng); };
+  for (const double gate : {45.0, 0.0}) {
+    tuning.guide.turn_spot_deg = gate;
+    tuning.guide.blocked_s = 0;
+    tuning.guide.ahead_gain = 0;  // the way on alone
+    Guide g(turning, rig, tuning);
+    g.start(0, 6);
+    for (uint32_t n : {0u, 1u, 2u})
+      for (int k = 0; k < 4; ++k) g.step(revisit(places[n], rng, 0.8), 0.1);
+    int toward = 0;
+    for (int k = 0; k < 10; ++k) {
+      const GuideStep s = g.step(behind(), 0.1);
+      ASSERT_EQ(s.node, 3u) << "frame " << k;
+      if (s.turn_spot) {
+        ++toward;
+        EXPECT_NEAR(s.raw_direction_deg, 0.0, 30.0) << "on toward the spot, frame " << k;
+      } else {
+        EXPECT_NEAR(s.raw_direction_deg, on->departure_bearing_deg, 15.0)
+            << "the turn, frame " << k;
+      }
+    }
+    if (gate > 0) {
+      EXPECT_GE(toward, 8) << "led on to the spot";
+    } else {
+      EXPECT_EQ(toward, 0);
+    }
+    // A step past the spot: the turn within a few frames, and (the spot passed) no more lead.
+    GuideStep s;
+    for (int k = 0; k < 4; ++k) s = g.step(past(), 0.1);
+    EXPECT_FALSE(s.turn_spot);
+    // (Within 25°: the parallax from past the spot moves the measured rotation too.)
+    EXPECT_NEAR(s.raw_direction_deg, on->departure_bearing_deg, 25.0) << "gate " << gate;
+    for (int k = 0; k < 5; ++k) EXPECT_FALSE(g.step(behind(), 0.1).turn_spot) << "passed";
+  }
+}
+
 // A person held by a wall (a step beside the taught path, the way on pointing through the wall)
 // sees the same view while the belt says go: after guide.blocked_s the belt leads back to the
 // node's own spot instead of on into the wall.
