@@ -266,10 +266,18 @@ guide:
   turn_spot_deg: 0        # turn spot: at a node where the way on turns at least this far from
                           # the way in, the cue leads by the reactive heading to the node's own
                           # spot until it is passed (the heading to it more than 90° off the way
-                          # in) or turn_spot_max_s have gone; 0: off [0, 180]
+                          # in) or turn_spot_max_s have gone; 0: off. 45, tuning seeds: home
+                          # 110-129 23 of 60 against 21 (replays 12 of 20 against 7: the turn
+                          # through the hall's south door, taken 0.5 m early, no longer held at
+                          # its jamb; homings 0 against 2), home 100-105 7 of 18 against 6;
+                          # office-loop 100-105 12 of 18 against 15, atrium 15 against 17 (of
+                          # the hall runs that flipped, 1 won, 6 lost). Not adopted [0, 180]
   turn_spot_max_s: 4      # [0.5, 60]
   turn_spot_cone_deg: 90  # ... leading only while the heading to the spot is within this of the
-                          # way in [10, 90]
+                          # way in. 45 (turn_spot_deg 45): home 110-129 24 of 60 (replays 12,
+                          # homings 1), office-loop 100-105 16 of 18, atrium 13 of 18 (four
+                          # losses: in the open hall the spot is metres off when the estimate
+                          # takes the node, where the heading is poor) [10, 90]
   detour_after_s: 0       # detour: no step nearer the goal (the fewest hops from the estimate
                           # to it) for this long, the person is caught at an obstacle the way
                           # points through (a table in a hall, the wall beside a door): the cue
