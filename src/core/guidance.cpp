@@ -839,15 +839,15 @@ bool Guide::turnSpot(const FeatureSet& obs, uint32_t node, uint32_t next, double
   // The way in: from the node the estimate came from, or (when it came back from the way on,
   // the estimate moving to and fro between two nodes) from the node's one other neighbour.
   const Edge* back = nullptr;
+  const Edge* other = nullptr;
   int others = 0;
   for (const Edge& e : g_.node(node).edges) {
     if (e.to == next) continue;
     ++others;
+    other = &e;
     if (e.to == came_from_) back = &e;
   }
-  if (!back && others == 1)
-    for (const Edge& e : g_.node(node).edges)
-      if (e.to != next) back = &e;
+  if (!back && others == 1) back = other;
   if (!back) return false;
   const double in = wrapDeg(back->departure_bearing_deg + 180.0);  // in the node's frame
   if (std::fabs(wrapDeg(on->departure_bearing_deg - in)) < t_.guide.turn_spot_deg) return false;
