@@ -79,6 +79,13 @@ filter:
                           # office-loop 7 of 9 against 8, atrium 6 of 9 against 8 ("arrived"
                           # 2.01 and 2.40 m out), 16 of 27 against 20. Not adopted [0, 2000]
   widen_prior: 0.05       # [1e-6, 1]
+  global_check_frames: 0  # every this many frames, the vocabulary's best hits beyond the local
+                          # window are compared too; one with global_min_matches matches and
+                          # global_ratio times the window's best enters at the window's best
+                          # prior (the local belief stays sure in a look-alike hall while the
+                          # person walks away from it) (0: off) [0, 1000]
+  global_ratio: 1.5       # [1, 10]
+  global_min_matches: 80  # [4, 2000]
   advance_bias: 0         # while the belt says go, the person walks toward the goal: the
                           # prediction from a node to one a hop nearer the goal is weighted
                           # by e^this (a directed motion prior: in home the estimate lagged a
@@ -194,6 +201,12 @@ guide:
                           # 0: off [0, 20]
   arrive_pass_rise_deg: 3 # [0.5, 90]
   arrive_pass_frames: 3   # frames in the running median (one frame's parallax is noisy) [1, 9]
+  arrive_flip_s: 0        # ... or walking through it: on the goal or a neighbour, the spot's
+                          # bearing fixed on the ground (reactive heading + tracked turn) seen
+                          # on 3 frames in a row, then at least arrive_flip_deg off within
+                          # this many seconds (the parallax hardly tells 1.5 m from the spot;
+                          # the heading does) (0: off) [0, 6]
+  arrive_flip_deg: 100    # [90, 180]
   arrive_near_gap_s: 1.5  # the goal's close neighbours: made within this of it while
                           # recording; the goal holds the belief with them, and a frame on one
                           # does not break the run of frames at the spot. 60 (every neighbour),

@@ -543,6 +543,13 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
             sc.node, std::hypot(node_pose[sc.node].x - p.x_m, node_pose[sc.node].y - p.y_m),
             sc.matches, nav.graph().node(sc.node).features.size(), sc.psi, sc.likelihood,
             sc.agreeing);
+    if (trace && nav.guide()) {
+      // The true nearest node's match count, beside the filter's window (is it in view?).
+      std::vector<core::Match> tm;
+      core::matchFeatures(nav.lastObservation(), nav.graph().node(nearest).features,
+                          static_cast<float>(tuning.features.ratio), tm);
+      std::fprintf(stderr, "    true node %u: %zu matches\n", nearest, tm.size());
+    }
     person.feel(t, readBelt(*st, belt_az));
     if (gs.cue.kind == core::CueKind::Arrived) {
       arrived = true;

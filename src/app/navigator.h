@@ -82,6 +82,8 @@ class Navigator {
   const core::Cue& lastCue() const { return last_cue_; }
   size_t framesProcessed() const { return frames_; }
   const core::Guide* guide() const { return guide_.get(); }
+  // The last frame's features (for traces).
+  const core::FeatureSet& lastObservation() const { return obs_; }
   // Guides made from now on measure their diagnostics (core::Guide::setDiagnostics).
   void setGuideDiagnostics(bool on) { guide_diagnostics_ = on; }
   const core::LoopCloser* loopCloser() const { return closer_.get(); }

@@ -57,6 +57,11 @@ core::Tuning read(config::Reader& r) {
     t.filter.widen_matches =
         static_cast<int>(s->integer("widen_matches", 0, 2000, t.filter.widen_matches));
     t.filter.widen_prior = s->number("widen_prior", 1e-6, 1, t.filter.widen_prior);
+    t.filter.global_check_frames =
+        static_cast<int>(s->integer("global_check_frames", 0, 1000, t.filter.global_check_frames));
+    t.filter.global_ratio = s->number("global_ratio", 1, 10, t.filter.global_ratio);
+    t.filter.global_min_matches =
+        static_cast<int>(s->integer("global_min_matches", 4, 2000, t.filter.global_min_matches));
     t.filter.advance_bias = s->number("advance_bias", 0, 5, t.filter.advance_bias);
     t.filter.verify_bin_deg = s->number("verify_bin_deg", 0, 45, t.filter.verify_bin_deg);
     t.filter.verify_track_deg = s->number("verify_track_deg", 0, 180, t.filter.verify_track_deg);
@@ -86,6 +91,8 @@ core::Tuning read(config::Reader& r) {
         s->number("arrive_pass_rise_deg", 0.5, 90, t.guide.arrive_pass_rise_deg);
     t.guide.arrive_pass_frames =
         static_cast<int>(s->integer("arrive_pass_frames", 1, 9, t.guide.arrive_pass_frames));
+    t.guide.arrive_flip_s = s->number("arrive_flip_s", 0, 6, t.guide.arrive_flip_s);
+    t.guide.arrive_flip_deg = s->number("arrive_flip_deg", 90, 180, t.guide.arrive_flip_deg);
     t.guide.arrive_frames =
         static_cast<int>(s->integer("arrive_frames", 1, 1000, t.guide.arrive_frames));
     t.guide.arrive_edge_share = s->number("arrive_edge_share", 0, 10, t.guide.arrive_edge_share);

@@ -136,6 +136,17 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
   // window_[local..] are the nodes beyond the local window a weak view looks at.
   const size_t local = window_.size();
   if (!global && weak_) lookWider(obs);
+  // window_[widened..] are the global check's candidates (filter.global_check_frames).
+  const size_t widened = window_.size();
+  if (!global && t_.filter.global_check_frames > 0 && vocab_ && vocab_->nodes() > 0 &&
+      ++check_frames_ >= t_.filter.global_check_frames) {
+    check_frames_ = 0;
+    vocab_->query(obs, t_.closure.relocalize_candidates, hits_);
+    for (const auto& h : hits_)
+      if (h.node < n && g_.node(h.node).active() &&
+          std::find(window_.begin(), window_.end(), h.node) == window_.end())
+        window_.push_back(h.node);
+  }
   if (++stamp_ == 0) {
     std::fill(in_window_.begin(), in_window_.end(), 0);
     std::fill(pred_stamp_.begin(), pred_stamp_.end(), 0);
@@ -164,19 +175,32 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
       }
     }
   }
-  if (!global && window_.size() > local) {
-    double top = 0;
-    for (uint32_t i : window_) top = std::max(top, prior_[i]);
-    for (size_t k = local; k < window_.size(); ++k)
+  double top = 0;  // the best prior of the window (and the widened nodes)
+  for (size_t k = 0; k < widened; ++k) top = std::max(top, prior_[window_[k]]);
+  if (!global && widened > local)
+    for (size_t k = local; k < widened; ++k)
       prior_[window_[k]] = std::max(prior_[window_[k]], t_.filter.widen_prior * top);
-  }
   // Update.
   double total = 0;
   uint32_t best = window_.front();
   const uint32_t old_map = map_;
-  for (uint32_t i : window_) {
+  int window_best = 0;  // matches of the window's best-matching node
+  for (size_t k = 0; k < widened; ++k) {
+    const uint32_t i = window_[k];
     score(i, obs, lik_[i]);
+    window_best = std::max(window_best, scores_.back().matches);
     prior_[i] *= lik_[i];
+    total += prior_[i];
+  }
+  // The global check's candidates count only where they clearly outmatch the window; then at
+  // the window's best prior. The rest are left out (prior 0), as if never looked at.
+  for (size_t k = widened; k < window_.size(); ++k) {
+    const uint32_t i = window_[k];
+    score(i, obs, lik_[i]);
+    const int m = scores_.back().matches;
+    const bool strong = m >= t_.filter.global_min_matches &&
+                        m >= t_.filter.global_ratio * static_cast<double>(window_best);
+    prior_[i] = strong ? top * lik_[i] : 0.0;
     total += prior_[i];
   }
   std::fill(belief_.begin(), belief_.begin() + static_cast<long>(n), 0.0);
@@ -193,6 +217,9 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
   for (const auto& e : g_.node(best).edges) conf += belief_[e.to];
   est.node = best;
   est.confidence = std::min(1.0, conf);
+  if (!global &&
+      std::find(window_.begin() + static_cast<long>(widened), window_.end(), best) != window_.end())
+    est.relocalized = true;
   if (t_.filter.widen_matches > 0)
     for (const auto& sc : scores_)
       if (sc.node == best) weak_ = sc.matches < t_.filter.widen_matches;
@@ -226,6 +253,7 @@ void Guide::setGoal(uint32_t goal) {
   off_ring_s_ = 0;
   ring_fresh_ = true;
   sparse_frames_ = 0;
+  flip_run_ = sightings_n_ = 0;
   if (goal < g_.size()) {
     const Node& n = g_.node(goal);
     double edge_s = -1;  // the recording's time from the goal to its nearest neighbour
@@ -454,6 +482,10 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
       for (const Edge& e : g_.node(goal_).edges) two_hops = two_hops || g_.edge(e.to, est.node);
     if (!two_hops) sparse_frames_ = 0;
   }
+  if (flipArrival(obs, est.node, goal_view) && ring_s_ >= ring_wait_s_) {
+    out.cue.kind = CueKind::Arrived;
+    return out;
+  }
   if (est.node == goal_) {
     // Arrived only when the goal is the MAP node and holds the belief (with its close neighbours
     // only, which share it beside the spot: atrium replay 102, seven frames 0.8-1.0 m from the
@@ -654,6 +686,45 @@ bool Guide::sparseArrival(const Homing& goal_view, double confidence) {
   return clock_s_ - oldest <= t_.guide.arrive_sparse_s + 1e-9 &&
          clock_s_ - sparse_first_s_ >= arrive_wait_s_ - 1e-9 && ring_s_ >= ring_wait_s_ &&
          !view_still_;
+}
+
+bool Guide::flipArrival(const FeatureSet& obs, uint32_t node, const Homing& goal_view) {
+  if (t_.guide.arrive_flip_s <= 0 || goal_ >= g_.size()) return false;
+  if (node != goal_ && !g_.edge(goal_, node)) {  // off the ring: a new stay
+    flip_run_ = sightings_n_ = 0;
+    return false;
+  }
+  Homing h = goal_view;
+  if (node != goal_ || t_.guide.arrive_parallax_deg <= 0) {
+    matchFeatures(obs, g_.node(goal_).features, static_cast<float>(t_.features.ratio),
+                  flip_matches_);
+    h = homingTo(obs, goal_, flip_matches_);
+  }
+  // A frame without a usable view breaks the run (a sighting is frames in a row).
+  if (!h.valid || h.consistency < t_.guide.homing_min_consistency || view_still_) {
+    flip_run_ = 0;
+    return false;
+  }
+  const double b = wrapDeg(h.direction_deg + turned_deg_);
+  if (flip_run_ > 0 &&
+      std::fabs(wrapDeg(b - flip_bearing_[(flip_run_ - 1) % kFlipFrames])) > kFlipSpreadDeg)
+    flip_run_ = 0;
+  flip_bearing_[flip_run_++ % kFlipFrames] = b;
+  if (flip_run_ < kFlipFrames) return false;
+  // The sighting: the circular mean of the run's last frames.
+  double sx = 0, sy = 0;
+  for (const double d : flip_bearing_)
+    sx += std::cos(d * M_PI / 180), sy += std::sin(d * M_PI / 180);
+  const Sighting now{clock_s_, std::atan2(sy, sx) * 180 / M_PI};
+  bool passed = false;
+  const int kept = std::min(sightings_n_, kMaxSightings);
+  for (int k = 0; k < kept && !passed; ++k) {
+    const Sighting& e = sightings_[k];
+    passed = now.at_s - e.at_s <= t_.guide.arrive_flip_s + 1e-9 &&
+             std::fabs(wrapDeg(now.bearing_deg - e.bearing_deg)) >= t_.guide.arrive_flip_deg;
+  }
+  sightings_[sightings_n_++ % kMaxSightings] = now;
+  return passed;
 }
 
 double Guide::recordedTime(uint32_t from, uint32_t to) const {

@@ -85,7 +85,8 @@ class NodeFilter {
   std::vector<Score> scores_;
   uint32_t map_ = kNoNode;
   int low_frames_ = 0;
-  bool weak_ = false;  // the last update's MAP node matched under widen_matches
+  int check_frames_ = 0;  // frames since the last global check
+  bool weak_ = false;     // the last update's MAP node matched under widen_matches
 };
 
 enum class CueKind : uint8_t { None, Go, Arrived, Lost, TurnAround };
@@ -205,6 +206,21 @@ class Guide {
   double sparse_at_s_[kMaxSparseFrames] = {};
   int sparse_frames_ = 0;
   double sparse_first_s_ = 0;
+  // guide.arrive_flip_s: the goal spot's ground-fixed bearing on the last frames (for a
+  // sighting) and the sightings of this stay on the ring (a ring of times and bearings).
+  static constexpr int kFlipFrames = 3, kMaxSightings = 64;
+  static constexpr double kFlipSpreadDeg = 25;
+  double flip_bearing_[kFlipFrames] = {};
+  int flip_run_ = 0;
+  struct Sighting {
+    double at_s, bearing_deg;
+  };
+  Sighting sightings_[kMaxSightings] = {};
+  int sightings_n_ = 0;
+  std::vector<Match> flip_matches_;
+  // Takes this frame's view of the goal (`goal_view` when the estimate is on the goal) into the
+  // stay's sightings, and says whether the spot was walked through.
+  bool flipArrival(const FeatureSet& obs, uint32_t node, const Homing& goal_view);
   // A new walk to goal: clears what start and startLost share (clock, arrival, blocked, tracking).
   void setGoal(uint32_t goal);
   // guide.arrive_sparse_s: counts a frame on the goal at its spot into this stay, and says

@@ -64,6 +64,15 @@ struct Tuning {
     // recorded) while the belief, relative to the neighbours, stays sure. 0: off.
     int widen_matches = 0;
     double widen_prior = 0.05;
+    // A strong view of somewhere else: every this many frames the vocabulary's best hits beyond
+    // the local window are compared too; one that shares at least global_min_matches matches
+    // with the view and global_ratio times as many as the window's best node enters the update
+    // at the window's best prior, so the likelihood decides. The local belief stays sure while
+    // the person walks a look-alike corridor away from it (its confidence is relative to the
+    // window alone), and "lost" never comes. 0: off.
+    int global_check_frames = 0;
+    double global_ratio = 1.5;
+    int global_min_matches = 80;
     // While guiding, the person walks toward the goal: the prediction from node j to node i is
     // weighted by exp(advance_bias × (hops(j → goal) − hops(i → goal))), a directed motion
     // prior, on frames where the belt says go and the view is not held still (0: the
@@ -149,6 +158,16 @@ struct Tuning {
     double arrive_pass_factor = 1;
     double arrive_pass_rise_deg = 3;
     int arrive_pass_frames = 3;
+    // ... or walking through it, seen by the reactive heading rather than the parallax (which
+    // hardly tells 1.5 m from the spot): while the estimate is on the goal or a neighbour, the
+    // spot's bearing fixed on the ground (the heading to the goal's view plus the tracked turn)
+    // is taken on each frame; kFlipFrames in a row, each within kFlipSpreadDeg of the last,
+    // make a sighting, and two sightings at least arrive_flip_deg apart within arrive_flip_s
+    // (at most 6 s: the sightings of the last 6.4 s are kept) mean the spot was passed between
+    // them. Walking at ~1.1 m/s, a turn of the bearing by 100° within 2.5 s puts the spot
+    // within ~1.1 m of the way. 0: off.
+    double arrive_flip_s = 0;
+    double arrive_flip_deg = 100;
     // The goal's close neighbours: those made within arrive_near_gap_s of it while recording (a
     // walking second is about a metre). They share the belief beside the spot: the goal holds
     // it when the belief on the goal and them is at arrive_confidence, and a frame on one of

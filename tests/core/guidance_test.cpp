@@ -236,6 +236,61 @@ TEST(PathFollowing, SteersBackOntoTheTaughtPath) {
   EXPECT_NEAR(rawDirection(1.0, 0.0), 0.0, 1.0);
 }
 
+// Walking through the goal's spot, 0.3 m beside it (the parallax never falls near 0 there):
+// with guide.arrive_flip_s the spot's ground-fixed bearing reverses within a couple of seconds
+// and the unit says "arrived" just past it; without (the other arrival rules off), it never
+// does. Turning round on the spot 1.5 m before the goal reverses the bearing in the body frame
+// only, and says nothing.
+TEST(FlipArrival, ArrivesWalkingThroughTheGoalNotTurningBeforeIt) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> X(-6, 12), Y(-6, 6);
+  std::vector<std::pair<double, double>> lm;
+  while (lm.size() < 120) {
+    const double x = X(rng), y = Y(rng);
+    if (std::fabs(y) > 2.0) lm.push_back({x, y});
+  }
+  const RigModel rig = flatRig();
+  Tuning t;
+  t.graph.max_nodes = 8;
+  t.guide.arrive_frames = 1000;  // the other arrival rules off
+  t.guide.arrive_pass_factor = 0;
+  t.guide.arrive_dwell_s = 0;
+  t.guide.arrive_edge_share = 0;
+  PlaceGraph g(t, DescriptorKind::Orb);
+  std::vector<Node> nodes(3);
+  for (uint32_t i = 0; i < 3; ++i) {
+    nodes[i].id = i;
+    nodes[i].features = distinctView(lm, 3.0 * i, 0, 0);  // along +x, 3 m apart
+    nodes[i].created_s = 3.0 * i;
+  }
+  nodes[0].edges.push_back({1, 0.0, 0.0});
+  nodes[1].edges.push_back({0, 180.0, 0.0});
+  nodes[1].edges.push_back({2, 0.0, 0.0});
+  nodes[2].edges.push_back({1, 180.0, 0.0});
+  g.restore(std::move(nodes));
+  // Walks from x = 0 along y = 0.3 at 1.1 m/s to x = 6; the x it said "arrived" at (-1: never).
+  auto walk = [&](double flip_s, bool turn_first) {
+    Tuning tf = t;
+    tf.guide.arrive_flip_s = flip_s;
+    Guide guide(g, rig, tf);
+    guide.start(0, 1);
+    if (turn_first)  // at x = 1.5, a whole turn to the left, 15° a frame
+      for (int k = 0; k <= 24; ++k)
+        if (guide.step(distinctView(lm, 1.5, 0.3, 15.0 * k), 0.1).cue.kind == CueKind::Arrived)
+          return 1.5;
+    for (double x = turn_first ? 1.5 : 0.0; x <= 6.0; x += 0.11)
+      if (guide.step(distinctView(lm, x, 0.3, 0), 0.1).cue.kind == CueKind::Arrived) return x;
+    return -1.0;
+  };
+  EXPECT_EQ(walk(0, false), -1.0) << "without the rule nothing says arrived";
+  const double at = walk(2.5, false);
+  EXPECT_GT(at, 3.0) << "past the spot";
+  EXPECT_LT(at, 4.5) << "just past it";
+  const double turned = walk(2.5, true);
+  EXPECT_GT(turned, 3.0) << "turning round before the goal is no pass";
+  EXPECT_LT(turned, 4.5);
+}
+
 class ChainGraph : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -1078,6 +1133,60 @@ TEST_F(ChainGraph, AWeakViewLooksBeyondTheLocalWindow) {
       EXPECT_EQ(e.node, 9u);
     else
       EXPECT_LE(e.node, 5u) << "without: within the window of node 1";
+  }
+}
+
+// The person is at node 9 while the filter is sure of node 1 (beyond its 4-hop window), and the
+// view still shares a fair number of matches with node 1 (a look-alike hall): not a weak view,
+// so widen_matches does not look wider, and the belief, relative to node 1's window, stays
+// sure. With filter.global_check_frames the vocabulary's hits are compared every few frames;
+// node 9 outmatches the window by far and the estimate moves there. Without, or when the hit
+// does not outmatch the window by global_ratio, it stays near node 1; a good view of node 1
+// lets no candidate in.
+TEST_F(ChainGraph, AStrongViewOfSomewhereElseOutsideTheWindowMovesTheEstimate) {
+  Vocabulary v(DescriptorKind::Orb, VocabularyOptions{});
+  for (uint32_t i = 0; i < graph->size(); ++i) v.addNode(i, graph->node(i).features);
+  auto mixed = [&](std::mt19937& rng) {  // most of place 9, some of place 1
+    const FeatureSet a = revisit(places[9], rng, 0.7), b = revisit(places[1], rng, 0.3);
+    FeatureSet f(DescriptorKind::Orb, a.size() + b.size());
+    for (const FeatureSet* s : {&a, &b})
+      for (size_t i = 0; i < s->size(); ++i) f.push(s->feature(i), s->orb(i));
+    return f;
+  };
+  struct Case {
+    int every;
+    double ratio;
+    bool moves;
+  };
+  for (const Case c : {Case{0, 1.5, false}, Case{3, 1.5, true}, Case{3, 10.0, false}}) {
+    Tuning t = tuning;
+    t.filter.widen_matches = 20;  // (a view this good of node 1 is not a weak one)
+    t.filter.global_check_frames = c.every;
+    t.filter.global_ratio = c.ratio;
+    t.filter.global_min_matches = 60;
+    std::mt19937 rng(12);
+    NodeFilter f(*graph, t);
+    f.setVocabulary(&v);
+    f.reset(1);
+    FilterEstimate e;
+    for (int k = 0; k < 6; ++k) {
+      e = f.update(revisit(places[1], rng, 0.8));
+      EXPECT_LE(e.node, 2u) << c.every << ": a good view of node 1";
+      EXPECT_FALSE(e.relocalized);
+      for (size_t i = 6; i < graph->size(); ++i) EXPECT_EQ(f.belief()[i], 0.0) << i;
+    }
+    bool relocalized = false;
+    for (int k = 0; k < 6; ++k) {
+      e = f.update(mixed(rng));
+      relocalized |= e.relocalized;
+    }
+    if (c.moves) {
+      EXPECT_EQ(e.node, 9u) << c.every;
+      EXPECT_TRUE(relocalized);
+    } else {
+      EXPECT_LE(e.node, 5u) << c.every << "/" << c.ratio << ": within the window of node 1";
+      EXPECT_FALSE(relocalized);
+    }
   }
 }
 
