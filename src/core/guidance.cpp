@@ -161,7 +161,10 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
   if (global) {
     for (uint32_t i : window_) prior_[i] = 1.0;
   } else {
-    for (uint32_t j : window_) {
+    // (From the window and the widened nodes only: a global check's candidate is weighed on
+    // its own view, not on belief it held before.)
+    for (size_t k = 0; k < widened; ++k) {
+      const uint32_t j = window_[k];
       if (belief_[j] < 1e-9) continue;
       g_.neighbours(j, 3, near_);
       const double bias = advancing_ ? t_.filter.advance_bias : 0.0;
