@@ -1190,6 +1190,40 @@ TEST_F(ChainGraph, AStrongViewOfSomewhereElseOutsideTheWindowMovesTheEstimate) {
   }
 }
 
+// A global check that lets no candidate in leaves the update exactly as with the check off,
+// while the window moves along the walk (a candidate that was in the window a frame before
+// brings none of its belief back into the prediction).
+TEST_F(ChainGraph, AGlobalCheckThatLetsNothingInChangesNothing) {
+  Vocabulary v(DescriptorKind::Orb, VocabularyOptions{});
+  for (uint32_t i = 0; i < graph->size(); ++i) v.addNode(i, graph->node(i).features);
+  std::vector<std::vector<double>> beliefs[2];
+  for (const int every : {0, 1}) {
+    Tuning t = tuning;
+    t.filter.global_check_frames = every;
+    t.filter.global_ratio = 10;  // (nothing outmatches the window ten times)
+    std::mt19937 rng(14);
+    NodeFilter f(*graph, t);
+    f.setVocabulary(&v);
+    f.reset(0);
+    for (uint32_t n = 0; n < 12; ++n)
+      for (int k = 0; k < 2; ++k) {
+        // Place n, and a little of the place the window has just left behind (a vocabulary
+        // hit beyond the window that held belief a frame before).
+        const FeatureSet a = revisit(places[n], rng, 0.6);
+        const FeatureSet b = revisit(places[n < 5 ? n : n - 5], rng, 0.15);
+        FeatureSet view(DescriptorKind::Orb, a.size() + b.size());
+        for (const FeatureSet* s : {&a, &b})
+          for (size_t i = 0; i < s->size(); ++i) view.push(s->feature(i), s->orb(i));
+        f.update(view);
+        beliefs[every].push_back(f.belief());
+      }
+  }
+  ASSERT_EQ(beliefs[0].size(), beliefs[1].size());
+  for (size_t k = 0; k < beliefs[0].size(); ++k)
+    for (size_t i = 0; i < beliefs[0][k].size(); ++i)
+      ASSERT_EQ(beliefs[0][k][i], beliefs[1][k][i]) << "frame " << k << ", node " << i;
+}
+
 TEST_F(ChainGraph, GuideSaysTurnAroundThenArrives) {
   std::mt19937 rng(13);
   Guide g(*graph, rig, tuning);
