@@ -79,11 +79,15 @@ filter:
                           # office-loop 7 of 9 against 8, atrium 6 of 9 against 8 ("arrived"
                           # 2.01 and 2.40 m out), 16 of 27 against 20. Not adopted [0, 2000]
   widen_prior: 0.05       # [1e-6, 1]
-  global_check_frames: 0  # every this many frames, the vocabulary's best hits beyond the local
+  global_check_frames: 5  # every this many frames, the vocabulary's best hits beyond the local
                           # window are compared too; one with global_min_matches matches and
                           # global_ratio times the window's best enters at the window's best
                           # prior (the local belief stays sure in a look-alike hall while the
-                          # person walks away from it) (0: off) [0, 1000]
+                          # person walks away from it: home homing 111, the person at node 1
+                          # with 151 matches, the estimate on node 14 with 54, 13 hops off)
+                          # (0: off). 5 against 0: home 110-129 22 of 60 against 21 (homings
+                          # 5 against 2), office-loop and atrium 100-108 50 of 54 against 48,
+                          # none lost; node accuracy 0.79 against 0.70 (home) [0, 1000]
   global_ratio: 1.5       # [1, 10]
   global_min_matches: 80  # [4, 2000]
   advance_bias: 0         # while the belt says go, the person walks toward the goal: the
@@ -201,11 +205,15 @@ guide:
                           # 0: off [0, 20]
   arrive_pass_rise_deg: 3 # [0.5, 90]
   arrive_pass_frames: 3   # frames in the running median (one frame's parallax is noisy) [1, 9]
-  arrive_flip_s: 0        # ... or walking through it: on the goal or a neighbour, the spot's
+  arrive_flip_s: 2.5      # ... or walking through it: on the goal or a neighbour, the spot's
                           # bearing fixed on the ground (reactive heading + tracked turn) seen
                           # on 3 frames in a row, then at least arrive_flip_deg off within
                           # this many seconds (the parallax hardly tells 1.5 m from the spot;
-                          # the heading does) (0: off) [0, 6]
+                          # the heading does) (0: off). 2.5 with global_check_frames 5,
+                          # against that alone: home 110-129 25 of 60 against 22 (home
+                          # point-to-point 122 passed its goal at 0.3 m, unheard), office-loop
+                          # and atrium 100-105 32 of 36 against 33 (atrium point-to-point 102
+                          # "arrived" 2.9 m out; home point-to-point 119 2.1 m out) [0, 6]
   arrive_flip_deg: 100    # [90, 180]
   arrive_near_gap_s: 1.5  # the goal's close neighbours: made within this of it while
                           # recording; the goal holds the belief with them, and a frame on one
