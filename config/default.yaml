@@ -205,7 +205,7 @@ guide:
                           # 0: off [0, 20]
   arrive_pass_rise_deg: 3 # [0.5, 90]
   arrive_pass_frames: 3   # frames in the running median (one frame's parallax is noisy) [1, 9]
-  arrive_flip_s: 2.5      # ... or walking through it: on the goal or a neighbour, the spot's
+  arrive_flip_s: 0        # ... or walking through it: on the goal or a neighbour, the spot's
                           # bearing fixed on the ground (reactive heading + tracked turn) seen
                           # on 3 frames in a row, then at least arrive_flip_deg off within
                           # this many seconds (the parallax hardly tells 1.5 m from the spot;
@@ -213,7 +213,10 @@ guide:
                           # against that alone: home 110-129 25 of 60 against 22 (home
                           # point-to-point 122 passed its goal at 0.3 m, unheard), office-loop
                           # and atrium 100-105 32 of 36 against 33 (atrium point-to-point 102
-                          # "arrived" 2.9 m out; home point-to-point 119 2.1 m out) [0, 6]
+                          # "arrived" 2.9 m out; home point-to-point 119 2.1 m out). Left off:
+                          # mezzanine point-to-point 3 said "arrived" 9.3 m out with it (its
+                          # nodes are metres apart, and a neighbour's heading at that range is
+                          # noise); without it, 0.42 m out [0, 6]
   arrive_flip_deg: 100    # [90, 180]
   arrive_near_gap_s: 1.5  # the goal's close neighbours: made within this of it while
                           # recording; the goal holds the belief with them, and a frame on one
