@@ -487,6 +487,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   Stats rot_err, guide_err;
   size_t node_ok = 0, frames_n = 0, deadline_misses = 0;
   bool arrived = false;
+  core::ArrivalRule arrived_by = core::ArrivalRule::None;
   double t = 0;
   while (t <= time_limit) {
     ss.pose = person.pose();
@@ -520,7 +521,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           "t %.1f pos %.2f,%.2f yaw %.0f | node %u (true %u) conf %.2f next %u gamma %.1f (true "
           "%.1f) src %d meas %.1f/%d vo %.1f dir %.0f kind %d goal %.1f m par %.1f lat %.1f av %d "
           "mv %.1f rt %d share %.2f bp "
-          "%.1f/%.1f p80 %.1f np %.1f/%.1f nd %.1f %.2f\n",
+          "%.1f/%.1f p80 %.1f np %.1f/%.1f nd %.1f %.2f fl %d %.2f %.0f %d\n",
           t, p.x_m, p.y_m, yaw_deg, gs.node, nearest, gs.confidence, gs.next, gs.gamma_deg,
           gs.node != core::kNoNode ? core::wrapDeg(yaw_deg - node_pose[gs.node].yaw_deg) : 0.0,
           gs.gamma_source, gs.meas_gamma_deg, gs.meas_votes, gs.turned_deg,
@@ -535,7 +536,8 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
                          : 0,
           gs.moved_share, gs.retreat_parallax_deg, gs.retreat_parallax_p80_deg,
           gs.goal_parallax_p80_deg, gs.node_parallax_deg, gs.node_parallax_p80_deg,
-          gs.node_heading_deg, gs.node_consistency);
+          gs.node_heading_deg, gs.node_consistency, gs.flip_landmarks, gs.flip_consistency,
+          gs.flip_bearing_deg, gs.flip_counted ? 1 : 0);
     if (trace && nav.guide())
       for (const auto& sc : nav.guide()->filter().lastScores())
         std::fprintf(
@@ -553,6 +555,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     person.feel(t, readBelt(*st, belt_az));
     if (gs.cue.kind == core::CueKind::Arrived) {
       arrived = true;
+      arrived_by = gs.arrived_by;
       break;
     }
     person.step(t, dt);
@@ -593,12 +596,14 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         " \"node_accuracy\": %.4f, \"nodes\": %zu, \"frames\": %zu, \"deadline_misses\": %zu,\n"
         " \"ms_per_frame\": {\"median\": %.2f, \"p95\": %.2f},\n"
         " \"rig\": {\"antisymmetry_error_deg\": %.3f, \"circular_error_deg\": %.3f},\n"
-        " \"arrived\": %s, \"taught_route_m\": %.2f, \"taught_time_s\": %.2f, \"time_limit_s\": "
+        " \"arrived\": %s, \"arrived_by\": \"%s\", \"taught_route_m\": %.2f, \"taught_time_s\": "
+        "%.2f, \"time_limit_s\": "
         "%.2f,"
         " \"marked_places\": %zu, \"wall_time_s\": %.1f}\n",
         rep.node_accuracy, graph.activeCount(), frames_n, deadline_misses, ms_frame.pct(0.5),
         ms_frame.pct(0.95), rig.antisymmetry_error_deg, rig.circular_error_deg,
-        arrived ? "true" : "false", taught_len, taught_time, time_limit, marked.size(), rep.wall_s);
+        arrived ? "true" : "false", core::arrivalRuleName(arrived_by), taught_len, taught_time,
+        time_limit, marked.size(), rep.wall_s);
     rep.json += b;
   }
   const std::string rp = (fs::path(spec.out) / "report.json").string();

@@ -12,6 +12,24 @@ double createdGap(const PlaceGraph& g, uint32_t a, uint32_t b) {
 }
 }  // namespace
 
+const char* arrivalRuleName(ArrivalRule r) {
+  switch (r) {
+    case ArrivalRule::Frames:
+      return "frames";
+    case ArrivalRule::Dwell:
+      return "dwell";
+    case ArrivalRule::Pass:
+      return "pass";
+    case ArrivalRule::Sparse:
+      return "sparse";
+    case ArrivalRule::Flip:
+      return "flip";
+    case ArrivalRule::None:
+      break;
+  }
+  return "none";
+}
+
 NodeFilter::NodeFilter(const PlaceGraph& g, const Tuning& t) : g_(g), t_(t) {
   belief_.assign(t.graph.max_nodes, 0.0);
   prior_.assign(t.graph.max_nodes, 0.0);
@@ -485,8 +503,9 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
       for (const Edge& e : g_.node(goal_).edges) two_hops = two_hops || g_.edge(e.to, est.node);
     if (!two_hops) sparse_frames_ = 0;
   }
-  if (flipArrival(obs, est.node, goal_view) && ring_s_ >= ring_wait_s_) {
+  if (flipArrival(obs, est.node, goal_view, out) && ring_s_ >= ring_wait_s_) {
     out.cue.kind = CueKind::Arrived;
+    out.arrived_by = ArrivalRule::Flip;
     return out;
   }
   if (est.node == goal_) {
@@ -557,10 +576,14 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
     if ((arrive_frames_ >= t_.guide.arrive_frames || dwelt || passed) &&
         goal_around_s_ >= arrive_wait_s_ && ring_s_ >= ring_wait_s_) {
       out.cue.kind = CueKind::Arrived;
+      out.arrived_by = arrive_frames_ >= t_.guide.arrive_frames ? ArrivalRule::Frames
+                       : dwelt                                  ? ArrivalRule::Dwell
+                                                                : ArrivalRule::Pass;
       return out;
     }
     if (sparseArrival(goal_view, est.confidence)) {
       out.cue.kind = CueKind::Arrived;
+      out.arrived_by = ArrivalRule::Sparse;
       return out;
     }
   } else {
@@ -691,7 +714,8 @@ bool Guide::sparseArrival(const Homing& goal_view, double confidence) {
          !view_still_;
 }
 
-bool Guide::flipArrival(const FeatureSet& obs, uint32_t node, const Homing& goal_view) {
+bool Guide::flipArrival(const FeatureSet& obs, uint32_t node, const Homing& goal_view,
+                        GuideStep& out) {
   if (t_.guide.arrive_flip_s <= 0 || goal_ >= g_.size()) return false;
   if (node != goal_ && !g_.edge(goal_, node)) {  // off the ring: a new stay
     flip_run_ = sightings_n_ = 0;
@@ -703,12 +727,16 @@ bool Guide::flipArrival(const FeatureSet& obs, uint32_t node, const Homing& goal
                   flip_matches_);
     h = homingTo(obs, goal_, flip_matches_);
   }
+  const double b = wrapDeg(h.direction_deg + turned_deg_);
+  out.flip_landmarks = h.landmarks;
+  out.flip_consistency = h.consistency;
+  out.flip_bearing_deg = b;
   // A frame without a usable view breaks the run (a sighting is frames in a row).
   if (!h.valid || h.consistency < t_.guide.homing_min_consistency || view_still_) {
     flip_run_ = 0;
     return false;
   }
-  const double b = wrapDeg(h.direction_deg + turned_deg_);
+  out.flip_counted = true;
   if (flip_run_ > 0 &&
       std::fabs(wrapDeg(b - flip_bearing_[(flip_run_ - 1) % kFlipFrames])) > kFlipSpreadDeg)
     flip_run_ = 0;

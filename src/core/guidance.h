@@ -97,6 +97,11 @@ struct Cue {
   double strength = 0;            // 0..1
 };
 
+// The rules that say "arrived" (guide.arrive_*): frames at the spot, a dwell beside it, the
+// parallax passing its least, a sparse stay within two hops, the spot's bearing flipping.
+enum class ArrivalRule { None, Frames, Dwell, Pass, Sparse, Flip };
+const char* arrivalRuleName(ArrivalRule r);
+
 struct GuideStep {
   Cue cue;
   uint32_t node = kNoNode;  // where the filter thinks we are
@@ -129,6 +134,13 @@ struct GuideStep {
   // heading to its spot and the parallax; -1 and NaN: not measured).
   double node_parallax_deg = -1, node_parallax_p80_deg = -1;
   double node_heading_deg = std::numeric_limits<double>::quiet_NaN(), node_consistency = -1;
+  // Which rule said "arrived" (with cue.kind Arrived; None otherwise).
+  ArrivalRule arrived_by = ArrivalRule::None;
+  // guide.arrive_flip_s: this frame's view of the goal on its ring (landmarks -1: none taken),
+  // the spot's ground-fixed bearing, and whether it counted toward a sighting.
+  int flip_landmarks = -1;
+  double flip_consistency = -1, flip_bearing_deg = 0;
+  bool flip_counted = false;
 };
 
 // Reactive heading (Şahin, design notes): from matched features seen now and in a target view,
@@ -220,7 +232,7 @@ class Guide {
   std::vector<Match> flip_matches_;
   // Takes this frame's view of the goal (`goal_view` when the estimate is on the goal) into the
   // stay's sightings, and says whether the spot was walked through.
-  bool flipArrival(const FeatureSet& obs, uint32_t node, const Homing& goal_view);
+  bool flipArrival(const FeatureSet& obs, uint32_t node, const Homing& goal_view, GuideStep& out);
   // A new walk to goal: clears what start and startLost share (clock, arrival, blocked, tracking).
   void setGoal(uint32_t goal);
   // guide.arrive_sparse_s: counts a frame on the goal at its spot into this stay, and says

@@ -92,6 +92,14 @@ FeatureSet seenFromAhead(const FeatureSet& v, const RigModel& rig) {
   return parallaxed(v, rig, 12);
 }
 
+// One view holding both views' features (a look-alike view: some of one place, some of another).
+FeatureSet joined(const FeatureSet& a, const FeatureSet& b) {
+  FeatureSet f(DescriptorKind::Orb, a.size() + b.size());
+  for (const FeatureSet* s : {&a, &b})
+    for (size_t i = 0; i < s->size(); ++i) f.push(s->feature(i), s->orb(i));
+  return f;
+}
+
 }  // namespace
 
 TEST(BeltMapping, EightMotors) {
@@ -278,8 +286,13 @@ TEST(FlipArrival, ArrivesWalkingThroughTheGoalNotTurningBeforeIt) {
       for (int k = 0; k <= 24; ++k)
         if (guide.step(distinctView(lm, 1.5, 0.3, 15.0 * k), 0.1).cue.kind == CueKind::Arrived)
           return 1.5;
-    for (double x = turn_first ? 1.5 : 0.0; x <= 6.0; x += 0.11)
-      if (guide.step(distinctView(lm, x, 0.3, 0), 0.1).cue.kind == CueKind::Arrived) return x;
+    for (double x = turn_first ? 1.5 : 0.0; x <= 6.0; x += 0.11) {
+      const GuideStep s = guide.step(distinctView(lm, x, 0.3, 0), 0.1);
+      if (s.cue.kind == CueKind::Arrived) {
+        EXPECT_EQ(s.arrived_by, ArrivalRule::Flip) << arrivalRuleName(s.arrived_by);
+        return x;
+      }
+    }
     return -1.0;
   };
   EXPECT_EQ(walk(0, false), -1.0) << "without the rule nothing says arrived";
@@ -1147,11 +1160,8 @@ TEST_F(ChainGraph, AStrongViewOfSomewhereElseOutsideTheWindowMovesTheEstimate) {
   Vocabulary v(DescriptorKind::Orb, VocabularyOptions{});
   for (uint32_t i = 0; i < graph->size(); ++i) v.addNode(i, graph->node(i).features);
   auto mixed = [&](std::mt19937& rng) {  // most of place 9, some of place 1
-    const FeatureSet a = revisit(places[9], rng, 0.7), b = revisit(places[1], rng, 0.3);
-    FeatureSet f(DescriptorKind::Orb, a.size() + b.size());
-    for (const FeatureSet* s : {&a, &b})
-      for (size_t i = 0; i < s->size(); ++i) f.push(s->feature(i), s->orb(i));
-    return f;
+    const FeatureSet a = revisit(places[9], rng, 0.7);
+    return joined(a, revisit(places[1], rng, 0.3));
   };
   struct Case {
     int every;
@@ -1210,11 +1220,7 @@ TEST_F(ChainGraph, AGlobalCheckThatLetsNothingInChangesNothing) {
         // Place n, and a little of the place the window has just left behind (a vocabulary
         // hit beyond the window that held belief a frame before).
         const FeatureSet a = revisit(places[n], rng, 0.6);
-        const FeatureSet b = revisit(places[n < 5 ? n : n - 5], rng, 0.15);
-        FeatureSet view(DescriptorKind::Orb, a.size() + b.size());
-        for (const FeatureSet* s : {&a, &b})
-          for (size_t i = 0; i < s->size(); ++i) view.push(s->feature(i), s->orb(i));
-        f.update(view);
+        f.update(joined(a, revisit(places[n < 5 ? n : n - 5], rng, 0.15)));
         beliefs[every].push_back(f.belief());
       }
   }
@@ -1275,7 +1281,10 @@ TEST_F(ChainGraph, ArrivesWhenWalkingPastTheGoal) {
       const GuideStep st = g.step(offset(p, rng), 0.1);
       EXPECT_EQ(st.node, 8u);
       if (st.goal_parallax_deg >= 0) least = std::min(least, st.goal_parallax_deg);
-      if (st.cue.kind == CueKind::Arrived) return true;
+      if (st.cue.kind == CueKind::Arrived) {
+        EXPECT_EQ(st.arrived_by, ArrivalRule::Pass) << arrivalRuleName(st.arrived_by);
+        return true;
+      }
     }
     EXPECT_LT(least, 1e9) << "the goal's parallax was measured";
     return false;
@@ -1325,7 +1334,10 @@ TEST_F(ChainGraph, ArrivesOnlyAfterARunOfFramesAtTheSpot) {
       const GuideStep st = g.step(at(parallaxes[i], rng), 0.1);
       EXPECT_EQ(st.node, 8u);
       EXPECT_GE(st.goal_parallax_deg, 0) << "frame " << i << ": the goal's view was compared";
-      if (st.cue.kind == CueKind::Arrived) return static_cast<int>(i);
+      if (st.cue.kind == CueKind::Arrived) {
+        EXPECT_EQ(st.arrived_by, ArrivalRule::Frames) << arrivalRuleName(st.arrived_by);
+        return static_cast<int>(i);
+      }
     }
     return -2;
   };
@@ -1408,7 +1420,11 @@ TEST_F(ChainGraph, ArrivesAfterADwellRoundTheSpotButNotWhileHeld) {
       const GuideStep st = g.step(parallaxed(v, rig, 11, &rng, 90 + i * step_turn_deg), 0.1);
       EXPECT_GT(st.goal_parallax_deg, tuning.guide.arrive_parallax_deg) << "frame " << i;
       EXPECT_LT(st.goal_parallax_deg, 3 * tuning.guide.arrive_parallax_deg) << "frame " << i;
-      if (st.cue.kind == CueKind::Arrived) return i;
+      if (st.cue.kind == CueKind::Arrived) {
+        EXPECT_EQ(st.arrived_by, ArrivalRule::Dwell) << arrivalRuleName(st.arrived_by);
+        return i;
+      }
+      EXPECT_EQ(st.arrived_by, ArrivalRule::None);
     }
     return -2;
   };
