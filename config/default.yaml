@@ -59,7 +59,12 @@ graph:
                           # failed (2.9 m out): not adopted. 4 s, tuning seeds 100-102: home
                           # 4/9 and office-loop 8/9 either way (their maps barely change),
                           # atrium 8 -> 7 of 9 (replay 101 lost), mezzanine 3 of 9 either way
-                          # (different runs won): not adopted [0, 600]
+                          # (different runs won): not adopted. 3 s again, with the global
+                          # check on: mezzanine homing 100-103 3 of 4 against 1 (101 and 103
+                          # home; 150-156 nodes against 121-129), home 110-129 23 of 60
+                          # against 22, office-loop and atrium 100-105 30 of 36 against 33;
+                          # mezzanine seeds 1-3 still fail their homings with it. Not
+                          # adopted [0, 600]
 filter:
   neighbourhood_hops: 4   # the filter's local window [1, 50]
   transition_sigma_hops: 1.0
