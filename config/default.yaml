@@ -266,6 +266,12 @@ guide:
                           # seeds 100-105 36 of 54 against 38 (home point-to-point 103 led
                           # back to node 20 while the estimate moved to 19 and 21, and lost;
                           # office-loop homings 101, 102 out of time). Not adopted [0, 4]
+  retreat_pass_deg: 0     # ... and, over 0, it ends on the spot's bearing, not the parallax:
+                          # once the ground-fixed bearing to the node's spot (reactive heading
+                          # + tracked turn) lies more than this from where it lay on the lead
+                          # back's first frame with a heading, two frames in a row (the spot
+                          # passed). A metre or two off a node in a small room the parallax is
+                          # under the gate (home homing 125: 0.6° at 1.75 m) [0, 180]
   sidestep_deg: 0         # blocked on the node's spot itself (a door jamb beside the way):
                           # the cue turns this far to one side for sidestep_s, to the other
                           # side the next time; 0: off. 60, tuning seeds: gets home replay 101

@@ -807,6 +807,8 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
         retreat_from_s_ = clock_s_;
         retreat_until_s_ = clock_s_ + t_.guide.retreat_s;
         retreat_near_.clear();
+        retreat_bearing0_set_ = false;
+        retreat_behind_ = 0;
         if (t_.guide.retreat_hold_hops > 0)
           g_.neighbours(node, t_.guide.retreat_hold_hops, retreat_near_);
         // Held, for a step aside: even the near landmarks (the 80th percentile) did not move,
@@ -849,8 +851,29 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
     // the lead back ended, the 80th percentile 24-33°, and the person turned back to the wall.)
     const bool near_agree =
         t_.guide.retreat_end_p80_deg <= 0 || back.parallax_p80_deg <= t_.guide.retreat_end_p80_deg;
-    if (measured && back.parallax_deg <= t_.guide.arrive_parallax_deg && near_agree &&
-        clock_s_ - retreat_from_s_ >= t_.guide.retreat_min_s - 1e-9) {
+    const bool heading = back.valid && back.consistency >= t_.guide.homing_min_consistency;
+    bool on_spot = measured && back.parallax_deg <= t_.guide.arrive_parallax_deg && near_agree;
+    if (t_.guide.retreat_pass_deg > 0) {
+      // (The spot passed: its bearing, fixed to the ground, swung from where it first lay; on
+      // the spot itself the heading is noise and two frames in a row end it soon. A frame
+      // without a heading breaks the run.)
+      on_spot = false;
+      if (heading) {
+        const double b = wrapDeg(back.direction_deg + turned_deg_);
+        out.retreat_bearing_deg = b;
+        if (!retreat_bearing0_set_) {
+          retreat_bearing0_deg_ = b;
+          retreat_bearing0_set_ = true;
+        }
+        out.retreat_swing_deg = std::fabs(wrapDeg(b - retreat_bearing0_deg_));
+        retreat_behind_ =
+            out.retreat_swing_deg > t_.guide.retreat_pass_deg ? retreat_behind_ + 1 : 0;
+        on_spot = retreat_behind_ >= 2;
+      } else {
+        retreat_behind_ = 0;
+      }
+    }
+    if (on_spot && clock_s_ - retreat_from_s_ >= t_.guide.retreat_min_s - 1e-9) {
       retreat_until_s_ = -1;  // back on the spot: on again
       // Held on the spot itself (a door jamb beside the way; a wall a metre beside a corridor's
       // mouth in a hall, where the parallax says "on the spot" 2 m off): a step to one side,
@@ -861,7 +884,7 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
         sidestep_until_s_ = clock_s_ + t_.guide.sidestep_s;
         held_ = false;
       }
-    } else if (back.valid && back.consistency >= t_.guide.homing_min_consistency) {
+    } else if (heading) {
       raw = back.direction_deg;
       out.retreat = true;
     }

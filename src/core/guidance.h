@@ -122,6 +122,10 @@ struct GuideStep {
   bool turn_spot = false;  // at a turn: toward the node's own spot before its way on
   double retreat_parallax_deg = -1;      // ... the parallax to that spot (-1: not measured)
   double retreat_parallax_p80_deg = -1;  // ... its 80th percentile
+  // ... the ground-fixed bearing to that spot (NaN: no heading) and its turn since the lead
+  // back's first heading (guide.retreat_pass_deg).
+  double retreat_bearing_deg = std::numeric_limits<double>::quiet_NaN();
+  double retreat_swing_deg = 0;
   double moved_share = -1;  // share of the view matched again in the view blocked_s ago
   // Where γ came from: 0 none, 1 the tracked prediction corrected by the node, 2 the prediction
   // alone, 3 the node's measurement alone, 4 re-anchored on the node's recent measurements
@@ -259,6 +263,11 @@ class Guide {
   int still_looks_ = 0;         // ... how many looks in a row have
   double retreat_until_s_ = -1, retreat_from_s_ = -1;
   uint32_t retreat_node_ = kNoNode;
+  // guide.retreat_pass_deg: the spot's ground-fixed bearing on the lead back's first frame with
+  // a heading (when set), and the frames in a row it has lain past the gate since.
+  double retreat_bearing0_deg_ = 0;
+  bool retreat_bearing0_set_ = false;
+  int retreat_behind_ = 0;
   // guide.retreat_hold_hops: the nodes near retreat_node_ on which the lead back goes on, and
   // the view's matches with retreat_node_ when the estimate is on one of them.
   std::vector<std::pair<uint32_t, int>> retreat_near_;

@@ -196,6 +196,13 @@ struct Tuning {
     // its first frames (home homings: held 60 s a metre from the goal across the hall's wall,
     // the door 1.5 m west). 0: it ends as soon as the estimate leaves the node.
     int retreat_hold_hops = 0;
+    // ... and, when over 0, it ends on the spot's bearing instead of the parallax: once the
+    // ground-fixed bearing to the node's spot (reactive heading + tracked turn) is more than
+    // this from where it lay on the lead back's first frame with a heading, two frames in a
+    // row (the spot passed). A metre or two off a node in a small room the median parallax is
+    // under the gate (home homing 125: 0.6° at 1.75 m, held in the kitchen against the hall's
+    // wall, the heading to the kitchen door's spot right at 130-150° in the body frame).
+    double retreat_pass_deg = 0;
     // Blocked on the node's spot itself (nothing to retreat to): the cue turns this far to one
     // side for sidestep_s, to the other side the next time; 0: off.
     double sidestep_deg = 0;

@@ -726,6 +726,59 @@ TEST_F(ChainGraph, LeadsBackUntilTheNearLandmarksAgreeWhenAsked) {
   }
 }
 
+// Held a little ahead of the node's spot, where the parallax to its view is under
+// arrive_parallax_deg: with guide.retreat_pass_deg the lead back goes on while the spot lies
+// behind, and ends within a few frames once the person has walked past it (its bearing, fixed to
+// the ground, swung round); off, it ends on its first frame as before.
+TEST_F(ChainGraph, LeadsBackUntilTheSpotIsPassedWhenAsked) {
+  auto ahead = [this](std::mt19937& rng) {
+    return parallaxed(revisit(places[3], rng, 0.8), rig, 2.5, &rng);
+  };
+  auto past = [this](std::mt19937& rng) {  // a little behind the spot: walked back past it
+    return parallaxed(revisit(places[3], rng, 0.8), rig, -4, &rng);
+  };
+  for (const double pass : {0.0, 90.0}) {
+    tuning.guide.retreat_pass_deg = pass;
+    std::mt19937 rng(17);
+    Guide g(*graph, rig, tuning);
+    walkToNode3(g, rng);
+    int first = -1, led = 0, bearings = 0;
+    double swing_max = 0;
+    for (int k = 0; k < 40; ++k) {  // held there 4 s: one look after 2 s finds the view still
+      const GuideStep s = g.step(ahead(rng), 0.1);
+      ASSERT_EQ(s.node, 3u);
+      if (s.retreat && first < 0) first = k;
+      led += s.retreat;
+      if (!std::isnan(s.retreat_bearing_deg)) {
+        ++bearings;
+        swing_max = std::max(swing_max, s.retreat_swing_deg);
+      }
+    }
+    if (pass <= 0) {
+      EXPECT_EQ(led, 0) << "on the spot by the parallax: on again at once";
+      EXPECT_EQ(bearings, 0) << "no bearing taken with the rule off";
+      continue;
+    }
+    ASSERT_GE(first, 0) << "led back";
+    EXPECT_EQ(led, 40 - first) << "led back all along while the spot lay behind";
+    EXPECT_LT(swing_max, 45.0) << "the spot's bearing held still";
+    int still_led = 0, ended_at = -1;
+    for (int k = 0; k < 10; ++k) {
+      const GuideStep s = g.step(past(rng), 0.1);
+      ASSERT_EQ(s.node, 3u);
+      if (s.retreat) {
+        ++still_led;
+      } else if (ended_at < 0) {
+        ended_at = k;
+        EXPECT_GT(s.retreat_swing_deg, 90.0) << "ended on the swing";
+      }
+    }
+    EXPECT_GE(ended_at, 1) << "two frames past the spot, not one";
+    EXPECT_LE(ended_at, 3) << "ended soon after the spot was passed";
+    EXPECT_EQ(still_led, ended_at) << "and stayed ended";
+  }
+}
+
 // Held on the node's spot itself (a door jamb beside the way): there is no spot to lead back to,
 // so with guide.sidestep_deg the cue turns to one side for sidestep_s, and to the other side
 // the next time it is held; without it the cue keeps saying straight on.
