@@ -271,7 +271,20 @@ guide:
                           # + tracked turn) lies more than this from where it lay on the lead
                           # back's first frame with a heading, two frames in a row (the spot
                           # passed). A metre or two off a node in a small room the parallax is
-                          # under the gate (home homing 125: 0.6° at 1.75 m) [0, 180]
+                          # under the gate (home homing 125: 0.6° at 1.75 m). 90, tuning
+                          # seeds: home 110-129 28 of 60 against 22 (replays 10 against 7,
+                          # point-to-point 13 against 10, homings 5 either way); office-loop
+                          # 100-105 13 of 18 against 16, atrium 16 against 17 (atrium replay
+                          # 102: the estimate flickered to the next node, which ended the lead
+                          # back mid-turn, and the person turned back to the wall). With
+                          # retreat_hold_hops 1: home 32 of 60 (homings 8, replays 12, point-
+                          # to-point 12), office-loop 13, atrium 17; mezzanine homings 100-103
+                          # 2 of 3 run against 1 of 4 (101 and 102 home). Not adopted (office-
+                          # loop lost 3: in a corridor a walk looked still and the lead back
+                          # turned the person round) [0, 180]
+  retreat_pass_held: false  # ... and only for a lead back that began held (the near landmarks
+                          # did not move either): in a corridor the far ones barely move and a
+                          # walk looked still (office-loop homing 101 turned round at 1 m/s)
   sidestep_deg: 0         # blocked on the node's spot itself (a door jamb beside the way):
                           # the cue turns this far to one side for sidestep_s, to the other
                           # side the next time; 0: off. 60, tuning seeds: gets home replay 101

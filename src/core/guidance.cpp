@@ -289,7 +289,7 @@ void Guide::setGoal(uint32_t goal) {
   blocked_at_s_ = -1e9;
   view_still_ = false;
   still_looks_ = 0;
-  held_ = false;
+  held_ = retreat_held_ = false;
   best_hops_ = 0;
   step_frames_ = 0;
   detour_clock_s_ = progress_at_s_ = step_from_s_ = 0;
@@ -816,6 +816,7 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
         // move (office-loop point-to-point 101: "blocked" at 1 m/s, and a step aside led into
         // a side room); turning on the spot to the way at the start is not being held.
         held_ = mv.parallax_p80_deg <= t_.guide.blocked_parallax_deg && window_turn_deg_ <= 45.0;
+        retreat_held_ = held_;
       }
     }
     still_looks_ = still ? still_looks_ + 1 : 0;
@@ -853,7 +854,7 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
         t_.guide.retreat_end_p80_deg <= 0 || back.parallax_p80_deg <= t_.guide.retreat_end_p80_deg;
     const bool heading = back.valid && back.consistency >= t_.guide.homing_min_consistency;
     bool on_spot = measured && back.parallax_deg <= t_.guide.arrive_parallax_deg && near_agree;
-    if (t_.guide.retreat_pass_deg > 0) {
+    if (t_.guide.retreat_pass_deg > 0 && (retreat_held_ || !t_.guide.retreat_pass_held)) {
       // (The spot passed: its bearing, fixed to the ground, swung from where it first lay; on
       // the spot itself the heading is noise and two frames in a row end it soon. A frame
       // without a heading breaks the run.)

@@ -268,6 +268,7 @@ class Guide {
   double retreat_bearing0_deg_ = 0;
   bool retreat_bearing0_set_ = false;
   int retreat_behind_ = 0;
+  bool retreat_held_ = false;  // ... and whether the lead back began held (guide.retreat_pass_held)
   // guide.retreat_hold_hops: the nodes near retreat_node_ on which the lead back goes on, and
   // the view's matches with retreat_node_ when the estimate is on one of them.
   std::vector<std::pair<uint32_t, int>> retreat_near_;

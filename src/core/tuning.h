@@ -203,6 +203,11 @@ struct Tuning {
     // under the gate (home homing 125: 0.6° at 1.75 m, held in the kitchen against the hall's
     // wall, the heading to the kitchen door's spot right at 130-150° in the body frame).
     double retreat_pass_deg = 0;
+    // ... and only for a lead back that began held (the near landmarks did not move either, and
+    // the belt said straight on): walking a corridor the far landmarks barely move, the view
+    // looked still and a lead back began, which the parallax ended at once and the bearing did
+    // not (office-loop homing 101, turned round at 1 m/s).
+    bool retreat_pass_held = false;
     // Blocked on the node's spot itself (nothing to retreat to): the cue turns this far to one
     // side for sidestep_s, to the other side the next time; 0: off.
     double sidestep_deg = 0;

@@ -779,6 +779,49 @@ TEST_F(ChainGraph, LeadsBackUntilTheSpotIsPassedWhenAsked) {
   }
 }
 
+// With guide.retreat_pass_held the spot's bearing ends only a lead back that began held (the
+// near landmarks still too); one that began while the near landmarks swept by (a walk down a
+// corridor, the far ones still) ends on the parallax as before.
+TEST_F(ChainGraph, TheSpotsBearingEndsOnlyALeadBackThatBeganHeldWhenAsked) {
+  // The view a little ahead of node 3's spot; with `sweep`, its last 40 % of landmarks are near
+  // and their bearings sweep by 1.5° a frame.
+  auto view = [this](std::mt19937& rng, bool sweep, int k) {
+    const FeatureSet v = parallaxed(revisit(places[3], rng, 0.8), rig, 2.5, &rng);
+    if (!sweep) return v;
+    const size_t near_from = v.size() * 6 / 10;
+    FeatureSet near(DescriptorKind::Orb, v.size() - near_from);
+    for (size_t i = near_from; i < v.size(); ++i) near.push(v.feature(i), v.descriptor(i));
+    const FeatureSet swept = parallaxed(near, rig, 1.5 * (k + 1));
+    FeatureSet out(DescriptorKind::Orb, v.size());
+    for (size_t i = 0; i < near_from; ++i) out.push(v.feature(i), v.descriptor(i));
+    for (size_t i = 0; i < swept.size(); ++i) out.push(swept.feature(i), swept.descriptor(i));
+    return out;
+  };
+  tuning.guide.retreat_pass_deg = 90;
+  for (const bool sweep : {false, true})
+    for (const bool held_only : {false, true}) {
+      tuning.guide.retreat_pass_held = held_only;
+      std::mt19937 rng(17);
+      Guide g(*graph, rig, tuning);
+      walkToNode3(g, rng);
+      int bearings = 0, still_looks = 0;
+      for (int k = 0; k < 40; ++k) {  // 4 s: one look after 2 s finds the view still
+        const GuideStep s = g.step(view(rng, sweep, k), 0.1);
+        ASSERT_EQ(s.node, 3u);
+        still_looks += s.moved_deg >= 0 && s.moved_deg <= tuning.guide.blocked_parallax_deg;
+        bearings += !std::isnan(s.retreat_bearing_deg);
+      }
+      const std::string what =
+          std::string(sweep ? "swept" : "held") + (held_only ? ", held only" : ", any lead back");
+      EXPECT_GE(still_looks, 1) << what << ": the median parallax says still";
+      if (sweep && held_only) {
+        EXPECT_EQ(bearings, 0) << what << ": the parallax ends it";
+      } else {
+        EXPECT_GE(bearings, 10) << what << ": the bearing ends it";
+      }
+    }
+}
+
 // Held on the node's spot itself (a door jamb beside the way): there is no spot to lead back to,
 // so with guide.sidestep_deg the cue turns to one side for sidestep_s, and to the other side
 // the next time it is held; without it the cue keeps saying straight on.
