@@ -92,6 +92,19 @@ FeatureSet seenFromAhead(const FeatureSet& v, const RigModel& rig) {
   return parallaxed(v, rig, 12);
 }
 
+// `v` with its last 40 % of landmarks near: their bearings swept by `deg` (a walk down a
+// corridor: the far landmarks, most of them, do not move; the near ones sweep by).
+FeatureSet nearSwept(const FeatureSet& v, const RigModel& rig, double deg) {
+  const size_t near_from = v.size() * 6 / 10;
+  FeatureSet near(DescriptorKind::Orb, v.size() - near_from);
+  for (size_t i = near_from; i < v.size(); ++i) near.push(v.feature(i), v.descriptor(i));
+  const FeatureSet swept = parallaxed(near, rig, deg);
+  FeatureSet out(DescriptorKind::Orb, v.size());
+  for (size_t i = 0; i < near_from; ++i) out.push(v.feature(i), v.descriptor(i));
+  for (size_t i = 0; i < swept.size(); ++i) out.push(swept.feature(i), swept.descriptor(i));
+  return out;
+}
+
 // One view holding both views' features (a look-alike view: some of one place, some of another).
 FeatureSet joined(const FeatureSet& a, const FeatureSet& b) {
   FeatureSet f(DescriptorKind::Orb, a.size() + b.size());
@@ -787,15 +800,7 @@ TEST_F(ChainGraph, TheSpotsBearingEndsOnlyALeadBackThatBeganHeldWhenAsked) {
   // and their bearings sweep by 1.5° a frame.
   auto view = [this](std::mt19937& rng, bool sweep, int k) {
     const FeatureSet v = parallaxed(revisit(places[3], rng, 0.8), rig, 2.5, &rng);
-    if (!sweep) return v;
-    const size_t near_from = v.size() * 6 / 10;
-    FeatureSet near(DescriptorKind::Orb, v.size() - near_from);
-    for (size_t i = near_from; i < v.size(); ++i) near.push(v.feature(i), v.descriptor(i));
-    const FeatureSet swept = parallaxed(near, rig, 1.5 * (k + 1));
-    FeatureSet out(DescriptorKind::Orb, v.size());
-    for (size_t i = 0; i < near_from; ++i) out.push(v.feature(i), v.descriptor(i));
-    for (size_t i = 0; i < swept.size(); ++i) out.push(swept.feature(i), swept.descriptor(i));
-    return out;
+    return sweep ? nearSwept(v, rig, 1.5 * (k + 1)) : v;
   };
   tuning.guide.retreat_pass_deg = 90;
   for (const bool sweep : {false, true})
@@ -839,18 +844,8 @@ TEST_F(ChainGraph, StepsAsideWhenHeldOnTheSpotItself) {
     int frames_aside = 0, still_by_median = 0;
     for (int k = 0; k < 60; ++k) {  // 6 s at node 3's spot
       FeatureSet view = revisit(places[3], rng, 0.8);
-      if (variant == 2) {
-        // The last 40 % of the landmarks are near: their bearings sweep by 1.5° a frame.
-        const size_t near_from = view.size() * 6 / 10;
-        FeatureSet near(DescriptorKind::Orb, view.size() - near_from);
-        for (size_t i = near_from; i < view.size(); ++i)
-          near.push(view.feature(i), view.descriptor(i));
-        const FeatureSet swept = parallaxed(near, rig, 1.5 * (k + 1));
-        FeatureSet v(DescriptorKind::Orb, view.size());
-        for (size_t i = 0; i < near_from; ++i) v.push(view.feature(i), view.descriptor(i));
-        for (size_t i = 0; i < swept.size(); ++i) v.push(swept.feature(i), swept.descriptor(i));
-        view = std::move(v);
-      }
+      // (The near landmarks' bearings sweep by 1.5° a frame.)
+      if (variant == 2) view = nearSwept(view, rig, 1.5 * (k + 1));
       const GuideStep s = g.step(view, 0.1);
       ASSERT_EQ(s.node, 3u);
       if (s.moved_deg >= 0 && s.moved_deg <= tuning.guide.blocked_parallax_deg) ++still_by_median;
