@@ -355,6 +355,17 @@ guide:
                           # straight ahead or behind (features.track_cone_deg); 90: all. 35
                           # was tried (home seeds 100-103: start 57 -> 13 deg off, success
                           # 2 -> 3 of 12): not yet adopted [5, 90]
+  measure_translation: false  # the node's own rotation corrected by the step's sign test: the
+                          # rotation nearest the vote's under which every landmark's bearing
+                          # change is what a straight step gives (its parallax of one sign on
+                          # each side of the step's axis, none along it), not the commonest
+                          # change, which a near wall beside the step pulls (office-loop replay
+                          # 100: 20° off half a metre from a node's spot, and the tracked
+                          # rotation then rejected the right value for 3 s); false: off. The mean
+                          # of the best rotations, not the nearest, tuning seeds: office-loop
+                          # 100-105 13 of 18 against 16 (against the true rotation, per frame
+                          # on its node: office-loop replay 103 p95 22.4° against the vote's
+                          # 12.9°, home replay 113 31.1° against 11.9°)
 closure:                  # loop closure and relocalization (incremental bag of words)
   enabled: true
   max_words: 1000000      # vocabulary capacity (~3 descriptors per word seen in the worlds);

@@ -132,6 +132,7 @@ core::Tuning read(config::Reader& r) {
     t.guide.track_jump_hops =
         static_cast<int>(s->integer("track_jump_hops", 1, 50, t.guide.track_jump_hops));
     t.guide.measure_cone_deg = s->number("measure_cone_deg", 5, 90, t.guide.measure_cone_deg);
+    t.guide.measure_translation = s->boolean("measure_translation", t.guide.measure_translation);
   }
   if (auto s = r.optionalChild("closure")) {
     auto& c = t.closure;

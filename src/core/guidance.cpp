@@ -373,8 +373,15 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
     out.cue.kind = CueKind::Lost;
     return out;
   }
-  const Rotation meas = relativeRotation(rig_, obs, g_.node(est.node).features,
-                                         filter_.mapMatches(), 2.0, t_.guide.measure_cone_deg);
+  Rotation meas = relativeRotation(rig_, obs, g_.node(est.node).features, filter_.mapMatches(), 2.0,
+                                   t_.guide.measure_cone_deg);
+  if (t_.guide.measure_translation || diagnostics_) {
+    const Rotation refined =
+        translationFreeRotation(rig_, obs, g_.node(est.node).features, filter_.mapMatches(), meas);
+    // (Traces print the one not used beside the one used.)
+    out.meas_other_gamma_deg = t_.guide.measure_translation ? meas.gamma_deg : refined.gamma_deg;
+    if (t_.guide.measure_translation) meas = refined;
+  }
   // Predict γ from the rotation since the last frame (many matches, little parallax), carried
   // over to the new node's frame when the estimate moved along an edge whose frame rotation is
   // known; the node's own measurement corrects the prediction when the two agree.

@@ -133,6 +133,9 @@ struct GuideStep {
   int gamma_source = 0;
   double meas_gamma_deg = 0;  // the node's own measurement of γ (meas_votes 0: none)
   int meas_votes = 0;
+  // Diagnostics: the other of the two measurements (the vote alone, or refined by the step's
+  // sign test: guide.measure_translation).
+  double meas_other_gamma_deg = 0;
   double turned_deg = 0;  // the body's turning since the walk began, frame to frame
   // With Guide::setDiagnostics: the view against the estimated node's own (the reactive
   // heading to its spot and the parallax; -1 and NaN: not measured).

@@ -273,6 +273,75 @@ Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const Feat
   return r;
 }
 
+Rotation translationFreeRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
+                                 const std::vector<Match>& matches, const Rotation& seed,
+                                 double window_deg, double tol_deg, double step_deg,
+                                 double max_spread_deg) {
+  if (!seed.valid || !rig.valid() || matches.size() < 4) return seed;
+  constexpr double kGridDeg = 0.5;
+  constexpr int kMaxGrid = 361;        // window_deg up to 90
+  constexpr double kMismatchDeg = 45;  // residuals past this are mismatches, not parallax
+  const int half =
+      std::clamp(static_cast<int>(std::lround(window_deg / kGridDeg)), 1, (kMaxGrid - 1) / 2);
+  const int grid = 2 * half + 1;
+  const double lo = -half * kGridDeg;
+  // Bearing in `then` and residual against the seed, per match (reused scratch).
+  thread_local std::vector<double> bt, res;
+  bt.clear(), res.clear();
+  for (const auto& m : matches) {
+    const Feature& fn = now.feature(m.a);
+    const Feature& ft = then.feature(m.b);
+    if (fn.camera >= rig.cameras.size() || ft.camera >= rig.cameras.size()) continue;
+    const double b = rig.cameras[ft.camera].bearingDeg(ft.x);
+    const double r = wrapDeg(b - rig.cameras[fn.camera].bearingDeg(fn.x) - seed.gamma_deg);
+    if (std::fabs(r) > kMismatchDeg) continue;
+    bt.push_back(b), res.push_back(r);
+  }
+  if (bt.size() < 4) return seed;
+  const int dirs = std::clamp(static_cast<int>(std::lround(360.0 / step_deg)), 4, 360);
+  // Counts per direction and rotation, then the rotation nearest the seed's among those within
+  // `slack` of the best count (a mismatch or two must not carry the rotation off).
+  thread_local std::vector<int> counts;
+  counts.assign(static_cast<size_t>(dirs) * grid, 0);
+  int best = -1;
+  int diff[kMaxGrid + 1];
+  for (int k = 0; k < dirs; ++k) {
+    const double phi = k * 360.0 / dirs;
+    std::fill(diff, diff + grid + 1, 0);
+    for (size_t i = 0; i < bt.size(); ++i) {
+      // Left of the step's axis (0 < bearing − φ < 180°) the landmark's residual is ≤ 0, so it
+      // agrees with rotations of at least res − tol; right of it, with those of at most res + tol.
+      const bool left = wrapDeg(bt[i] - phi) > 0;
+      if (left) {
+        const int g = static_cast<int>(std::ceil((res[i] - tol_deg - lo) / kGridDeg));
+        if (g < grid) ++diff[std::max(g, 0)];
+      } else {
+        const int g = static_cast<int>(std::floor((res[i] + tol_deg - lo) / kGridDeg));
+        if (g >= 0) ++diff[0], --diff[std::min(g, grid - 1) + 1];
+      }
+    }
+    int count = 0;
+    for (int g = 0; g < grid; ++g) {
+      count += diff[g];
+      counts[static_cast<size_t>(k) * grid + g] = count;
+      best = std::max(best, count);
+    }
+  }
+  const int slack = std::max(1, static_cast<int>(bt.size()) / 30);
+  double nearest = 1e9, least = 1e9, most = -1e9;
+  for (int k = 0; k < dirs; ++k)
+    for (int g = 0; g < grid; ++g)
+      if (counts[static_cast<size_t>(k) * grid + g] >= best - slack) {
+        const double v = lo + g * kGridDeg;
+        if (std::fabs(v) < std::fabs(nearest)) nearest = v;
+        least = std::min(least, v), most = std::max(most, v);
+      }
+  Rotation r = seed;
+  if (most - least > max_spread_deg) return r;  // no one rotation stands out: the vote's
+  if (nearest < 1e8) r.gamma_deg = wrapDeg(seed.gamma_deg + nearest);
+  return r;
+}
+
 int matchesAgreeingWith(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
                         const std::vector<Match>& matches, double expected_deg, double tol_deg) {
   if (!rig.valid()) return 0;

@@ -61,6 +61,25 @@ Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const Feat
                           const std::vector<Match>& matches, double bin_deg = 2.0,
                           double axis_cone_deg = 90.0);
 
+// The rotation under which every match's bearing change is what a straight step gives (a
+// seed's vote corrected): a step in direction φ shifts each landmark away from φ toward φ + 180°
+// by an amount that depends on its distance, so with the right rotation the residuals (bearing
+// change − rotation) on one side of the step's axis are all ≤ 0 and on the other all ≥ 0, and
+// landmarks along the axis keep their bearing whatever their distance. For every step direction
+// (step_deg apart) and rotation (within window_deg of the seed, every 0.5°) the matches whose
+// residual has the wrong sign by more than tol_deg are counted; the rotation returned is the one
+// nearest the seed's among those within a thirtieth of the matches of the fewest (the least
+// correction that makes the view a step's; a mismatch or two must not carry it off), and the
+// seed's own when those spread over more than max_spread_deg (in a small room with a wall a
+// hand's breadth away no one rotation stands out). The histogram vote alone takes the commonest
+// residual, which a poster on a near wall pulls (office-loop: 20° off half a metre from a
+// node's spot, and the tracked rotation then rejected the right value for 3 s). The seed's
+// votes and confidence are kept: the sign test says which rotation, not how far to trust it.
+Rotation translationFreeRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
+                                 const std::vector<Match>& matches, const Rotation& seed,
+                                 double window_deg = 30.0, double tol_deg = 1.5,
+                                 double step_deg = 5.0, double max_spread_deg = 8.0);
+
 // How many of the matches imply a rotation (as relativeRotation measures it per match) within
 // tol_deg of expected_deg.
 int matchesAgreeingWith(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,

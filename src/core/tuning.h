@@ -257,6 +257,9 @@ struct Tuning {
     // The node's own measurement of γ votes with the matches within this of straight ahead or
     // behind (see features.track_cone_deg); 90: all.
     double measure_cone_deg = 90;
+    // The node's own measurement of γ refined by the step's sign test (translationFreeRotation):
+    // the rotation under which every landmark's bearing change is a straight step's parallax.
+    bool measure_translation = false;
   } guide;
   struct Closure {
     bool enabled = true;

@@ -1,6 +1,8 @@
 // Matcher speed: the project's popcount ratio-test matcher against OpenCV's BFMatcher (Hamming,
 // knnMatch k = 2 + ratio test) on the same ORB descriptors, at the navigator's sizes (a frame's
-// 4 × 300 features against a node's 4 × 150). Also ORB extraction on one 640×480 frame.
+// 4 × 300 features against a node's 4 × 150). Also ORB extraction on one 640×480 frame, and a
+// node's rotation from 300 matches: the histogram vote (the reference) and the vote refined by
+// the step's sign test (guide.measure_translation), which the guidance adds per frame.
 #include <benchmark/benchmark.h>
 
 #include <opencv2/features2d.hpp>
@@ -8,6 +10,7 @@
 #include <random>
 
 #include "core/features.h"
+#include "core/rig_training.h"
 
 using namespace bodynav::core;
 
@@ -85,6 +88,59 @@ void BM_OrbExtract640x480(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_OrbExtract640x480)->Unit(benchmark::kMillisecond);
+
+// 300 matches over four 90° cameras, a step of 0.4 m off the node's spot and a 12° turn, the
+// landmarks 1-6 m away.
+void rotationCase(RigModel& rig, FeatureSet& now, FeatureSet& then, std::vector<Match>& m) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> ang(-180, 180), dist(1, 6);
+  for (int c = 0; c < 4; ++c) {
+    CameraBearing cam;
+    cam.theta_deg = 90.0 * c;
+    cam.k_deg_per_px = -90.0 / 640;
+    cam.cx_px = 320;
+    cam.width = 640, cam.height = 480;
+    rig.cameras.push_back(cam);
+  }
+  now.reset(DescriptorKind::Orb, 300);
+  then.reset(DescriptorKind::Orb, 300);
+  const uint8_t d[32] = {0};
+  auto feature = [&](double bearing) {
+    Feature f;
+    const double b = std::remainder(bearing, 360.0);
+    f.camera = static_cast<uint8_t>(std::lround((b < 0 ? b + 360 : b) / 90.0) % 4);
+    f.x = static_cast<float>(320 + std::remainder(b - 90.0 * f.camera, 360.0) / (-90.0 / 640));
+    return f;
+  };
+  for (uint32_t i = 0; i < 300; ++i) {
+    const double a = ang(rng) * M_PI / 180, r = dist(rng);
+    const double x = r * std::cos(a), y = r * std::sin(a);
+    then.push(feature(a * 180 / M_PI), d);
+    now.push(feature(std::atan2(y - 0.1, x - 0.4) * 180 / M_PI - 12.0), d);
+    m.push_back({i, i, 0});
+  }
+}
+
+void BM_Reference_RelativeRotation(benchmark::State& st) {
+  RigModel rig;
+  FeatureSet now, then;
+  std::vector<Match> m;
+  rotationCase(rig, now, then, m);
+  for (auto _ : st) benchmark::DoNotOptimize(relativeRotation(rig, now, then, m).gamma_deg);
+}
+BENCHMARK(BM_Reference_RelativeRotation)->Unit(benchmark::kMicrosecond);
+
+void BM_RelativeRotationWithSignTest(benchmark::State& st) {
+  RigModel rig;
+  FeatureSet now, then;
+  std::vector<Match> m;
+  rotationCase(rig, now, then, m);
+  for (auto _ : st) {
+    const Rotation vote = relativeRotation(rig, now, then, m);
+    benchmark::DoNotOptimize(translationFreeRotation(rig, now, then, m, vote).gamma_deg);
+  }
+}
+BENCHMARK(BM_RelativeRotationWithSignTest)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -79,6 +79,50 @@ RigTrainer spinRecording(const std::vector<Landmark>& lms, const TrainingParams&
   return trainer;
 }
 
+// Four 90° linear cameras at kYaw, and the features of landmarks on a floor plan seen from
+// (ox, oy) facing yaw_deg, each in the camera nearest its bearing (match i is landmark i).
+struct Point {
+  double x, y;
+};
+
+RigModel linearRig() {
+  RigModel rig;
+  for (double th : kYaw) {
+    CameraBearing c;
+    c.theta_deg = th;
+    c.k_deg_per_px = -90.0 / kW;
+    c.cx_px = kW / 2.0;
+    c.width = kW, c.height = kH;
+    rig.cameras.push_back(c);
+  }
+  return rig;
+}
+
+FeatureSet observePlan(const RigModel& rig, const std::vector<Point>& pts, double ox, double oy,
+                       double yaw_deg) {
+  FeatureSet fs(DescriptorKind::Orb, pts.size());
+  uint8_t d[32] = {0};
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const double b = wrapDeg(std::atan2(pts[i].y - oy, pts[i].x - ox) * 180 / M_PI - yaw_deg);
+    uint8_t c = 0;
+    for (uint8_t k = 1; k < 4; ++k)
+      if (std::fabs(wrapDeg(b - kYaw[k])) < std::fabs(wrapDeg(b - kYaw[c]))) c = k;
+    Feature f;
+    f.camera = c;
+    f.x = static_cast<float>(kW / 2.0 + wrapDeg(b - kYaw[c]) / rig.cameras[c].k_deg_per_px);
+    f.y = 100;
+    f.response = static_cast<float>(i);  // tags the landmark
+    fs.push(f, d);
+  }
+  return fs;
+}
+
+std::vector<Match> identityMatches(size_t n) {
+  std::vector<Match> m;
+  for (uint32_t i = 0; i < n; ++i) m.push_back({i, i, 0});
+  return m;
+}
+
 }  // namespace
 
 TEST(RigTraining, PerfectRigGivesH0) {
@@ -165,46 +209,19 @@ TEST(RigTraining, TooFewFramesIsAnError) {
 // behind) measures the body's own turn; voting with every match is pulled toward the far wall's
 // parallax.
 TEST(RelativeRotation, AlongTheWalkIgnoresTheParallaxBeside) {
-  RigModel rig;
-  const double thetas[4] = {0, 90, 180, -90};
-  for (double th : thetas) {
-    CameraBearing c;
-    c.theta_deg = th;
-    c.k_deg_per_px = -90.0 / kW;
-    c.cx_px = kW / 2.0;
-    c.width = kW, c.height = kH;
-    rig.cameras.push_back(c);
-  }
+  const RigModel rig = linearRig();
   // A corridor: a near wall 0.5 m to the left, a densely textured far wall 3 m to the right,
   // end walls 10 m ahead and behind.
-  struct P {
-    double x, y;
-  };
-  std::vector<P> pts;
+  std::vector<Point> pts;
   for (int i = 0; i < 30; ++i) pts.push_back({-3.0 + 0.2 * i, 0.5});
   for (int i = 0; i < 120; ++i) pts.push_back({-6.0 + 0.1 * i, -3.0});
   for (int i = 0; i < 20; ++i)
     pts.push_back({10.0, -1.0 + 0.1 * i}), pts.push_back({-10.0, -1.0 + 0.1 * i});
-  auto observe = [&](double ox, double oy, double yaw_deg) {
-    FeatureSet fs(DescriptorKind::Orb, pts.size());
-    uint8_t d[32] = {0};
-    for (size_t i = 0; i < pts.size(); ++i) {
-      const double b = wrapDeg(std::atan2(pts[i].y - oy, pts[i].x - ox) * 180 / M_PI - yaw_deg);
-      uint8_t c = 0;
-      for (uint8_t k = 1; k < 4; ++k)
-        if (std::fabs(wrapDeg(b - thetas[k])) < std::fabs(wrapDeg(b - thetas[c]))) c = k;
-      Feature f;
-      f.camera = c;
-      f.x = static_cast<float>(kW / 2.0 + wrapDeg(b - thetas[c]) / rig.cameras[c].k_deg_per_px);
-      f.y = 100;
-      f.response = static_cast<float>(i);  // tags the landmark
-      fs.push(f, d);
-    }
-    return fs;
+  auto observe = [&](double ox, double oy, double yaw) {
+    return observePlan(rig, pts, ox, oy, yaw);
   };
   const FeatureSet then = observe(0, 0, 0), now = observe(0.12, 0, 1.0);
-  std::vector<Match> m;
-  for (uint32_t i = 0; i < pts.size(); ++i) m.push_back({i, i, 0});
+  const std::vector<Match> m = identityMatches(pts.size());
   const Rotation along = relativeRotation(rig, now, then, m, 2.0, 35.0);
   const Rotation all = relativeRotation(rig, now, then, m, 2.0, 90.0);
   ASSERT_TRUE(along.valid);
@@ -225,4 +242,56 @@ TEST(RelativeRotation, AlongTheWalkIgnoresTheParallaxBeside) {
   const Rotation ahead = walkAxisRotation(rig, now, then, m, 35.0);
   ASSERT_TRUE(ahead.valid);
   EXPECT_NEAR(ahead.gamma_deg, 1.0, 0.2);
+}
+
+// Half a metre past a node's spot and a quarter of a metre beside it, in a corridor 2 m wide
+// with a poster on the left wall just behind: its landmarks shift by 13-26°, they outnumber the
+// rest, and the vote takes their commonest shift (16° off). The step's sign test finds the
+// rotation under which every shift is what the step gives (within a thirtieth of the matches).
+TEST(TranslationFreeRotation, UndoesTheParallaxThatBiasesTheVote) {
+  const RigModel rig = linearRig();
+  std::vector<Point> pts;
+  for (int i = 0; i < 100; ++i) pts.push_back({-1.5 + 0.01 * i, 1.0});  // a poster behind, left
+  for (int i = 0; i < 40; ++i)
+    pts.push_back({-4.0 + 0.2 * i, 1.0}), pts.push_back({-4.0 + 0.2 * i, -1.0});  // the walls
+  for (int i = 0; i < 6; ++i)
+    pts.push_back({12.0, -0.9 + 0.3 * i}), pts.push_back({-12.0, -0.9 + 0.3 * i});  // the ends
+  auto observe = [&](double ox, double oy, double yaw) {
+    return observePlan(rig, pts, ox, oy, yaw);
+  };
+  const std::vector<Match> m = identityMatches(pts.size());
+  const FeatureSet then = observe(0, 0, 0);
+  for (const double yaw : {-20.0, 0.0, 25.0}) {
+    const FeatureSet now = observe(0.5, 0.25, yaw);
+    // γ = yaw_now − yaw_then, as relativeRotation measures it.
+    const Rotation vote = relativeRotation(rig, now, then, m);
+    ASSERT_TRUE(vote.valid) << yaw;
+    EXPECT_GT(std::fabs(wrapDeg(vote.gamma_deg - yaw)), 5.0) << "the case must bias the vote";
+    const Rotation r = translationFreeRotation(rig, now, then, m, vote);
+    ASSERT_TRUE(r.valid) << yaw;
+    EXPECT_NEAR(wrapDeg(r.gamma_deg - yaw), 0.0, 3.0) << yaw;
+    EXPECT_EQ(r.votes, vote.votes) << "the seed's votes are kept";
+    // On the spot itself every residual is 0: the rotation stays the vote's.
+    const FeatureSet there = observe(0, 0, yaw);
+    const Rotation at = relativeRotation(rig, there, then, m);
+    ASSERT_TRUE(at.valid);
+    EXPECT_NEAR(wrapDeg(translationFreeRotation(rig, there, then, m, at).gamma_deg - yaw), 0.0,
+                0.3);
+  }
+  // An invalid seed is returned as it is.
+  EXPECT_FALSE(translationFreeRotation(rig, then, then, m, Rotation{}).valid);
+
+  // Only the walls beside the step, nothing along its axis: every rotation over a wide range
+  // leaves each wall's shifts of one sign, so none stands out and the vote's is kept.
+  pts.clear();
+  for (int i = 0; i < 15; ++i)
+    pts.push_back({-0.7 + 0.1 * i, 1.0}), pts.push_back({-0.7 + 0.1 * i, -1.0});
+  const std::vector<Match> mb = identityMatches(pts.size());
+  const FeatureSet then_b = observe(0, 0, 0), now_b = observe(0.3, 0, 10.0);
+  const Rotation vote_b = relativeRotation(rig, now_b, then_b, mb);
+  ASSERT_TRUE(vote_b.valid);
+  EXPECT_EQ(translationFreeRotation(rig, now_b, then_b, mb, vote_b).gamma_deg, vote_b.gamma_deg);
+  EXPECT_NE(translationFreeRotation(rig, now_b, then_b, mb, vote_b, 30.0, 1.5, 5.0, 90.0).gamma_deg,
+            vote_b.gamma_deg)
+      << "without the spread's limit the case must move the vote";
 }
