@@ -365,7 +365,12 @@ guide:
                           # of the best rotations, not the nearest, tuning seeds: office-loop
                           # 100-105 13 of 18 against 16 (against the true rotation, per frame
                           # on its node: office-loop replay 103 p95 22.4° against the vote's
-                          # 12.9°, home replay 113 31.1° against 11.9°)
+                          # 12.9°, home replay 113 31.1° against 11.9°). The nearest (as
+                          # here): office-loop 100-105 6 of the first 11 against 10, home
+                          # 110-129 25 of 60 against 22; fresh seeds 200-203 (office-loop,
+                          # atrium, home) 24 of 36 either way, but the batch's rotation p95
+                          # rose in each (18.4° against 16.6°, 10.6 against 7.2, 28.3
+                          # against 22.9). Not adopted
 closure:                  # loop closure and relocalization (incremental bag of words)
   enabled: true
   max_words: 1000000      # vocabulary capacity (~3 descriptors per word seen in the worlds);
