@@ -349,6 +349,12 @@ guide:
                           # landmarks ahead − tracked rotation), the parallax of drifting
                           # sideways, which steers back onto the taught path; 0: off [0, 5]
   ahead_cone_deg: 60      # "ahead": within this of the way to go [10, 180]
+  wall_clear_m: 0         # off the walls: a wall nearer than this beside the walk (the step's
+                          # parallax at the wall's foot, at walk_speed_mps) turns the cue away
+                          # from it, by up to wall_turn_deg at the wall itself; walls near on
+                          # both sides (a doorway) turn it by the difference; 0: off [0, 3]
+  wall_turn_deg: 30       # [0, 90]
+  walk_speed_mps: 1.1     # the pace the walls' distances assume [0.2, 3]
   track_jump_hops: 3      # an estimate that jumps up to this many hops carries the tracked
                           # rotation along the path; a longer jump re-measures it [1, 50]
   measure_cone_deg: 90    # a node's own rotation votes with the matches within this of

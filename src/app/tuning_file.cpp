@@ -129,6 +129,9 @@ core::Tuning read(config::Reader& r) {
     t.guide.detour_gap_s = s->number("detour_gap_s", 0, 60, t.guide.detour_gap_s);
     t.guide.ahead_gain = s->number("ahead_gain", 0, 5, t.guide.ahead_gain);
     t.guide.ahead_cone_deg = s->number("ahead_cone_deg", 10, 180, t.guide.ahead_cone_deg);
+    t.guide.wall_clear_m = s->number("wall_clear_m", 0, 3, t.guide.wall_clear_m);
+    t.guide.wall_turn_deg = s->number("wall_turn_deg", 0, 90, t.guide.wall_turn_deg);
+    t.guide.walk_speed_mps = s->number("walk_speed_mps", 0.2, 3, t.guide.walk_speed_mps);
     t.guide.track_jump_hops =
         static_cast<int>(s->integer("track_jump_hops", 1, 50, t.guide.track_jump_hops));
     t.guide.measure_cone_deg = s->number("measure_cone_deg", 5, 90, t.guide.measure_cone_deg);

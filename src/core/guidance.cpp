@@ -361,6 +361,27 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
                       t_.features.track_cone_deg,
                       t_.features.max_turn_rate_deg_s * std::max(dt_s, 0.02), vo_matches_,
                       t_.features.track_axis_search);
+  if (d.valid && (t_.guide.wall_clear_m > 0 || diagnostics_)) {
+    // How near the walls beside the walk are: the step (at the pace walk_speed_mps) over its
+    // share of the wall's distance.
+    const SideFlow sf = sideFlow(rig_, obs, prev_obs_, vo_matches_, d.gamma_deg);
+    const double step_m = t_.guide.walk_speed_mps * dt_s;
+    auto dist = [step_m](double share, int n) {
+      if (n < 6) return -1.0;  // (too few landmarks on that side)
+      // (No step's parallax, or a median against the step: nothing near.)
+      return std::min(99.0, step_m / std::max(share, 1e-6));
+    };
+    // (A wall a hand's breadth off fills a side camera with a few landmarks, fewer than it
+    // needs on every other frame: a side not measured keeps its last distance for kWallHoldS.)
+    constexpr double kWallHoldS = 0.5;
+    const double m[2] = {dist(sf.left, sf.left_n), dist(sf.right, sf.right_n)};
+    for (int i = 0; i < 2; ++i)
+      if (m[i] >= 0)
+        wall_m_[i] = m[i], wall_at_s_[i] = clock_s_;
+      else if (clock_s_ - wall_at_s_[i] > kWallHoldS)
+        wall_m_[i] = -1;
+    out.wall_left_m = wall_m_[0], out.wall_right_m = wall_m_[1];
+  }
   if (track_valid_ && d.valid)
     filter_.setPredictedRotation(track_node_, wrapDeg(track_gamma_deg_ + d.gamma_deg));
   else
@@ -663,6 +684,16 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
         out.lateral_deg = std::clamp(wrapDeg(ahead.gamma_deg - rot.gamma_deg), -30.0, 30.0);
         raw = wrapDeg(raw - t_.guide.ahead_gain * out.lateral_deg);
       }
+    }
+    if (t_.guide.wall_clear_m > 0) {
+      // Off the walls: a person who keeps to the taught bearing a step beside the taught path
+      // slides along a corridor's wall and through the first door in it (office-loop replay
+      // 200: the copy room). Away from a wall nearer than wall_clear_m, the more the nearer.
+      const double c = t_.guide.wall_clear_m;
+      auto nearness = [c](double m) { return m < 0 ? 0.0 : std::clamp((c - m) / c, 0.0, 1.0); };
+      out.wall_steer_deg =
+          t_.guide.wall_turn_deg * (nearness(out.wall_right_m) - nearness(out.wall_left_m));
+      raw = wrapDeg(raw + out.wall_steer_deg);
     }
     if (t_.guide.homing_weight > 0 && out.next != kNoNode) {
       // Toward where the next via point's view was taken, while it is in sight.

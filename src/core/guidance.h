@@ -114,6 +114,9 @@ struct GuideStep {
   double goal_parallax_p80_deg = -1;  // ... its 80th percentile (the near landmarks)
   double lateral_deg = 0;  // rotation ahead − tracked: a sideways offset's parallax (0: none)
   int ahead_votes = -1;    // matches that voted for the rotation ahead (-1: not measured)
+  double wall_left_m = -1, wall_right_m = -1;  // the walls beside the walk (sideFlow; -1: not
+                                               // measured, 99: no step's parallax)
+  double wall_steer_deg = 0;                   // the cue's turn away from them
   double moved_deg = -1;   // parallax against the view blocked_s ago (-1: not measured now)
   bool retreat = false;    // blocked: leading back to the node's own spot
   bool sidestep = false;   // blocked on the spot itself: stepping to one side
@@ -254,6 +257,8 @@ class Guide {
   // The reactive heading toward `node`'s view from obs's `matches` with it (none: too few).
   Homing homingTo(const FeatureSet& obs, uint32_t node, const std::vector<Match>& matches) const;
   std::vector<Match> vo_matches_, homing_matches_, ahead_matches_;
+  double wall_m_[2] = {-1, -1};         // the walls beside the walk, left and right (-1: none)
+  double wall_at_s_[2] = {-1e9, -1e9};  // ... when each was last measured
   // Blocked (guide.blocked_s): compares the view with the one blocked_s ago; while blocked at
   // `node`, sets out.retreat and `raw` to the way back to the node's own spot.
   void checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, double& raw);

@@ -400,6 +400,40 @@ Rotation walkAxisRotation(const RigModel& rig, const FeatureSet& now, const Feat
   return d;
 }
 
+SideFlow sideFlow(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
+                  const std::vector<Match>& matches, double rotation_deg) {
+  constexpr double kMinSideDeg = 20, kMaxChangeDeg = 45;
+  constexpr int kMinLandmarks = 6;
+  thread_local std::vector<double> left, right;
+  left.clear(), right.clear();
+  for (const auto& m : matches) {
+    const Feature& fn = now.feature(m.a);
+    const Feature& ft = then.feature(m.b);
+    if (fn.camera >= rig.cameras.size() || ft.camera >= rig.cameras.size()) continue;
+    const double b = rig.cameras[fn.camera].bearingDeg(fn.x);
+    if (std::fabs(b) < kMinSideDeg || std::fabs(b) > 180.0 - kMinSideDeg) continue;
+    // (then − now − rotation: a step ahead turns a landmark on the left back, to larger
+    // bearings, a negative change; on the right a positive one.)
+    const double e = wrapDeg(rig.cameras[ft.camera].bearingDeg(ft.x) - b - rotation_deg);
+    if (std::fabs(e) > kMaxChangeDeg) continue;  // a wrong match
+    // Where it lay a step ago, in today's frame; on a wall at distance d beside the walk,
+    // cot(then) − cot(now) is exactly step / d (left; the other sign on the right).
+    const double t = b + e;
+    if (t * b <= 0 || std::fabs(t) < 5 || std::fabs(t) > 175) continue;
+    const double q = 1 / std::tan(t * M_PI / 180) - 1 / std::tan(b * M_PI / 180);
+    (b > 0 ? left : right).push_back(b > 0 ? q : -q);
+  }
+  auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  SideFlow f;
+  f.left_n = static_cast<int>(left.size()), f.right_n = static_cast<int>(right.size());
+  if (f.left_n >= kMinLandmarks) f.left = median(left);
+  if (f.right_n >= kMinLandmarks) f.right = median(right);
+  return f;
+}
+
 Rotation frameRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& prev,
                        float ratio, double axis_cone_deg, double max_abs_deg,
                        std::vector<Match>& scratch, bool search_axis) {

@@ -94,6 +94,18 @@ int matchesAgreeingWith(const RigModel& rig, const FeatureSet& now, const Featur
 Rotation walkAxisRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
                           const std::vector<Match>& matches, double axis_cone_deg);
 
+// How near the surfaces beside the walk are, from one step's parallax (optic-flow balance, as
+// bees centre in a corridor): a landmark on a wall at distance d beside a step straight ahead,
+// at bearing b now and t a step ago (the rotation taken out), gives cot(t) − cot(b) = step / d.
+// Per side (bearings 20-160° either way), the median over its landmarks: the step over the
+// nearest wall's distance. -1 where under 6 landmarks on that side were matched.
+struct SideFlow {
+  double left = -1, right = -1;
+  int left_n = 0, right_n = 0;
+};
+SideFlow sideFlow(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
+                  const std::vector<Match>& matches, double rotation_deg);
+
 // The rotation since the previous frame, which tracking integrates (many matches, little
 // parallax): `now` matched against `prev` into `scratch`, voted along the walk's axis; invalid
 // unless at least 8 matches agree, and invalid beyond max_abs_deg (a turn faster than a person

@@ -251,6 +251,13 @@ struct Tuning {
     // taught path; 0: off.
     double ahead_gain = 1;
     double ahead_cone_deg = 60;
+    // Keeping off the walls: a wall nearer than wall_clear_m beside the walk (from the step's
+    // parallax, sideFlow, at a pace of walk_speed_mps) turns the cue away from it, up to
+    // wall_turn_deg at the wall itself; with walls near on both sides (a doorway) the nearer
+    // one wins by its margin; 0: off.
+    double wall_clear_m = 0;
+    double wall_turn_deg = 30;
+    double walk_speed_mps = 1.1;
     // When the filter's estimate jumps up to this many hops, the tracked γ is carried over along
     // the path's frame rotations; a longer jump takes the node's own measurement.
     int track_jump_hops = 3;

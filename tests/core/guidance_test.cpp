@@ -257,6 +257,49 @@ TEST(PathFollowing, SteersBackOntoTheTaughtPath) {
   EXPECT_NEAR(rawDirection(1.0, 0.0), 0.0, 1.0);
 }
 
+// A walker a hand's breadth from a corridor's right wall is turned away from it (the step's
+// parallax tells the wall's distance), more than a walker further off; in the corridor's middle,
+// 1.2 m from either wall, the cue is as without the rule.
+TEST(PathFollowing, KeepsOffAWallBesideTheWalk) {
+  std::vector<std::pair<double, double>> lm;  // a 2.4 m corridor along x, and its two ends
+  for (double x = -3; x <= 14; x += 0.1) lm.push_back({x, 1.2}), lm.push_back({x, -1.2});
+  for (double y = -1.1; y <= 1.1; y += 0.2) lm.push_back({14.5, y}), lm.push_back({-3.5, y});
+  const RigModel rig = flatRig();
+  auto rawDirection = [&](double clear_m, double offset) {
+    Tuning t;
+    t.guide.wall_clear_m = clear_m;
+    t.graph.max_nodes = 8;
+    PlaceGraph g(t, DescriptorKind::Orb);
+    std::vector<Node> nodes(2);
+    for (uint32_t i = 0; i < 2; ++i) {
+      nodes[i].id = i;
+      nodes[i].features = distinctView(lm, 4.0 * i, 0, 0);
+      nodes[i].created_s = i;
+    }
+    nodes[0].edges.push_back({1, 0.0, 0.0});
+    nodes[1].edges.push_back({0, 180.0, 0.0});
+    g.restore(std::move(nodes));
+    Guide guide(g, rig, t);
+    guide.start(0, 1);
+    guide.step(distinctView(lm, 0.0, offset, 0), 0.1);
+    const GuideStep s = guide.step(distinctView(lm, 0.11, offset, 0), 0.1);  // a step on
+    EXPECT_EQ(s.node, 0u);
+    return s;
+  };
+  const GuideStep near = rawDirection(0.6, -0.95), plain = rawDirection(0, -0.95);
+  EXPECT_NEAR(near.wall_right_m, 0.25, 0.08);
+  EXPECT_GT(near.wall_left_m, 1.5);
+  EXPECT_GT(near.wall_steer_deg, 10.0) << "left, away from the wall";
+  EXPECT_NEAR(near.raw_direction_deg - plain.raw_direction_deg, near.wall_steer_deg, 0.5);
+  EXPECT_EQ(plain.wall_steer_deg, 0.0);
+  const GuideStep farther = rawDirection(0.6, -0.75);
+  EXPECT_GT(farther.wall_steer_deg, 0.0);
+  EXPECT_LT(farther.wall_steer_deg, near.wall_steer_deg);
+  const GuideStep middle = rawDirection(0.6, 0.0);
+  EXPECT_EQ(middle.wall_steer_deg, 0.0);
+  EXPECT_NEAR(middle.raw_direction_deg, rawDirection(0, 0.0).raw_direction_deg, 1e-9);
+}
+
 // Walking through the goal's spot, 0.3 m beside it (the parallax never falls near 0 there):
 // with guide.arrive_flip_s the spot's ground-fixed bearing reverses within a couple of seconds
 // and the unit says "arrived" just past it; without (the other arrival rules off), it never

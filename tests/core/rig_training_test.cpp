@@ -244,6 +244,39 @@ TEST(RelativeRotation, AlongTheWalkIgnoresTheParallaxBeside) {
   EXPECT_NEAR(ahead.gamma_deg, 1.0, 0.2);
 }
 
+// A step of 0.12 m along a corridor, 0.3 m from its right wall and 1.5 m from its left, turning
+// 1° as it goes: each side's measure is the step over the wall's distance.
+// A side with no landmarks is not measured; standing still, nothing is near.
+TEST(SideFlow, TellsHowNearTheWallsBesideTheWalkAre) {
+  const RigModel rig = linearRig();
+  std::vector<Point> pts;
+  for (int i = 0; i <= 120; ++i) pts.push_back({-3.0 + 0.05 * i, -0.3});
+  for (int i = 0; i <= 30; ++i) pts.push_back({-3.0 + 0.2 * i, 1.5});
+  const std::vector<Match> m = identityMatches(pts.size());
+  const FeatureSet then = observePlan(rig, pts, 0, 0, 0);
+  const FeatureSet now = observePlan(rig, pts, 0.12, 0, 1.0);
+  const SideFlow f = sideFlow(rig, now, then, m, 1.0);
+  auto distance = [](double share) { return 0.12 / share; };
+  ASSERT_GE(f.right_n, 6);
+  ASSERT_GE(f.left_n, 6);
+  EXPECT_NEAR(distance(f.right), 0.3, 0.02);
+  EXPECT_NEAR(distance(f.left), 1.5, 0.1);
+  // The turn not taken out reads as parallax: the far wall's distance is then well off.
+  const SideFlow unturned = sideFlow(rig, now, then, m, 0.0);
+  EXPECT_GT(std::fabs(distance(unturned.left) - 1.5), 0.3);
+
+  std::vector<Point> right_only(pts.begin(), pts.begin() + 121);
+  const SideFlow one = sideFlow(rig, observePlan(rig, right_only, 0.12, 0, 0),
+                                observePlan(rig, right_only, 0, 0, 0), identityMatches(121), 0.0);
+  EXPECT_EQ(one.left, -1.0);
+  EXPECT_LT(one.left_n, 6);
+  EXPECT_NEAR(distance(one.right), 0.3, 0.02);
+
+  const SideFlow still = sideFlow(rig, then, then, m, 0.0);
+  EXPECT_NEAR(still.right, 0.0, 0.01);
+  EXPECT_NEAR(still.left, 0.0, 0.01);
+}
+
 // Half a metre past a node's spot and a quarter of a metre beside it, in a corridor 2 m wide
 // with a poster on the left wall just behind: its landmarks shift by 13-26°, they outnumber the
 // rest, and the vote takes their commonest shift (16° off). The step's sign test finds the
