@@ -350,9 +350,15 @@ guide:
                           # sideways, which steers back onto the taught path; 0: off [0, 5]
   ahead_cone_deg: 60      # "ahead": within this of the way to go [10, 180]
   wall_clear_m: 0         # off the walls: a wall nearer than this beside the walk (the step's
-                          # parallax at the wall's foot, at walk_speed_mps) turns the cue away
+                          # parallax, core::sideFlow, at walk_speed_mps) turns the cue away
                           # from it, by up to wall_turn_deg at the wall itself; walls near on
-                          # both sides (a doorway) turn it by the difference; 0: off [0, 3]
+                          # both sides (a doorway) turn it by the difference; 0: off. Fresh
+                          # seeds 200-203, office-loop / atrium / home, against 9 / 11 / 4 of
+                          # 12 off: 0.6, 10 / 11 / 2 (23 of 36: office-loop replays 202 and 203
+                          # no longer slide into the copy room, home point-to-point 200 and 203
+                          # "arrived" 2.4 and 3.8 m out); 0.4, 9 / 11 / 5 (25); 0.6 with
+                          # wall_turn_deg 15, 10 / 10 / 4 (24). Within a run or two of off
+                          # either way: not adopted [0, 3]
   wall_turn_deg: 30       # [0, 90]
   walk_speed_mps: 1.1     # the pace the walls' distances assume [0.2, 3]
   track_jump_hops: 3      # an estimate that jumps up to this many hops carries the tracked

@@ -214,6 +214,21 @@ FeatureSet distinctView(const std::vector<std::pair<double, double>>& lm, double
   return f;
 }
 
+// Two nodes 4 m apart along x among the landmarks, both made facing along +x.
+PlaceGraph twoNodesAlongX(const std::vector<std::pair<double, double>>& lm, const Tuning& t) {
+  PlaceGraph g(t, DescriptorKind::Orb);
+  std::vector<Node> nodes(2);
+  for (uint32_t i = 0; i < 2; ++i) {
+    nodes[i].id = i;
+    nodes[i].features = distinctView(lm, 4.0 * i, 0, 0);
+    nodes[i].created_s = i;
+  }
+  nodes[0].edges.push_back({1, 0.0, 0.0});
+  nodes[1].edges.push_back({0, 180.0, 0.0});
+  g.restore(std::move(nodes));
+  return g;
+}
+
 // A walker who has drifted sideways off the taught path along a corridor is steered back onto
 // it: the rotation on the landmarks ahead carries the offset's parallax. The all-round rotation
 // goes by whatever holds most landmarks — here the near end wall behind, whose parallax has the
@@ -228,16 +243,7 @@ TEST(PathFollowing, SteersBackOntoTheTaughtPath) {
     Tuning t;
     t.guide.ahead_gain = gain;
     t.graph.max_nodes = 8;
-    PlaceGraph g(t, DescriptorKind::Orb);
-    std::vector<Node> nodes(2);
-    for (uint32_t i = 0; i < 2; ++i) {
-      nodes[i].id = i;
-      nodes[i].features = distinctView(lm, 4.0 * i, 0, 0);  // both made facing along +x
-      nodes[i].created_s = i;
-    }
-    nodes[0].edges.push_back({1, 0.0, 0.0});
-    nodes[1].edges.push_back({0, 180.0, 0.0});
-    g.restore(std::move(nodes));
+    const PlaceGraph g = twoNodesAlongX(lm, t);
     Guide guide(g, rig, t);
     guide.start(0, 1);
     const GuideStep s = guide.step(distinctView(lm, 0.0, offset, 0), 0.1);  // beside node 0
@@ -269,16 +275,7 @@ TEST(PathFollowing, KeepsOffAWallBesideTheWalk) {
     Tuning t;
     t.guide.wall_clear_m = clear_m;
     t.graph.max_nodes = 8;
-    PlaceGraph g(t, DescriptorKind::Orb);
-    std::vector<Node> nodes(2);
-    for (uint32_t i = 0; i < 2; ++i) {
-      nodes[i].id = i;
-      nodes[i].features = distinctView(lm, 4.0 * i, 0, 0);
-      nodes[i].created_s = i;
-    }
-    nodes[0].edges.push_back({1, 0.0, 0.0});
-    nodes[1].edges.push_back({0, 180.0, 0.0});
-    g.restore(std::move(nodes));
+    const PlaceGraph g = twoNodesAlongX(lm, t);
     Guide guide(g, rig, t);
     guide.start(0, 1);
     guide.step(distinctView(lm, 0.0, offset, 0), 0.1);
