@@ -367,7 +367,7 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
     const SideFlow sf = sideFlow(rig_, obs, prev_obs_, vo_matches_, d.gamma_deg);
     const double step_m = t_.guide.walk_speed_mps * dt_s;
     auto dist = [step_m](double share, int n) {
-      if (n < 6) return -1.0;  // (too few landmarks on that side)
+      if (n < SideFlow::kMinLandmarks) return -1.0;  // (too few landmarks on that side)
       // (No step's parallax, or a median against the step: nothing near.)
       return std::min(99.0, step_m / std::max(share, 1e-6));
     };

@@ -32,6 +32,12 @@ double robustCircularMean(const std::vector<double>& v) {
   return mean;
 }
 
+// The upper median of a non-empty v (reorders it).
+double median(std::vector<double>& v) {
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
 }  // namespace
 
 RigTrainer::RigTrainer(std::vector<CameraBearing> cameras, const TrainingParams& p)
@@ -374,10 +380,6 @@ Rotation walkAxisRotation(const RigModel& rig, const FeatureSet& now, const Feat
     if (std::fabs(e) > 10.0) continue;  // a wrong match, or far more parallax than a step gives
     bn.push_back(b), res.push_back(e);
   }
-  auto median = [](std::vector<double>& v) {
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  };
   constexpr double kStepDeg = 15, kClearlyDeg = 0.3;
   constexpr size_t kMinEnd = 6;
   double body_gap = -1, best_gap = 1e9, best_shift = 0;
@@ -403,7 +405,6 @@ Rotation walkAxisRotation(const RigModel& rig, const FeatureSet& now, const Feat
 SideFlow sideFlow(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
                   const std::vector<Match>& matches, double rotation_deg) {
   constexpr double kMinSideDeg = 20, kMaxChangeDeg = 45;
-  constexpr int kMinLandmarks = 6;
   thread_local std::vector<double> left, right;
   left.clear(), right.clear();
   for (const auto& m : matches) {
@@ -423,14 +424,10 @@ SideFlow sideFlow(const RigModel& rig, const FeatureSet& now, const FeatureSet& 
     const double q = 1 / std::tan(t * M_PI / 180) - 1 / std::tan(b * M_PI / 180);
     (b > 0 ? left : right).push_back(b > 0 ? q : -q);
   }
-  auto median = [](std::vector<double>& v) {
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  };
   SideFlow f;
   f.left_n = static_cast<int>(left.size()), f.right_n = static_cast<int>(right.size());
-  if (f.left_n >= kMinLandmarks) f.left = median(left);
-  if (f.right_n >= kMinLandmarks) f.right = median(right);
+  if (f.left_n >= SideFlow::kMinLandmarks) f.left = median(left);
+  if (f.right_n >= SideFlow::kMinLandmarks) f.right = median(right);
   return f;
 }
 

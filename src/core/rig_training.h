@@ -98,8 +98,9 @@ Rotation walkAxisRotation(const RigModel& rig, const FeatureSet& now, const Feat
 // bees centre in a corridor): a landmark on a wall at distance d beside a step straight ahead,
 // at bearing b now and t a step ago (the rotation taken out), gives cot(t) − cot(b) = step / d.
 // Per side (bearings 20-160° either way), the median over its landmarks: the step over the
-// nearest wall's distance. -1 where under 6 landmarks on that side were matched.
+// nearest wall's distance. -1 where under kMinLandmarks on that side were matched.
 struct SideFlow {
+  static constexpr int kMinLandmarks = 6;
   double left = -1, right = -1;
   int left_n = 0, right_n = 0;
 };
