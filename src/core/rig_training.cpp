@@ -12,19 +12,20 @@ struct Obs {
   uint8_t r, s;    // camera now (frame b), camera before (frame a)
   float xb, xa;    // pixel columns
   double eta_deg;  // body rotation from a to b
+  uint32_t a, b;   // the frames
 };
 
-// Circular mean of a camera pair's rotations (the source's estimate of H(r, s)). One camera pair's
-// matches spread over about ±FOV around the true value, so a narrow histogram peak would be noisy;
-// instead the mean is taken again within ±90° of the previous mean, which drops mismatches from
-// the far side of the circle.
-double robustCircularMean(const std::vector<double>& v) {
+// Circular mean of a camera pair's rotations (the source's estimate of H(r, s)), each with its
+// weight. One camera pair's matches spread over about ±FOV around the true value, so a narrow
+// histogram peak would be noisy; instead the mean is taken again within ±90° of the previous
+// mean, which drops mismatches from the far side of the circle.
+double robustCircularMean(const std::vector<std::pair<double, double>>& v) {
   double mean = 0;
   for (int iter = 0; iter < 3; ++iter) {
     double sx = 0, sy = 0;
-    for (double a : v) {
+    for (const auto& [a, w] : v) {
       if (iter > 0 && std::fabs(wrapDeg(a - mean)) > 90.0) continue;
-      sx += std::cos(a * M_PI / 180), sy += std::sin(a * M_PI / 180);
+      sx += w * std::cos(a * M_PI / 180), sy += w * std::sin(a * M_PI / 180);
     }
     if (sx == 0 && sy == 0) break;
     mean = std::atan2(sy, sx) * 180 / M_PI;
@@ -38,69 +39,17 @@ double median(std::vector<double>& v) {
   return v[v.size() / 2];
 }
 
-}  // namespace
-
-RigTrainer::RigTrainer(std::vector<CameraBearing> cameras, const TrainingParams& p)
-    : init_(std::move(cameras)), p_(p) {}
-
-void RigTrainer::add(const FeatureSet& f, double t_s) {
-  frames_.push_back(f);
-  t_.push_back(t_s);
-}
-
-Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& progress) const {
-  const size_t n = frames_.size(), N = init_.size();
-  if (n < 20) return makeError("rig training: " + std::to_string(n) + " frames, need at least 20");
-  const double T = t_.back() - t_.front();
-  if (T <= 0) return makeError("rig training: timestamps do not increase");
-  const double omega = 360.0 * p_.turns / T;  // deg/s
-  const size_t per_turn = static_cast<size_t>(std::max(1.0, n / p_.turns));
-  const size_t stride = p_.pair_stride ? p_.pair_stride : std::max<size_t>(1, per_turn / 20);
-
-  // Frame gaps symmetric about half a turn (g and per_turn − g), so every camera pair sees its
-  // rotations sampled evenly on both sides and the circular means are not biased.
-  std::vector<size_t> gaps;
-  for (size_t g = 1; g <= per_turn / 2; g += stride) {
-    gaps.push_back(g);
-    if (per_turn - g != g && per_turn > g) gaps.push_back(per_turn - g);
-  }
-  // Every gap is used with the same first frames, so no rotation is sampled more than another.
-  const size_t max_gap = gaps.empty() ? 0 : *std::max_element(gaps.begin(), gaps.end());
-  const size_t firsts = n > max_gap ? n - max_gap : 0;
-  std::vector<Obs> obs;
-  std::vector<Match> m;
-  size_t total = 0, done = 0;
-  for (size_t a = 0; a < firsts; ++a)
-    for (size_t g : gaps)
-      if (a + g < n) ++total;
-  for (size_t a = 0; a < firsts; ++a) {
-    for (size_t g : gaps) {
-      const size_t b = a + g;
-      if (b >= n) continue;
-      matchFeatures(frames_[b], frames_[a], p_.ratio, m);
-      const double eta = omega * (t_[b] - t_[a]);
-      for (const auto& mm : m) {
-        const Feature& fb = frames_[b].feature(mm.a);
-        const Feature& fa = frames_[a].feature(mm.b);
-        if (std::fabs(fb.y - fa.y) > 0.15 * init_[fb.camera].height)
-          continue;  // rotation keeps rows
-        obs.push_back({fb.camera, fa.camera, fb.x, fa.x, eta});
-      }
-      ++done;
-      if (progress && done % 200 == 0) progress(done, total);
-    }
-  }
-  if (progress) progress(total, total);
-  if (obs.size() < 50 * N)
-    return makeError("rig training: only " + std::to_string(obs.size()) +
-                     " feature matches in the rotation; turn slowly in a textured place");
-
-  RigModel rig;
-  rig.cameras = init_;
-  // Coarse H per camera pair.
+// The source's match matrix: H(r, s) is the circular mean of the rotations of camera pair
+// (r, s)'s matches; with its antisymmetry and circular-equality errors.
+// `span` (when not empty): each frame's share of the turn, which weighs its matches: frames
+// come evenly in time, and where the pace was slow they crowd one part of the turn.
+void coarseMatchMatrix(const std::vector<Obs>& obs, size_t N, const std::vector<double>& span,
+                       RigModel& rig) {
   rig.H.assign(N, std::vector<double>(N, -1000.0));
-  std::vector<std::vector<std::vector<double>>> per(N, std::vector<std::vector<double>>(N));
-  for (const auto& o : obs) per[o.r][o.s].push_back(o.eta_deg);
+  std::vector<std::vector<std::vector<std::pair<double, double>>>> per(
+      N, std::vector<std::vector<std::pair<double, double>>>(N));
+  for (const auto& o : obs)
+    per[o.r][o.s].push_back({o.eta_deg, span.empty() ? 1.0 : span[o.a] * span[o.b]});
   for (size_t i = 0; i < N; ++i)
     for (size_t j = 0; j < N; ++j)
       if (per[i][j].size() >= 10) rig.H[i][j] = robustCircularMean(per[i][j]);
@@ -123,7 +72,12 @@ Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& pr
     circ += h;
   }
   rig.circular_error_deg = circ_ok ? std::fabs(wrapDeg(circ)) : -1;
+}
 
+// The fine model (each camera's θ, k and lens terms) from the matches' rotations, started from
+// the coarse H; false when the fit is singular. `used`: the matches in the last fit.
+bool fitBearings(const std::vector<Obs>& obs, size_t N, const TrainingParams& p, RigModel& rig,
+                 size_t& used) {
   // Fine model: θ_c (c ≥ 1), k_c and the lens terms c2..c5 of each camera (rig_model.h) by
   // robust linear least squares. Start from the coarse H along camera 0 and a 90° field of view
   // guess. k is solved as K = k · width/2 (degrees at the image edge), so that every unknown's
@@ -139,9 +93,9 @@ Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& pr
   rig.cameras[0].theta_deg = 0;
   const std::vector<CameraBearing> start = rig.cameras;
   constexpr int kLens = 4;
-  size_t used = 0;
+  used = 0;
   std::vector<char> inlier(obs.size(), 1);
-  for (int lens = p_.lens ? 1 : 0; lens >= 0; --lens) {
+  for (int lens = p.lens ? 1 : 0; lens >= 0; --lens) {
     rig.cameras = start;
     const int per = lens ? 1 + kLens : 1;  // unknowns per camera besides θ
     const int U = static_cast<int>(N) - 1 + per * static_cast<int>(N);
@@ -150,7 +104,7 @@ Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& pr
     std::vector<int> nz;
     for (int iter = 0; iter < 6; ++iter) {
       cv::Mat A = cv::Mat::zeros(U, U, CV_64F), bvec = cv::Mat::zeros(U, 1, CV_64F);
-      const double tol = iter < 2 ? 30.0 : p_.outlier_deg;
+      const double tol = iter < 2 ? 30.0 : p.outlier_deg;
       used = 0;
       for (size_t q = 0; q < obs.size(); ++q) {
         const Obs& o = obs[q];
@@ -207,8 +161,7 @@ Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& pr
         bvec.at<double>(i) += w * at;
       }
       cv::Mat x;
-      if (!cv::solve(A, bvec, x, cv::DECOMP_CHOLESKY))
-        return makeError("rig training: the fit is singular");
+      if (!cv::solve(A, bvec, x, cv::DECOMP_CHOLESKY)) return false;
       for (size_t c = 1; c < N; ++c)
         rig.cameras[c].theta_deg = wrapDeg(x.at<double>(static_cast<int>(c) - 1));
       for (size_t c = 0; c < N; ++c) {
@@ -223,6 +176,104 @@ Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& pr
       for (int q = 0; q <= 32; ++q)
         if (!(cb.slopeDegPerPx(cb.width * q / 32.0) < 0)) monotonic = false;
     if (monotonic) break;
+  }
+  return true;
+}
+
+}  // namespace
+
+RigTrainer::RigTrainer(std::vector<CameraBearing> cameras, const TrainingParams& p)
+    : init_(std::move(cameras)), p_(p) {}
+
+void RigTrainer::add(const FeatureSet& f, double t_s) {
+  frames_.push_back(f);
+  t_.push_back(t_s);
+}
+
+Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& progress) const {
+  const size_t n = frames_.size(), N = init_.size();
+  if (n < 20) return makeError("rig training: " + std::to_string(n) + " frames, need at least 20");
+  const double T = t_.back() - t_.front();
+  if (T <= 0) return makeError("rig training: timestamps do not increase");
+  const double omega = 360.0 * p_.turns / T;  // deg/s
+  const size_t per_turn = static_cast<size_t>(std::max(1.0, n / p_.turns));
+  const size_t stride = p_.pair_stride ? p_.pair_stride : std::max<size_t>(1, per_turn / 20);
+
+  // Frame gaps symmetric about half a turn (g and per_turn − g), so every camera pair sees its
+  // rotations sampled evenly on both sides and the circular means are not biased.
+  std::vector<size_t> gaps;
+  for (size_t g = 1; g <= per_turn / 2; g += stride) {
+    gaps.push_back(g);
+    if (per_turn - g != g && per_turn > g) gaps.push_back(per_turn - g);
+  }
+  // Every gap is used with the same first frames, so no rotation is sampled more than another.
+  const size_t max_gap = gaps.empty() ? 0 : *std::max_element(gaps.begin(), gaps.end());
+  const size_t firsts = n > max_gap ? n - max_gap : 0;
+  std::vector<Obs> obs;
+  std::vector<Match> m;
+  size_t total = 0, done = 0;
+  for (size_t a = 0; a < firsts; ++a)
+    for (size_t g : gaps)
+      if (a + g < n) ++total;
+  for (size_t a = 0; a < firsts; ++a) {
+    for (size_t g : gaps) {
+      const size_t b = a + g;
+      if (b >= n) continue;
+      matchFeatures(frames_[b], frames_[a], p_.ratio, m);
+      const double eta = omega * (t_[b] - t_[a]);
+      for (const auto& mm : m) {
+        const Feature& fb = frames_[b].feature(mm.a);
+        const Feature& fa = frames_[a].feature(mm.b);
+        if (std::fabs(fb.y - fa.y) > 0.15 * init_[fb.camera].height)
+          continue;  // rotation keeps rows
+        obs.push_back({fb.camera, fa.camera, fb.x, fa.x, eta, static_cast<uint32_t>(a),
+                       static_cast<uint32_t>(b)});
+      }
+      ++done;
+      if (progress && done % 200 == 0) progress(done, total);
+    }
+  }
+  if (progress) progress(total, total);
+  if (obs.size() < 50 * N)
+    return makeError("rig training: only " + std::to_string(obs.size()) +
+                     " feature matches in the rotation; turn slowly in a textured place");
+
+  RigModel rig;
+  rig.cameras = init_;
+  coarseMatchMatrix(obs, N, {}, rig);
+  size_t used = 0;
+  if (!fitBearings(obs, N, p_, rig, used)) return makeError("rig training: the fit is singular");
+  if (p_.measured_turn) {
+    // Nobody turns at a steady pace: the body's rotation from frame to frame, measured with the
+    // first fit's bearing model and scaled to the turns made, in place of the pace's; then H
+    // (each frame's matches weighed by its share of the turn: frames come evenly in time, and
+    // crowd where the pace was slow) and the fine model again. A pace ±21 % about the mean put
+    // each adjacent pair of a perfect rig's H about 2° off the same way (7.5° round the circle;
+    // test AnUnevenPaceIsMeasuredNotAssumed). Kept only when the measured turn is within
+    // kTurnTolerance of the turns made.
+    constexpr double kTurnTolerance = 0.15;
+    std::vector<double> turned(n, 0.0);
+    bool measured = true;
+    for (size_t k = 1; k < n && measured; ++k) {
+      matchFeatures(frames_[k], frames_[k - 1], p_.ratio, m);
+      const Rotation r = relativeRotation(rig, frames_[k], frames_[k - 1], m, 1.0, 90.0);
+      measured = r.valid && r.votes >= 8;
+      turned[k] = turned[k - 1] + r.gamma_deg;
+    }
+    const double total = 360.0 * p_.turns;
+    if (measured && std::fabs(turned[n - 1] / total - 1.0) <= kTurnTolerance) {
+      for (double& y : turned) y *= total / turned[n - 1];
+      for (Obs& o : obs) o.eta_deg = turned[o.b] - turned[o.a];
+      std::vector<double> span(n);
+      for (size_t k = 0; k < n; ++k)
+        span[k] = (turned[std::min(k + 1, n - 1)] - turned[k > 0 ? k - 1 : 0]) /
+                  (k > 0 && k + 1 < n ? 2.0 : 1.0) / (total / static_cast<double>(n - 1));
+      RigModel again;
+      again.cameras = init_;
+      coarseMatchMatrix(obs, N, span, again);
+      size_t again_used = 0;
+      if (fitBearings(obs, N, p_, again, again_used)) rig = std::move(again), used = again_used;
+    }
   }
   rig.matches_used = used;
   for (const auto& c : rig.cameras)

@@ -24,6 +24,10 @@ struct TrainingParams {
   size_t pair_stride = 0;  // frame gap step between compared frames; 0 = about 1/20 turn
   double outlier_deg = 6.0;
   bool lens = true;  // fit the lens terms of the bearing model (rig_model.h); false: linear
+  // The body's rotation between frames measured (frame to frame, with the bearing model of a
+  // first fit, scaled to `turns`) in place of a steady pace's, for a second fit; false: the pace
+  // alone (the source).
+  bool measured_turn = true;
 };
 
 class RigTrainer {

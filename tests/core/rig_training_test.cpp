@@ -66,15 +66,17 @@ double pinholeError(const CameraBearing& cb, double yaw_deg) {
   return worst;
 }
 
+// Two turns in 160 frames at 10 Hz; `uneven_deg` (over 0) swings the yaw about the steady
+// pace's by that much, three times over the recording (the pace ±21 % at 8°).
 RigTrainer spinRecording(const std::vector<Landmark>& lms, const TrainingParams& p,
-                         std::mt19937& rng) {
+                         std::mt19937& rng, double uneven_deg = 0) {
   std::vector<CameraBearing> init(4);
   for (auto& c : init) c.width = kW, c.height = kH;
   RigTrainer trainer(init, p);
   const int frames = 160;
   for (int i = 0; i < frames; ++i) {
-    const double t = i * 0.1;
-    trainer.add(observe(lms, 720.0 * t / ((frames - 1) * 0.1), rng), t);
+    const double t = i * 0.1, u = t / ((frames - 1) * 0.1);
+    trainer.add(observe(lms, 720.0 * u + uneven_deg * std::sin(2 * M_PI * 3 * u), rng), t);
   }
   return trainer;
 }
@@ -195,6 +197,47 @@ TEST(RigTraining, ALinearModelMissesTheLensAndTheLensTermsFindIt) {
     for (double x : {3.0, 100.0, 320.0, 600.0})
       EXPECT_NEAR(lens->cameras[c].columnOf(lens->cameras[c].bearingDeg(x)), x, 0.01) << c;
   }
+}
+
+// Nobody turns at a steady pace. The source's H takes each pair of frames' rotation from the
+// pace, so a pace that varies puts H degrees off, and the bearing model with it; the rotation
+// measured frame to frame, and each frame weighed by its share of the turn
+// (TrainingParams::measured_turn), put them back.
+TEST(RigTraining, AnUnevenPaceIsMeasuredNotAssumed) {
+  std::mt19937 rng(5);
+  const auto lms = landmarks(240, rng);
+  TrainingParams p;
+  auto worst = [](const RigModel& rig, double& h, double& theta) {
+    h = theta = 0;
+    for (size_t i = 0; i < 4; ++i) {
+      for (size_t j = 0; j < 4; ++j)
+        h = std::max(h, std::fabs(wrapDeg(rig.H[i][j] - wrapDeg(kYaw[j] - kYaw[i]))));
+      theta = std::max(theta, pinholeError(rig.cameras[i], kYaw[i]));
+    }
+  };
+  p.measured_turn = false;
+  auto steady = spinRecording(lms, p, rng, 8).train();
+  ASSERT_TRUE(steady.ok()) << steady.message();
+  p.measured_turn = true;
+  auto measured = spinRecording(lms, p, rng, 8).train();
+  ASSERT_TRUE(measured.ok()) << measured.message();
+  double h_steady, th_steady, h_measured, th_measured;
+  worst(steady.value(), h_steady, th_steady);
+  worst(measured.value(), h_measured, th_measured);
+  // (Each adjacent pair of H off the same way: 7.5° round the circle.)
+  EXPECT_GT(steady->circular_error_deg, 5.0) << "the pace's rotations put H off";
+  EXPECT_GT(th_steady, 0.4) << "... and the bearing model";
+  EXPECT_LT(measured->circular_error_deg, 2.5);
+  EXPECT_LT(measured->antisymmetry_error_deg, 1.0);
+  EXPECT_LT(h_measured, 1.5);
+  EXPECT_LT(th_measured, 0.25);
+  // At a steady pace the measured rotations change nothing that matters.
+  auto even = spinRecording(lms, p, rng).train();
+  ASSERT_TRUE(even.ok()) << even.message();
+  double h_even, th_even;
+  worst(even.value(), h_even, th_even);
+  EXPECT_LT(h_even, 2.0);
+  EXPECT_LT(th_even, 0.5);
 }
 
 TEST(RigTraining, TooFewFramesIsAnError) {
