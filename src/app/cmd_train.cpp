@@ -69,9 +69,10 @@ int cmdTrain(int argc, char** argv, int first) {
         "usage: bodynav train --input DATASET --out RIG.yaml [--turns N] [--config FILE] "
         "[--truth]\n"
         "Learns the rig model (match matrix H and each camera's pixel-to-bearing model) from a\n"
-        "recording of the wearer turning in place N times (default 2) at a steady pace, and\n"
-        "reports H's antisymmetry and circular-equality errors. --truth compares with a simulated\n"
-        "dataset's rig_truth.yaml (evaluation only).\n",
+        "recording of the wearer turning in place N times (default 2), and reports H's\n"
+        "antisymmetry and circular-equality errors. The pace need not be steady: the rotation\n"
+        "between frames is measured. --truth compares with a simulated dataset's rig_truth.yaml\n"
+        "(evaluation only).\n",
         stdout);
     return 0;
   }
