@@ -349,16 +349,17 @@ guide:
                           # landmarks ahead − tracked rotation), the parallax of drifting
                           # sideways, which steers back onto the taught path; 0: off [0, 5]
   ahead_cone_deg: 60      # "ahead": within this of the way to go [10, 180]
-  wall_clear_m: 0         # off the walls: a wall nearer than this beside the walk (the step's
+  wall_clear_m: 0.4       # off the walls: a wall nearer than this beside the walk (the step's
                           # parallax, core::sideFlow, at walk_speed_mps) turns the cue away
                           # from it, by up to wall_turn_deg at the wall itself; walls near on
-                          # both sides (a doorway) turn it by the difference; 0: off. Fresh
-                          # seeds 200-203, office-loop / atrium / home, against 9 / 11 / 4 of
-                          # 12 off: 0.6, 10 / 11 / 2 (23 of 36: office-loop replays 202 and 203
-                          # no longer slide into the copy room, home point-to-point 200 and 203
-                          # "arrived" 2.4 and 3.8 m out); 0.4, 9 / 11 / 5 (25); 0.6 with
-                          # wall_turn_deg 15, 10 / 10 / 4 (24). Within a run or two of off
-                          # either way: not adopted [0, 3]
+                          # both sides (a doorway) turn it by the difference; 0: off. Tuning
+                          # seeds, 0.4 against off: home and office-loop 110-117, 31 of 48
+                          # against 27 (office-loop 23 against 19, home 8 either way); fresh
+                          # seeds 200-203, office-loop / atrium / home, 9 / 11 / 5 of 12 against
+                          # 9 / 11 / 4 (office-loop rotation p95 22.3° against 16.6°);
+                          # mezzanine 100-103, homings 1 of 4 either way, replays and point-to-
+                          # points 3 of 8 either way (rotation p95 median 9.0° against 13.0°).
+                          # 0.6: 23 of 36 on 200-203; 0.6 with wall_turn_deg 15: 24 [0, 3]
   wall_turn_deg: 30       # [0, 90]
   walk_speed_mps: 1.1     # the pace the walls' distances assume [0.2, 3]
   track_jump_hops: 3      # an estimate that jumps up to this many hops carries the tracked
