@@ -358,8 +358,10 @@ guide:
                           # seeds 200-203, office-loop / atrium / home, 9 / 11 / 5 of 12 against
                           # 9 / 11 / 4 (office-loop rotation p95 22.3° against 16.6°);
                           # mezzanine 100-103, homings 1 of 4 either way, replays and point-to-
-                          # points 3 of 8 either way (rotation p95 median 9.0° against 13.0°).
-                          # 0.6: 23 of 36 on 200-203; 0.6 with wall_turn_deg 15: 24 [0, 3]
+                          # points 3 of 8 either way (rotation p95 median 9.0° against 13.0°);
+                          # with the measured turn in rig training, 200-203: 10 / 11 / 4 against
+                          # 8 / 11 / 3. 0.6: 23 of 36 on 200-203; 0.6 with wall_turn_deg 15: 24
+                          # [0, 3]
   wall_turn_deg: 30       # [0, 90]
   walk_speed_mps: 1.1     # the pace the walls' distances assume [0.2, 3]
   track_jump_hops: 3      # an estimate that jumps up to this many hops carries the tracked
