@@ -255,9 +255,9 @@ Result<RigModel> RigTrainer::train(const std::function<void(size_t, size_t)>& pr
     std::vector<double> turned(n, 0.0);
     bool measured = true;
     for (size_t k = 1; k < n && measured; ++k) {
-      matchFeatures(frames_[k], frames_[k - 1], p_.ratio, m);
-      const Rotation r = relativeRotation(rig, frames_[k], frames_[k - 1], m, 1.0, 90.0);
-      measured = r.valid && r.votes >= 8;
+      const Rotation r =
+          frameRotation(rig, frames_[k], frames_[k - 1], p_.ratio, 90.0, 180.0, m, false, 1.0);
+      measured = r.valid;
       turned[k] = turned[k - 1] + r.gamma_deg;
     }
     const double total = 360.0 * p_.turns;
@@ -484,10 +484,10 @@ SideFlow sideFlow(const RigModel& rig, const FeatureSet& now, const FeatureSet& 
 
 Rotation frameRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& prev,
                        float ratio, double axis_cone_deg, double max_abs_deg,
-                       std::vector<Match>& scratch, bool search_axis) {
+                       std::vector<Match>& scratch, bool search_axis, double bin_deg) {
   matchFeatures(now, prev, ratio, scratch);
   Rotation d = search_axis ? walkAxisRotation(rig, now, prev, scratch, axis_cone_deg)
-                           : relativeRotation(rig, now, prev, scratch, 2.0, axis_cone_deg);
+                           : relativeRotation(rig, now, prev, scratch, bin_deg, axis_cone_deg);
   if (d.votes < 8 || std::fabs(d.gamma_deg) > max_abs_deg) d.valid = false;
   return d;
 }

@@ -115,9 +115,10 @@ SideFlow sideFlow(const RigModel& rig, const FeatureSet& now, const FeatureSet& 
 // parallax): `now` matched against `prev` into `scratch`, voted along the walk's axis; invalid
 // unless at least 8 matches agree, and invalid beyond max_abs_deg (a turn faster than a person
 // turns is a wrong peak: cameras 90° apart, a room's walls alike). One definition for recording
-// and guidance. With search_axis the walk's axis is found as walkAxisRotation does.
+// and guidance (and rig training's measured turn, with a 1° bin). With search_axis the walk's
+// axis is found as walkAxisRotation does (bin_deg is relativeRotation's, otherwise).
 Rotation frameRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& prev,
                        float ratio, double axis_cone_deg, double max_abs_deg,
-                       std::vector<Match>& scratch, bool search_axis = false);
+                       std::vector<Match>& scratch, bool search_axis = false, double bin_deg = 2.0);
 
 }  // namespace bodynav::core
