@@ -331,6 +331,12 @@ guide:
                           # homings 1), office-loop 100-105 16 of 18, atrium 13 of 18 (four
                           # losses: in the open hall the spot is metres off when the estimate
                           # takes the node, where the heading is poor) [10, 90]
+  regress_hold_s: 0       # the way on held: an estimate that falls back a hop from the node
+                          # nearest the goal it was on lately, within this long (s) of its last
+                          # frame there, keeps that node's way on (past a doorway the estimate
+                          # moved to and fro between the door's node and the one before it,
+                          # and each frame back led on toward the door, across the narrow hall
+                          # into the study opposite: home homing 112); 0: off [0, 10]
   detour_after_s: 0       # detour: no step nearer the goal (the fewest hops from the estimate
                           # to it) for this long, the person is caught at an obstacle the way
                           # points through (a table in a hall, the wall beside a door): the cue

@@ -301,7 +301,7 @@ void Guide::setGoal(uint32_t goal) {
   track_valid_ = false;
   have_dir_ = false;
   arrive_frames_ = beside_frames_ = lost_frames_ = 0;
-  last_node_ = came_from_ = turn_node_ = kNoNode;
+  last_node_ = came_from_ = turn_node_ = ahead_node_ = kNoNode;
   turn_passed_ = false;
   turn_s_ = turn_seen_s_ = 0;
   turn_behind_ = 0;
@@ -628,8 +628,16 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
     visit_frames_ = 0;
     visit_best_ = -1;
   }
-  // Next via point: the node after this one on the shortest path to the goal.
-  const auto path = g_.path(est.node, goal_);
+  // Next via point: the node after this one on the shortest path to the goal, or after the node
+  // the estimate just fell back from (guide.regress_hold_s).
+  auto path = g_.path(est.node, goal_);
+  uint32_t way_node = est.node;
+  double way_gamma = rot.gamma_deg;
+  if (t_.guide.regress_hold_s > 0 &&
+      holdWayOn(est.node, path.size(), rot.gamma_deg, d, way_node, way_gamma)) {
+    path = g_.path(way_node, goal_);
+    out.held_way = true;
+  }
   double dep = 0;
   if (path.size() >= 2) {
     out.next = path[1];
@@ -650,19 +658,19 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
     out.cue.strength = 0.5;
     return out;
   }
-  double raw = wrapDeg(dep - rot.gamma_deg);
+  double raw = wrapDeg(dep - way_gamma);
   const double way = raw;
   if (t_.guide.blocked_s > 0) checkBlocked(obs, est.node, out, raw);
   if (out.retreat) {
     // Leading back to the node's spot (checkBlocked).
   } else if (goal_view.valid && goal_view.consistency >= t_.guide.homing_min_consistency) {
     raw = goal_view.direction_deg;  // the last metres: toward the goal's own spot
-  } else if (turnSpot(obs, est.node, out.next, rot.gamma_deg, dt_s, raw, out)) {
+  } else if (!out.held_way && turnSpot(obs, est.node, out.next, rot.gamma_deg, dt_s, raw, out)) {
     // Toward a turn node's own spot before its way on (guide.turn_spot_deg).
-  } else if (approach(obs, est.node, raw, out)) {
+  } else if (!out.held_way && approach(obs, est.node, raw, out)) {
     // Toward the node's own spot first (guide.approach_parallax_deg).
   } else {
-    if (t_.guide.ahead_gain > 0 && meas.valid) {
+    if (t_.guide.ahead_gain > 0 && meas.valid && !out.held_way) {
       // Bearing-only path following (Krajník et al.'s convergence theorem for teach and repeat):
       // the rotation measured on the landmarks ahead alone differs from the tracked one (free of
       // parallax) by the parallax of a sideways offset from the taught path; steering by it
@@ -695,7 +703,7 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
           t_.guide.wall_turn_deg * (nearness(out.wall_right_m) - nearness(out.wall_left_m));
       raw = wrapDeg(raw + out.wall_steer_deg);
     }
-    if (t_.guide.homing_weight > 0 && out.next != kNoNode) {
+    if (t_.guide.homing_weight > 0 && out.next != kNoNode && !out.held_way) {
       // Toward where the next via point's view was taken, while it is in sight.
       matchFeatures(obs, g_.node(out.next).features, static_cast<float>(t_.features.ratio),
                     homing_matches_);
@@ -732,6 +740,27 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   out.cue.kind = std::fabs(out.cue.direction_body_deg) > 135.0 ? CueKind::TurnAround : CueKind::Go;
   out.cue.strength = std::clamp(est.confidence, 0.3, 1.0);
   return out;
+}
+
+bool Guide::holdWayOn(uint32_t node, size_t hops, double gamma, const Rotation& d,
+                      uint32_t& way_node, double& way_gamma) {
+  // A fall back by one hop (further from the goal, beside the node left) soon after: the way on
+  // of the node left, and the rotation against its frame carried on frame to frame (the edge's
+  // frame rotation is not always known). (Not from the goal itself: the arrival rules see the
+  // estimate there.)
+  if (ahead_node_ < g_.size() && node != ahead_node_ && ahead_node_ != goal_ && hops > 0 &&
+      hops > ahead_hops_ && clock_s_ - ahead_seen_s_ <= t_.guide.regress_hold_s && d.valid &&
+      g_.edge(node, ahead_node_)) {
+    ahead_gamma_deg_ = wrapDeg(ahead_gamma_deg_ + d.gamma_deg);
+    way_node = ahead_node_;
+    way_gamma = ahead_gamma_deg_;
+    return true;
+  }
+  ahead_node_ = node;
+  ahead_hops_ = hops;
+  ahead_seen_s_ = clock_s_;
+  ahead_gamma_deg_ = gamma;
+  return false;
 }
 
 bool Guide::sparseArrival(const Homing& goal_view, double confidence) {

@@ -123,6 +123,7 @@ struct GuideStep {
   bool detour = false;     // no step nearer the goal for a while: round an obstacle
   bool approach = false;   // far from the node's own spot: toward it before its way on
   bool turn_spot = false;  // at a turn: toward the node's own spot before its way on
+  bool held_way = false;   // the estimate fell back a hop: the way on of the node it left
   double retreat_parallax_deg = -1;      // ... the parallax to that spot (-1: not measured)
   double retreat_parallax_p80_deg = -1;  // ... its 80th percentile
   // ... the ground-fixed bearing to that spot (NaN: no heading) and its turn since the lead
@@ -293,6 +294,17 @@ class Guide {
   // the rotation against the node's frame.
   bool turnSpot(const FeatureSet& obs, uint32_t node, uint32_t next, double gamma, double dt_s,
                 double& raw, GuideStep& out);
+  // The way on held (guide.regress_hold_s): sets `way_node` and `way_gamma` (the rotation
+  // against its frame) to the node nearest the goal the estimate was on lately when `node`
+  // (`hops` on the path to the goal, `gamma` against its frame) is a fall back by one hop from
+  // it and `d` (the rotation since the last frame) is known; false (and `node` becomes that
+  // node) otherwise.
+  bool holdWayOn(uint32_t node, size_t hops, double gamma, const Rotation& d, uint32_t& way_node,
+                 double& way_gamma);
+  uint32_t ahead_node_ = kNoNode;  // ... that node
+  size_t ahead_hops_ = 0;          // ... its path's length to the goal (nodes)
+  double ahead_seen_s_ = 0;        // ... when the estimate was last on it
+  double ahead_gamma_deg_ = 0;     // ... the rotation against its frame now
   bool diagnostics_ = false;
   uint32_t last_node_ = kNoNode;  // the estimate's node on the last frame
   uint32_t came_from_ = kNoNode;  // ... and the one before the present one

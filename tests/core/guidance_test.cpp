@@ -417,6 +417,23 @@ class ChainGraph : public ::testing::Test {
   RigModel rig = flatRig();
   std::vector<FeatureSet> places;
   std::unique_ptr<PlaceGraph> graph;
+  // Places 0-6 recorded as a chain whose walk turns left at place 3 (90°, 15° a frame) and goes
+  // on: node 3's way on turns, the way in is straight.
+  std::unique_ptr<PlaceGraph> turningChain(std::mt19937& rng) const {
+    auto turning = std::make_unique<PlaceGraph>(tuning, DescriptorKind::Orb);
+    double t = 0;
+    for (int i = 0; i < 7; ++i) {
+      const FeatureSet& pl = places[static_cast<size_t>(i)];
+      for (int k = 0; k < 3; ++k, t += 0.1) turning->observe(revisit(pl, rng, 0.9), t, rig);
+      if (i != 3) continue;
+      for (int k = 1; k <= 12; ++k, t += 0.1) {  // turning, then on the way on
+        FeatureSet v(DescriptorKind::Orb, pl.size());
+        addTurned(revisit(pl, rng, 0.9), 15.0 * std::min(k, 6), v);
+        turning->observe(v, t, rig);
+      }
+    }
+    return turning;
+  }
 };
 
 TEST_F(ChainGraph, OneNodePerPlaceWithDepartureBearings) {
@@ -581,18 +598,8 @@ TEST_F(PlaceGraphEdges, ANodeAtATurnWhileTheViewChangesLittle) {
 // behind, the cue takes the turn.
 TEST_F(ChainGraph, LeadsToATurnNodesSpotBeforeTurning) {
   std::mt19937 rng(31);
-  PlaceGraph turning(tuning, DescriptorKind::Orb);
-  double t = 0;
-  for (int i = 0; i < 7; ++i) {
-    const FeatureSet& pl = places[static_cast<size_t>(i)];
-    for (int k = 0; k < 3; ++k, t += 0.1) turning.observe(revisit(pl, rng, 0.9), t, rig);
-    if (i != 3) continue;
-    for (int k = 1; k <= 12; ++k, t += 0.1) {  // turning, then on the way on
-      FeatureSet v(DescriptorKind::Orb, pl.size());
-      addTurned(revisit(pl, rng, 0.9), 15.0 * std::min(k, 6), v);
-      turning.observe(v, t, rig);
-    }
-  }
+  const auto turning_graph = turningChain(rng);
+  const PlaceGraph& turning = *turning_graph;
   ASSERT_EQ(turning.size(), 7u);
   const Edge* on = turning.edge(3, 4);
   const Edge* in = turning.edge(3, 2);
@@ -633,6 +640,60 @@ TEST_F(ChainGraph, LeadsToATurnNodesSpotBeforeTurning) {
     // (Within 25°: the parallax from past the spot moves the measured rotation too.)
     EXPECT_NEAR(s.raw_direction_deg, on->departure_bearing_deg, 25.0) << "gate " << gate;
     for (int k = 0; k < 5; ++k) EXPECT_FALSE(g.step(behind(), 0.1).turn_spot) << "passed";
+  }
+}
+
+// Past a turn node the estimate falls back to the node before it now and then: with
+// guide.regress_hold_s the cue keeps the turn node's way on through such a flicker (and only for
+// that long); without, each frame back leads straight on toward the turn node again.
+TEST_F(ChainGraph, HoldsTheWayOnThroughAFallBackOfOneHop) {
+  std::mt19937 rng(41);
+  const auto turning_graph = turningChain(rng);
+  const PlaceGraph& turning = *turning_graph;
+  ASSERT_EQ(turning.size(), 7u);
+  const Edge* on = turning.edge(3, 4);
+  const Edge* to3 = turning.edge(2, 3);
+  ASSERT_TRUE(on && to3);
+  ASSERT_GT(on->departure_bearing_deg, 45.0) << "the way on turns left";
+  ASSERT_NEAR(to3->departure_bearing_deg, 0.0, 5.0) << "the way to the turn node is straight";
+  tuning.guide.blocked_s = 0;
+  tuning.guide.ahead_gain = 0;  // the way on alone
+  for (const double hold : {1.0, 0.0}) {
+    tuning.guide.regress_hold_s = hold;
+    Guide g(turning, rig, tuning);
+    g.start(0, 6);
+    for (uint32_t n : {0u, 1u, 2u, 3u})
+      for (int k = 0; k < 4; ++k) g.step(revisit(places[n], rng, 0.8), 0.1);
+    GuideStep s = g.step(revisit(places[3], rng, 0.8), 0.1);
+    ASSERT_EQ(s.node, 3u);
+    EXPECT_NEAR(s.raw_direction_deg, on->departure_bearing_deg, 15.0) << "the turn";
+    // Back a step for 1.5 s (place 2's view, and some of place 3's): the estimate falls back to
+    // node 2.
+    auto back = [&] {
+      FeatureSet v(DescriptorKind::Orb, places[2].size() + places[3].size());
+      addTurned(revisit(places[2], rng, 0.9), 0, v);
+      addTurned(revisit(places[3], rng, 0.3), 0, v);
+      return v;
+    };
+    int on2 = 0, held = 0;
+    for (int k = 0; k < 15; ++k) {
+      s = g.step(back(), 0.1);
+      if (s.node != 2u) continue;
+      ++on2;
+      const double t_s = 0.1 * (k + 1);
+      if (hold > 0 && t_s < hold - 0.15) {
+        EXPECT_TRUE(s.held_way) << "frame " << k;
+        EXPECT_EQ(s.next, 4u) << "frame " << k;
+        EXPECT_NEAR(s.raw_direction_deg, on->departure_bearing_deg, 15.0) << "frame " << k;
+      }
+      held += s.held_way;
+    }
+    ASSERT_GE(on2, 12) << "hold " << hold;
+    if (hold == 0) EXPECT_EQ(held, 0);
+    // Longer than the hold on node 2: its own way on, toward node 3 straight ahead.
+    EXPECT_FALSE(s.held_way) << "hold " << hold;
+    EXPECT_EQ(s.next, 3u);
+    EXPECT_NEAR(s.raw_direction_deg, 0.0, 15.0) << "hold " << hold;
   }
 }
 
