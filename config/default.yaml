@@ -257,7 +257,7 @@ guide:
                           # either way: office-loop homing 102 lost (held 40 s against the
                           # inner wall with the defaults too, home at 250 s of 270), atrium
                           # homing 103 lost (2.40 m out). Not adopted yet [0, 180]
-  retreat_hold_hops: 0    # ... and the lead back goes on to the node it began on while the
+  retreat_hold_hops: 1    # ... and the lead back goes on to the node it began on while the
                           # estimate moves to a node within this many hops of it (held against
                           # a wall between two nodes, the estimate moved between them every
                           # second or two and each move ended the lead back); 0: it ends when
@@ -267,7 +267,7 @@ guide:
                           # back to node 20 while the estimate moved to 19 and 21, and lost;
                           # office-loop homings 101, 102 out of time). 1 with
                           # retreat_pass_deg 90 and retreat_pass_held: see there [0, 4]
-  retreat_pass_deg: 0     # ... and, over 0, it ends on the spot's bearing, not the parallax:
+  retreat_pass_deg: 90    # ... and, over 0, it ends on the spot's bearing, not the parallax:
                           # once the ground-fixed bearing to the node's spot (reactive heading
                           # + tracked turn) lies more than this from where it lay on the lead
                           # back's first frame with a heading, two frames in a row (the spot
@@ -286,8 +286,13 @@ guide:
                           # replays 12, point-to-point 12), office-loop 17 of 18, atrium 17 of
                           # 18 (63 of 96 against 55), but mezzanine homings not measured, and
                           # seeds 1-3 21 of 36 against 26 (home 4 of 9, office-loop 6, atrium
-                          # 9, mezzanine 2). Not adopted [0, 180]
-  retreat_pass_held: false  # ... and only for a lead back that began held (the near landmarks
+                          # 9, mezzanine 2): not adopted then. Measured again with the measured
+                          # turn and wall_clear_m 0.4, fresh seeds 200-203 (office-loop, atrium,
+                          # home): 29 of 36 against 25 (home 7 against 4, office-loop 11
+                          # against 10, atrium 11 either way; rotation p95 no higher in any):
+                          # adopted (90 with retreat_hold_hops 1 and retreat_pass_held; mezzanine
+                          # with all three not measured) [0, 180]
+  retreat_pass_held: true  # ... and only for a lead back that began held (the near landmarks
                           # did not move either): in a corridor the far ones barely move and a
                           # walk looked still (office-loop homing 101 turned round at 1 m/s)
   sidestep_deg: 0         # blocked on the node's spot itself (a door jamb beside the way):
