@@ -341,7 +341,10 @@ guide:
                           # frame there, keeps that node's way on (past a doorway the estimate
                           # moved to and fro between the door's node and the one before it,
                           # and each frame back led on toward the door, across the narrow hall
-                          # into the study opposite: home homing 112); 0: off [0, 10]
+                          # into the study opposite: home homing 112); 0: off. 1, home
+                          # 110-113 (with the retreat keys above): 6 of 12 against 8 (homing
+                          # 112 still lost: the turn at the door came late, and the person
+                          # walked on into the study). Not adopted [0, 10]
   detour_after_s: 0       # detour: no step nearer the goal (the fewest hops from the estimate
                           # to it) for this long, the person is caught at an obstacle the way
                           # points through (a table in a hall, the wall beside a door): the cue
