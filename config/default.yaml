@@ -291,8 +291,9 @@ guide:
                           # home): 29 of 36 against 25 (home 7 against 4, office-loop 11
                           # against 10, atrium 11 either way; rotation p95 no higher in any):
                           # adopted (90 with retreat_hold_hops 1 and retreat_pass_held; mezzanine
-                          # with all three not measured). Held-out home seeds 4-10 (reported,
-                          # not tuned on): 9 of 21 either way [0, 180]
+                          # with all three not measured). Held-out seeds 4-10 (reported, not
+                          # tuned on): home 9 of 21, office-loop 18 of 21, atrium 21 of 21,
+                          # each either way [0, 180]
   retreat_pass_held: true  # ... and only for a lead back that began held (the near landmarks
                           # did not move either): in a corridor the far ones barely move and a
                           # walk looked still (office-loop homing 101 turned round at 1 m/s)
