@@ -748,7 +748,7 @@ bool Guide::holdWayOn(uint32_t node, size_t hops, double gamma, const Rotation& 
   // of the node left, and the rotation against its frame carried on frame to frame (the edge's
   // frame rotation is not always known). (Not from the goal itself: the arrival rules see the
   // estimate there.)
-  if (ahead_node_ < g_.size() && node != ahead_node_ && ahead_node_ != goal_ && hops > 0 &&
+  if (ahead_node_ < g_.size() && node != ahead_node_ && ahead_node_ != goal_ &&
       hops > ahead_hops_ && clock_s_ - ahead_seen_s_ <= t_.guide.regress_hold_s && d.valid &&
       g_.edge(node, ahead_node_)) {
     ahead_gamma_deg_ = wrapDeg(ahead_gamma_deg_ + d.gamma_deg);

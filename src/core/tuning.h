@@ -237,9 +237,10 @@ struct Tuning {
     double turn_spot_cone_deg = 90;
     // The way on held: when the estimate falls back a hop from the node nearest the goal that it
     // was on lately (within this many seconds of its last frame there), the cue keeps that
-    // node's way on (with the rotation carried over the edge). Past a doorway the estimate moves
-    // to and fro between the door's node and the one before it, and each frame back led on
-    // toward the door again, straight across a narrow hall into the room opposite (home). 0: off.
+    // node's way on (the rotation against its frame carried on frame to frame). Past a doorway
+    // the estimate moves to and fro between the door's node and the one before it, and each frame
+    // back led on toward the door again, straight across a narrow hall into the room opposite
+    // (home). 0: off.
     double regress_hold_s = 0;
     // Detour: no step nearer the goal (the fewest hops from the estimate to it on the shortest
     // path, since the walk began or the last step) for detour_after_s of being guided, the
