@@ -237,6 +237,10 @@ guide:
                           # 10 of 12 [0, 60]
   blocked_parallax_deg: 2 # [0, 45]
   blocked_share: 0.2      # [0, 1]
+  blocked_share_held: false  # ... or whatever share matched again, when the near landmarks
+                          # did not move either (80th percentile within blocked_parallax_deg):
+                          # wedged between a counter's end and the wall, turning on the spot,
+                          # a fifth of the view matched again (mezzanine homing 104)
   retreat_s: 6            # [0, 60]
   retreat_min_s: 0        # ... and not back on the spot sooner than this after the lead back
                           # began (in a small room the parallax to a node's view 1.3 m off

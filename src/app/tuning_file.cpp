@@ -105,6 +105,7 @@ core::Tuning read(config::Reader& r) {
     t.guide.blocked_parallax_deg =
         s->number("blocked_parallax_deg", 0, 45, t.guide.blocked_parallax_deg);
     t.guide.blocked_share = s->number("blocked_share", 0, 1, t.guide.blocked_share);
+    t.guide.blocked_share_held = s->boolean("blocked_share_held", t.guide.blocked_share_held);
     t.guide.retreat_s = s->number("retreat_s", 0, 60, t.guide.retreat_s);
     t.guide.retreat_min_s = s->number("retreat_min_s", 0, 60, t.guide.retreat_min_s);
     t.guide.retreat_end_p80_deg =

@@ -865,8 +865,12 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
       // Both: the matches favour the landmarks that changed least (far ones), so the
       // parallax alone was under a degree on some frames a metre apart (home); the share
       // matched again alone is high wherever the view is far.
-      still = mv.parallax_deg <= t_.guide.blocked_parallax_deg &&
-              out.moved_share >= t_.guide.blocked_share;
+      // (Or, with blocked_share_held, the near landmarks did not move either: turning on the
+      // spot at a close wall, a fifth of the view matched again.)
+      still =
+          mv.parallax_deg <= t_.guide.blocked_parallax_deg &&
+          (out.moved_share >= t_.guide.blocked_share ||
+           (t_.guide.blocked_share_held && mv.parallax_p80_deg <= t_.guide.blocked_parallax_deg));
       view_still_ = still;  // (a look that could not compare leaves it as it was)
       if (still) blocked_at_s_ = clock_s_;
       if (still && retreat_until_s_ < clock_s_) {

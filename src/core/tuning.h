@@ -182,6 +182,11 @@ struct Tuning {
     double blocked_s = 2;
     double blocked_parallax_deg = 2;
     double blocked_share = 0.2;
+    // ... or, when true, whatever share matched again if the near landmarks did not move either
+    // (the 80th percentile within blocked_parallax_deg): a person wedged between a counter's end
+    // and the wall, turning on the spot, matched 19-20 % of the view again at 0.2° of parallax
+    // for two minutes, and no lead back began (mezzanine homing 104, the cafeteria).
+    bool blocked_share_held = false;
     double retreat_s = 6;
     // ... and no sooner than retreat_min_s after it began, whatever the parallax says (in a
     // small room the parallax to a node's view a metre off is under the gate). 0: no minimum.

@@ -728,6 +728,38 @@ TEST_F(ChainGraph, LeadsBackToTheNodesSpotWhenBlocked) {
   }
 }
 
+// Held at a close wall, turning on the spot, a person sees little of the view again a look later
+// (most features new each frame) though nothing moved: with guide.blocked_share_held the view is
+// still all the same (its near landmarks did not move), and the belt leads back; without, the
+// share matched again is under guide.blocked_share and the belt goes on saying go.
+TEST_F(ChainGraph, LeadsBackWhenHeldThoughLittleOfTheViewIsSeenAgain) {
+  auto sparse = [this](std::mt19937& rng) {
+    FeatureSet v(DescriptorKind::Orb, 600);
+    addTurned(seenFromAhead(revisit(places[3], rng, 0.5), rig), 0, v);
+    addTurned(place(rng), 0, v);  // new each frame: never matched again
+    addTurned(place(rng), 0, v);
+    return v;
+  };
+  for (const bool held : {true, false}) {
+    tuning.guide.blocked_share_held = held;
+    std::mt19937 rng(23);
+    Guide g(*graph, rig, tuning);
+    walkToNode3(g, rng);
+    GuideStep s;
+    bool retreated = false;
+    double share = -1;
+    for (int k = 0; k < 40; ++k) {  // 4 s held there
+      s = g.step(sparse(rng), 0.1);
+      ASSERT_EQ(s.node, 3u) << "frame " << k;
+      if (s.moved_share >= 0) share = s.moved_share;
+      retreated = retreated || s.retreat;
+    }
+    ASSERT_GE(share, 0) << "a look at the view was taken";
+    EXPECT_LT(share, tuning.guide.blocked_share) << "little of the view seen again";
+    EXPECT_EQ(retreated, held) << "blocked_share_held " << held;
+  }
+}
+
 // Held against a wall between two nodes, the estimate moves between them: with
 // guide.retreat_hold_hops the lead back to the node it began on goes on (matched on its own)
 // while the estimate is on a neighbour; without, it ends as soon as the estimate leaves.
