@@ -240,7 +240,15 @@ guide:
   blocked_share_held: false  # ... or whatever share matched again, when the near landmarks
                           # did not move either (80th percentile within blocked_parallax_deg):
                           # wedged between a counter's end and the wall, turning on the spot,
-                          # a fifth of the view matched again (mezzanine homing 104)
+                          # a fifth of the view matched again (mezzanine homing 104; home
+                          # homing 203, held 18 s at the kitchen's wall 0.95 m from the goal
+                          # with 13-18 %). True, fresh seeds 200-203 (office-loop, atrium,
+                          # home): 28 of 36 against 29 (office-loop 10 against 11: homing 203
+                          # and replay 200 lost, replay 201 won; home 7 and atrium 11 either
+                          # way). With retreat_hold_hops 2 as well: 28 of 36 (home 6 against
+                          # 7), and mezzanine homings 103 and 104 home in 328 and 267 s (103
+                          # had been held 330 s at the cafeteria's wall east of its door, and
+                          # lost). Not adopted (the rule asked for 31 of 36)
   retreat_s: 6            # [0, 60]
   retreat_min_s: 0        # ... and not back on the spot sooner than this after the lead back
                           # began (in a small room the parallax to a node's view 1.3 m off
