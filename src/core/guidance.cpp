@@ -862,15 +862,16 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
     bool still = false;  // (too few landmarks matched again: the view moved on)
     if (mv.landmarks >= 4) {
       out.moved_deg = mv.parallax_deg;
+      // Even the near landmarks (the 80th percentile) did not move.
+      const bool near_still = mv.parallax_p80_deg <= t_.guide.blocked_parallax_deg;
       // Both: the matches favour the landmarks that changed least (far ones), so the
       // parallax alone was under a degree on some frames a metre apart (home); the share
       // matched again alone is high wherever the view is far.
       // (Or, with blocked_share_held, the near landmarks did not move either: turning on the
       // spot at a close wall, a fifth of the view matched again.)
-      still =
-          mv.parallax_deg <= t_.guide.blocked_parallax_deg &&
-          (out.moved_share >= t_.guide.blocked_share ||
-           (t_.guide.blocked_share_held && mv.parallax_p80_deg <= t_.guide.blocked_parallax_deg));
+      still = mv.parallax_deg <= t_.guide.blocked_parallax_deg &&
+              (out.moved_share >= t_.guide.blocked_share ||
+               (t_.guide.blocked_share_held && near_still));
       view_still_ = still;  // (a look that could not compare leaves it as it was)
       if (still) blocked_at_s_ = clock_s_;
       if (still && retreat_until_s_ < clock_s_) {
@@ -882,11 +883,11 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
         retreat_behind_ = 0;
         if (t_.guide.retreat_hold_hops > 0)
           g_.neighbours(node, t_.guide.retreat_hold_hops, retreat_near_);
-        // Held, for a step aside: even the near landmarks (the 80th percentile) did not move,
-        // and the belt said "straight on" all along. Walking a corridor, the far ones barely
+        // Held, for a step aside: even the near landmarks did not move, and the belt said
+        // "straight on" all along. Walking a corridor, the far ones barely
         // move (office-loop point-to-point 101: "blocked" at 1 m/s, and a step aside led into
         // a side room); turning on the spot to the way at the start is not being held.
-        held_ = mv.parallax_p80_deg <= t_.guide.blocked_parallax_deg && window_turn_deg_ <= 45.0;
+        held_ = near_still && window_turn_deg_ <= 45.0;
         retreat_held_ = held_;
       }
     }

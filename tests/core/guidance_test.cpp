@@ -745,11 +745,10 @@ TEST_F(ChainGraph, LeadsBackWhenHeldThoughLittleOfTheViewIsSeenAgain) {
     std::mt19937 rng(23);
     Guide g(*graph, rig, tuning);
     walkToNode3(g, rng);
-    GuideStep s;
     bool retreated = false;
     double share = -1;
     for (int k = 0; k < 40; ++k) {  // 4 s held there
-      s = g.step(sparse(rng), 0.1);
+      const GuideStep s = g.step(sparse(rng), 0.1);
       ASSERT_EQ(s.node, 3u) << "frame " << k;
       if (s.moved_share >= 0) share = s.moved_share;
       retreated = retreated || s.retreat;
