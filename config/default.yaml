@@ -48,7 +48,11 @@ graph:
                           # nodes are a second apart and turn on the spot. 3 with the turn at
                           # 45: home 2 of 9 against 4 (seed 100's map unchanged and its runs
                           # the same; seed 102's one node more, point-to-point 102 ends 1.9 m
-                          # out, and point-to-point 101 is lost). Not adopted [0, 600]
+                          # out, and point-to-point 101 is lost). 6 with the turn at 45: no
+                          # map of office-loop, atrium or home seeds 200-203 changes (nor home
+                          # and office-loop 1-3); mezzanine homings 101-108 5 of 8, 4 against 4
+                          # on the 7 with known defaults (105, 108 won; 101, 107 lost, held at
+                          # the library's reading tables 124 m out). Not adopted [0, 600]
   max_node_interval_s: 0  # a new node at least this often (s) however little the view changed
                           # (open halls: nodes 7-16 m apart, a turn's node took over metres
                           # early); 0: off. 2 s, tuning seeds: atrium 7 -> 8 of 9, office-loop
