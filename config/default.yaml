@@ -373,7 +373,13 @@ guide:
                           # office-loop 8 of 9 either way (two homings twice as quick),
                           # atrium 8 -> 7 of 9 (replay 102 turned aside in the open hall);
                           # mezzanine homing 101 got out of a corner but roamed the library's
-                          # tables. Not adopted [0, 600]
+                          # tables. Not adopted. 45 s (90°: along the obstacle, 6 s, 6 s):
+                          # office-loop, atrium, home 200-203 29 of 36 either way (one home run
+                          # changed, lost either way); mezzanine homings 101-108 5 of 8, 5
+                          # against 4 on the seven with known defaults (105 and 108 won, 106
+                          # lost: long in the cafeteria, then into the quiet room; 103 got past
+                          # the cafeteria and the library but ran out of time 62 m out). Not
+                          # adopted (the rule asked for 6 of 7) [0, 600]
   detour_deg: 120         # [10, 135]
   detour_s: 4             # [0.5, 60]
   detour_gap_s: 6         # [0, 60]
