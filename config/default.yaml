@@ -252,7 +252,9 @@ guide:
                           # way). With retreat_hold_hops 2 as well: 28 of 36 (home 6 against
                           # 7), and mezzanine homings 103 and 104 home in 328 and 267 s (103
                           # had been held 330 s at the cafeteria's wall east of its door, and
-                          # lost). Not adopted (the rule asked for 31 of 36)
+                          # lost). Not adopted (the rule asked for 31 of 36). True alone,
+                          # mezzanine homings 101-108: 5 of 8, 4 against 4 on the seven with
+                          # known defaults (101, 102 and 105 held at the library's tables)
   retreat_s: 6            # [0, 60]
   retreat_min_s: 0        # ... and not back on the spot sooner than this after the lead back
                           # began (in a small room the parallax to a node's view 1.3 m off
@@ -379,7 +381,9 @@ guide:
                           # against 4 on the seven with known defaults (105 and 108 won, 106
                           # lost: long in the cafeteria, then into the quiet room; 103 got past
                           # the cafeteria and the library but ran out of time 62 m out). Not
-                          # adopted (the rule asked for 6 of 7) [0, 600]
+                          # adopted (the rule asked for 6 of 7); none of its eight was held
+                          # at the library's tables (defaults 1, blocked_share_held 3, the
+                          # turn node after 6 s 2) [0, 600]
   detour_deg: 120         # [10, 135]
   detour_s: 4             # [0.5, 60]
   detour_gap_s: 6         # [0, 60]
