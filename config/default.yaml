@@ -157,6 +157,13 @@ guide:
                           # in the worlds) [0, 100]
   homing_min_consistency: 0.1  # |Σ u_ij| / pairs it needs [0, 1]
   homing_min_matches: 20  # matches to the next via point it needs [4, 2000]
+  homing_method: pairwise  # the reactive heading every rule that leads by one takes: pairwise
+                          # (Şahin's pairs) or cone (each landmark's sector under the tracked
+                          # rotation, where the agreed run is at most homing_max_arc_deg wide)
+  homing_cone_scale_deg: 2  # cone: a landmark's full vote from this parallax on [0.1, 45]
+  homing_max_arc_deg: 40  # cone: the widest run of agreed headings it takes [1, 360]
+  homing_agree_deg: 0     # cone: over 0, only where the pairwise heading agrees within this
+                          # [0, 180]
   arrive_parallax_deg: 4  # at the goal node: head by the reactive heading toward its own view
                           # and say "arrived" only when the median parallax against it is at
                           # most this (atrium seeds 100-101: 6/6 against 2/6 without); 0: off

@@ -60,7 +60,9 @@ const char* kHelp =
     "person who follows only the belt. Writes DIR/report.json, DIR/run.png (plan, taught route,\n"
     "guided path, nodes, cue arrows) and DIR/map.bnm (the recorded map with the nodes' true\n"
     "poses). Scenario relocalize: --starts N kidnapped starts (default 20) on the recorded map;\n"
-    "reports the seconds until the estimated node is right.\n";
+    "reports the seconds until the estimated node is right. Scenario heading: --starts N views\n"
+    "per node from random poses up to 3 m off its spot; reports each reactive-heading\n"
+    "estimator's error against the true bearing to the spot.\n";
 
 }  // namespace
 
@@ -108,9 +110,9 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   const std::string& scenario = spec.scenario;
   const bool trace = std::getenv("BODYNAV_TRACE") != nullptr;  // per-frame lines on stderr
   if (scenario != "homing" && scenario != "replay" && scenario != "point-to-point" &&
-      scenario != "relocalize")
+      scenario != "relocalize" && scenario != "heading")
     return makeError("--scenario: '" + scenario +
-                     "' is not one of: homing, replay, point-to-point, relocalize");
+                     "' is not one of: homing, replay, point-to-point, relocalize, heading");
   std::error_code ec;
   fs::create_directories(spec.out, ec);
   if (ec) return makeError(spec.out + ": cannot create output folder: " + ec.message());
@@ -419,6 +421,138 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     return rep;
   }
 
+  if (scenario == "heading") {
+    // Open-loop probe of the reactive heading: from --starts random poses around each node's
+    // true spot (0.3-3 m off, in sight of it, clear of walls, facing anywhere), the view is
+    // matched with the node's as the guide matches it, and each heading estimator's direction
+    // is compared with the true body-frame bearing to the spot. Bins by distance, and by
+    // whether the spot is narrow (within 1 m of a wall: doors, corridors) or open.
+    struct Bin {
+      Stats err[4];
+      size_t tries = 0, valid[4] = {0, 0, 0, 0}, within45[4] = {0, 0, 0, 0};
+    };
+    constexpr int kDist = 3;
+    Bin bins[2][kDist];  // [narrow][distance bin]
+    Stats gamma_err;
+    std::mt19937_64 rng(seed * 6007 + 29);
+    std::uniform_real_distribution<double> U(0, 1);
+    std::vector<core::Match> matches;
+    size_t probes = 0;
+    for (uint32_t i = 0; i < node_pose.size() && i < graph.size(); ++i) {
+      if (!graph.node(i).active()) continue;
+      const sim::Vec2 spot{node_pose[i].x, node_pose[i].y};
+      const bool narrow = sim::wallClearance(world, spot) < 1.0;
+      for (size_t k = 0; k < spec.starts; ++k) {
+        sim::Vec2 p{};
+        double d = 0;
+        bool ok = false;
+        for (int tries = 0; tries < 50 && !ok; ++tries) {
+          d = 0.3 + 2.7 * U(rng);
+          const double a = 2 * M_PI * U(rng);
+          p = {spot.x + d * std::cos(a), spot.y + d * std::sin(a)};
+          ok = sim::wallClearance(world, p) >= 0.25 && !sim::segmentHitsWall(world, spot, p);
+        }
+        if (!ok) continue;
+        const double yaw = 2 * M_PI * U(rng);
+        ss.pose = {p.x, p.y, yaw, 0};
+        ss.yaw_rate_rad_s = 0;
+        auto obs = nav.observe();
+        if (!obs) return obs.error();
+        core::matchFeatures(*obs.value(), graph.node(i).features,
+                            static_cast<float>(tuning.features.ratio), matches);
+        const double truth =
+            core::wrapDeg(std::atan2(spot.y - p.y, spot.x - p.x) * 180 / M_PI - yaw * 180 / M_PI);
+        Bin& b = bins[narrow ? 1 : 0][std::min(kDist - 1, static_cast<int>(d))];
+        ++b.tries, ++probes;
+        // Estimators: the pairwise rule; the cone under the views' own rotation, under the true
+        // one, and under the true one 3° off (a tracked rotation's typical error near a node:
+        // the closed loop's median is 1.5-4°), each cone only where its agreed run is at most
+        // guide.homing_max_arc_deg wide and (with guide.homing_agree_deg) the pairwise rule
+        // agrees with it, as the guide takes it.
+        constexpr int kEst = 4;
+        double got[kEst] = {0}, cons[kEst] = {0}, arc[kEst] = {0};
+        bool valid[kEst] = {false};
+        if (static_cast<int>(matches.size()) >= tuning.guide.homing_min_matches) {
+          const core::FeatureSet& then = graph.node(i).features;
+          const double true_gamma = core::wrapDeg(yaw * 180 / M_PI - node_pose[i].yaw_deg);
+          const double scale = tuning.guide.homing_cone_scale_deg;
+          const core::Homing hs[kEst] = {
+              core::homingDirection(rig, *obs.value(), then, matches),
+              core::homingCone(rig, *obs.value(), then, matches, 45.0, scale),
+              core::homingCone(rig, *obs.value(), then, matches, 45.0, scale, true_gamma),
+              core::homingCone(rig, *obs.value(), then, matches, 45.0, scale,
+                               true_gamma + (k % 2 ? 3.0 : -3.0))};
+          const bool pairwise_ok =
+              hs[0].valid && hs[0].consistency >= tuning.guide.homing_min_consistency;
+          for (int m = 0; m < kEst; ++m) {
+            valid[m] = hs[m].valid && hs[m].consistency >= tuning.guide.homing_min_consistency &&
+                       (m == 0 || hs[m].arc_deg <= tuning.guide.homing_max_arc_deg);
+            if (m > 0 && tuning.guide.homing_agree_deg > 0)
+              valid[m] = valid[m] && pairwise_ok &&
+                         std::fabs(core::wrapDeg(hs[m].direction_deg - hs[0].direction_deg)) <=
+                             tuning.guide.homing_agree_deg;
+            got[m] = hs[m].direction_deg, cons[m] = hs[m].consistency, arc[m] = hs[m].arc_deg;
+            if (!valid[m]) continue;
+            const double e = std::fabs(core::wrapDeg(got[m] - truth));
+            ++b.valid[m];
+            b.err[m].add(e);
+            if (e <= 45) ++b.within45[m];
+          }
+          const core::Rotation rot = core::relativeRotation(rig, *obs.value(), then, matches);
+          if (rot.valid) gamma_err.add(std::fabs(core::wrapDeg(rot.gamma_deg - true_gamma)));
+        }
+        if (trace)
+          std::fprintf(stderr,
+                       "  probe node %u at %.2f,%.2f yaw %.0f: %.2f m off, %s, %zu matches, true "
+                       "%.0f, pairwise %s%.0f (%.2f), cone %s%.0f (%.2f), true-gamma cone %s%.0f "
+                       "(%.2f), 3-deg-off cone %s%.0f (%.2f); arcs %.0f %.0f %.0f\n",
+                       i, p.x, p.y, yaw * 180 / M_PI, d, narrow ? "narrow" : "open", matches.size(),
+                       truth, valid[0] ? "" : "-", got[0], cons[0], valid[1] ? "" : "-", got[1],
+                       cons[1], valid[2] ? "" : "-", got[2], cons[2], valid[3] ? "" : "-", got[3],
+                       cons[3], arc[1], arc[2], arc[3]);
+      }
+    }
+    std::string js;
+    const char* names[4] = {"pairwise", "cone", "cone_true_gamma", "cone_gamma_3_off"};
+    const char* where[2] = {"open", "narrow"};
+    const char* dist[kDist] = {"0-1", "1-2", "2-3"};
+    for (int m = 0; m < 4; ++m) {
+      js += std::string(m ? ",\n " : " ") + "\"" + names[m] + "\": {";
+      for (int w = 0; w < 2; ++w)
+        for (int k = 0; k < kDist; ++k) {
+          const Bin& b = bins[w][k];
+          char e[260];
+          std::snprintf(e, sizeof e,
+                        "%s\"%s %s m\": {\"probes\": %zu, \"valid\": %zu, \"within_45\": %.3f, "
+                        "\"error_deg\": %s}",
+                        w + k ? ", " : "", where[w], dist[k], b.tries, b.valid[m],
+                        b.valid[m] ? static_cast<double>(b.within45[m]) / b.valid[m] : 0.0,
+                        b.err[m].json().c_str());
+          js += e;
+          std::fprintf(stderr,
+                       "  %-8s %-6s %s m: %4zu probes, %4zu valid, median error %5.1f deg, "
+                       "%3.0f %% within 45 deg\n",
+                       names[m], where[w], dist[k], b.tries, b.valid[m], b.err[m].pct(0.5),
+                       b.valid[m] ? 100.0 * b.within45[m] / b.valid[m] : 0.0);
+        }
+      js += "}";
+    }
+    ScenarioReport rep;
+    rep.nodes = graph.activeCount();
+    rep.antisym = rig.antisymmetry_error_deg;
+    rep.circular = rig.circular_error_deg;
+    rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    rep.json = "{\"world\": \"" + world.name +
+               "\", \"scenario\": \"heading\", \"seed\": " + std::to_string(seed) +
+               ", \"probes\": " + std::to_string(probes) +
+               ", \"gamma_error_deg\": " + gamma_err.json() + ",\n" + js + "}\n";
+    const std::string rp = (fs::path(spec.out) / "report.json").string();
+    std::ofstream f(rp);
+    f << rep.json;
+    if (!f.flush()) return makeError(rp + ": write failed");
+    return rep;
+  }
+
   // 3. Scenario: start pose and goal node.
   uint32_t start_node = graph.last(), goal = 0;
   sim::BodyPose start{route->points.back().x, route->points.back().y,
@@ -674,6 +808,12 @@ int cmdSimRun(int argc, char** argv, int first) {
   spec.quiet = a.has("quiet");
   auto rep = runScenario(spec);
   if (!rep) return fail(rep.message());
+  if (spec.scenario == "heading") {
+    std::printf("%s heading seed %llu: %zu nodes probed; %.0f s; report %s/report.json\n",
+                spec.world.c_str(), static_cast<unsigned long long>(spec.seed), rep->nodes,
+                rep->wall_s, spec.out.c_str());
+    return 0;
+  }
   std::printf(
       "%s %s seed %llu: %s, %.1f m from goal, walked %.0f m (taught %.0f m); rotation error median "
       "%.1f deg, "

@@ -236,6 +236,16 @@ void Navigator::handleButtons() {
   }
 }
 
+Result<const core::FeatureSet*> Navigator::observe() {
+  if (auto s = board_.cameras->capture(frames_set_); !s) return s.error();
+  obs_.clear();
+  for (size_t c = 0; c < frames_set_.frames.size(); ++c) {
+    const auto& f = frames_set_.frames[c];
+    extractor_->extract(f.data, f.width, f.height, f.stride_bytes, static_cast<uint8_t>(c), obs_);
+  }
+  return &obs_;
+}
+
 Result<FrameResult> Navigator::step(double t_s, double dt_s) {
   FrameResult r;
   if (auto s = board_.cameras->capture(frames_set_); !s) return s.error();

@@ -84,6 +84,9 @@ class Navigator {
   const core::Guide* guide() const { return guide_.get(); }
   // The last frame's features (for traces).
   const core::FeatureSet& lastObservation() const { return obs_; }
+  // Captures a frame and extracts its features, whatever the mode, without acting on them
+  // (simulation probes: the view from a pose set by hand). Returns lastObservation().
+  Result<const core::FeatureSet*> observe();
   // Guides made from now on measure their diagnostics (core::Guide::setDiagnostics).
   void setGuideDiagnostics(bool on) { guide_diagnostics_ = on; }
   const core::LoopCloser* loopCloser() const { return closer_.get(); }

@@ -81,6 +81,14 @@ core::Tuning read(config::Reader& r) {
         s->number("homing_min_consistency", 0, 1, t.guide.homing_min_consistency);
     t.guide.homing_min_matches =
         static_cast<int>(s->integer("homing_min_matches", 4, 2000, t.guide.homing_min_matches));
+    t.guide.homing_cone =
+        s->choice("homing_method", {"pairwise", "cone"},
+                  t.guide.homing_cone ? std::string("cone") : std::string("pairwise")) == "cone";
+    t.guide.homing_cone_scale_deg =
+        s->number("homing_cone_scale_deg", 0.1, 45, t.guide.homing_cone_scale_deg);
+    t.guide.homing_max_arc_deg =
+        s->number("homing_max_arc_deg", 1, 360, t.guide.homing_max_arc_deg);
+    t.guide.homing_agree_deg = s->number("homing_agree_deg", 0, 180, t.guide.homing_agree_deg);
     t.guide.arrive_parallax_deg =
         s->number("arrive_parallax_deg", 0, 90, t.guide.arrive_parallax_deg);
     t.guide.arrive_dwell_s = s->number("arrive_dwell_s", 0, 600, t.guide.arrive_dwell_s);

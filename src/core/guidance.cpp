@@ -1083,7 +1083,31 @@ bool Guide::turnSpot(const FeatureSet& obs, uint32_t node, uint32_t next, double
 Homing Guide::homingTo(const FeatureSet& obs, uint32_t node,
                        const std::vector<Match>& matches) const {
   if (static_cast<int>(matches.size()) < t_.guide.homing_min_matches) return {};
-  return homingDirection(rig_, obs, g_.node(node).features, matches);
+  Homing h = homingDirection(rig_, obs, g_.node(node).features, matches);
+  if (!t_.guide.homing_cone) return h;
+  // The tracked rotation, carried along the edges to another node (as the tracking carries it
+  // when the estimate moves on); without one, the views' own (relativeRotation's).
+  double seed = NAN;
+  if (track_valid_ && track_node_ < g_.size()) {
+    if (node == track_node_) {
+      seed = track_gamma_deg_;
+    } else {
+      const double r =
+          g_.pathRotation(track_node_, node, static_cast<size_t>(t_.guide.track_jump_hops));
+      if (std::isfinite(r)) seed = wrapDeg(track_gamma_deg_ - r);
+    }
+  }
+  const Homing c = homingCone(rig_, obs, g_.node(node).features, matches, 45.0,
+                              t_.guide.homing_cone_scale_deg, seed);
+  const bool agree = t_.guide.homing_agree_deg <= 0 ||
+                     (h.valid && std::fabs(wrapDeg(h.direction_deg - c.direction_deg)) <=
+                                     t_.guide.homing_agree_deg);
+  h.valid = c.valid && c.arc_deg <= t_.guide.homing_max_arc_deg && agree;
+  h.direction_deg = c.direction_deg;
+  h.consistency = c.consistency;
+  h.arc_deg = c.arc_deg;
+  h.gamma_deg = c.gamma_deg;
+  return h;
 }
 
 Homing homingDirection(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
@@ -1132,6 +1156,78 @@ Homing homingDirection(const RigModel& rig, const FeatureSet& now, const Feature
   if (pairs == 0) return h;
   h.consistency = std::hypot(hx, hy) / static_cast<double>(pairs);
   h.direction_deg = std::atan2(hy, hx) * 180 / M_PI;
+  h.valid = true;
+  return h;
+}
+
+Homing homingCone(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
+                  const std::vector<Match>& matches, double inlier_deg, double parallax_scale_deg,
+                  double gamma_deg) {
+  Homing h;
+  Rotation rot;
+  if (std::isnan(gamma_deg))
+    rot = relativeRotation(rig, now, target, matches);
+  else
+    rot.gamma_deg = gamma_deg, rot.valid = true;
+  if (!rot.valid) return h;
+  constexpr int kBins = 360;  // 1° each
+  // Sector votes as a difference array over the circle, the weights summed.
+  thread_local std::vector<double> par;
+  double diff[kBins + 1] = {0};
+  par.clear();
+  double total = 0;
+  const double scale = std::max(parallax_scale_deg, 1e-3);
+  for (const auto& m : matches) {
+    const Feature& fn = now.feature(m.a);
+    const Feature& ft = target.feature(m.b);
+    if (fn.camera >= rig.cameras.size() || ft.camera >= rig.cameras.size()) continue;
+    const double a = rig.cameras[fn.camera].bearingDeg(fn.x);
+    const double p = wrapDeg(rig.cameras[ft.camera].bearingDeg(ft.x) - a - rot.gamma_deg);
+    if (std::fabs(p) > inlier_deg) continue;
+    par.push_back(std::fabs(p));
+    const double w = std::min(1.0, std::fabs(p) / scale);
+    if (w <= 0) continue;
+    // p > 0 (v counter-clockwise of u): the sector runs clockwise from u by 180 − p; p < 0:
+    // counter-clockwise from u by 180 − |p|.
+    const double from = p > 0 ? a - (180.0 - p) : a;
+    const double width = 180.0 - std::fabs(p);
+    int b0 = static_cast<int>(std::floor(from + 0.5)) % kBins;
+    if (b0 < 0) b0 += kBins;
+    const int len = std::max(1, static_cast<int>(std::lround(width)));
+    const int b1 = b0 + len;  // exclusive, may pass kBins
+    if (b1 <= kBins) {
+      diff[b0] += w, diff[b1] -= w;
+    } else {
+      diff[b0] += w, diff[kBins] -= w;
+      diff[0] += w, diff[b1 - kBins] -= w;
+    }
+    total += w;
+  }
+  const size_t n = par.size();
+  h.landmarks = static_cast<int>(n);
+  h.gamma_deg = rot.gamma_deg;
+  if (n < 4) return h;
+  std::nth_element(par.begin(), par.begin() + static_cast<long>(n / 2), par.end());
+  h.parallax_deg = par[n / 2];
+  std::nth_element(par.begin(), par.begin() + static_cast<long>(n * 4 / 5), par.end());
+  h.parallax_p80_deg = par[n * 4 / 5];
+  if (total < 2) return h;  // on the spot: hardly a landmark says anything
+  double vote[kBins];
+  double run = 0, best = -1;
+  int at = 0;
+  for (int b = 0; b < kBins; ++b) {
+    run += diff[b];
+    vote[b] = run;
+    if (run > best) best = run, at = b;
+  }
+  // The run of bins within a hair of the best around it, its middle (circularly).
+  const double tol = 1e-6 * total;
+  int lo = 0, hi = 0;
+  while (lo > -kBins + 1 && vote[((at + lo - 1) % kBins + kBins) % kBins] >= best - tol) --lo;
+  while (hi < kBins - 1 + lo && vote[(at + hi + 1) % kBins] >= best - tol) ++hi;
+  h.direction_deg = wrapDeg(at + 0.5 * (lo + hi));
+  h.arc_deg = hi - lo + 1;
+  h.consistency = std::max(0.0, 2.0 * best / total - 1.0);
   h.valid = true;
   return h;
 }

@@ -168,10 +168,26 @@ struct Homing {
   double parallax_deg = 0;  // median |bearing change − rotation| of the landmarks: ~0 on the spot
   double parallax_p80_deg = 0;  // ... its 80th percentile (the near landmarks beside the way)
   int landmarks = 0;
+  double gamma_deg = 0;  // homingCone: the rotation between the views it took
+  double arc_deg = 360;  // ... how wide the run of best-agreed headings is (its middle is taken)
 };
 Homing homingDirection(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
                        const std::vector<Match>& matches, double inlier_deg = 45.0,
                        size_t max_landmarks = 160);
+// The same heading from the geometry of each landmark alone, given the rotation γ between the
+// views: a landmark seen along u now and along v in the target view (v turned into the body's
+// frame now by γ) lies at a·u from here and at b·v from the target, a, b > 0, so the way to the
+// target, a·u − b·v, lies in the sector between u and −v (180° less the landmark's parallax
+// wide). Each landmark votes for its sector, weighted min(1, |parallax| / parallax_scale_deg)
+// (a far landmark's side of the way is within the bearings' noise); the heading is the middle
+// of the run of directions that the most weight agrees on. Unlike the pairwise rule it takes no
+// landmark's distance to be like another's: a near wall beside a door and the far end of a
+// corridor each say only what their own bearings imply. consistency = 2·(agreeing weight /
+// all weight) − 1, so that random sides give about 0 and unanimity 1. γ: `gamma_deg`, or when
+// NaN, relativeRotation's between the two views.
+Homing homingCone(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
+                  const std::vector<Match>& matches, double inlier_deg = 45.0,
+                  double parallax_scale_deg = 2.0, double gamma_deg = NAN);
 // The views were compared: a heading, or (on the spot exactly, where no bearing changed and
 // there is no heading) enough landmarks for the parallax.
 inline bool comparedView(const Homing& h) {

@@ -115,6 +115,19 @@ struct Tuning {
     double homing_weight = 0;
     double homing_min_consistency = 0.1;
     int homing_min_matches = 20;
+    // Which reactive heading every rule that leads by one takes (the lead back, approach, the
+    // turn spot, homing_weight): false, the pairwise rule (homingDirection); true, the
+    // landmarks' sectors under the tracked rotation (homingCone), carried to another node than
+    // the estimated one along the edges, and only where the run of headings the landmarks agree
+    // on is at most homing_max_arc_deg wide. The parallax (arrival, the retreat's end) is the
+    // pairwise rule's either way. `bodynav sim run --scenario heading` measures both open-loop.
+    bool homing_cone = false;
+    double homing_cone_scale_deg = 2.0;  // a landmark's full vote from this parallax on
+    double homing_max_arc_deg = 40;
+    // ... and, over 0, only where the pairwise rule's heading agrees with the cone's within
+    // this (open-loop, 3° off the true rotation: where they agree within 30°, 92-97 % of the
+    // cone's headings are within 45° of the way, against 64-86 % where they do not).
+    double homing_agree_deg = 0;
     // At the goal node: head by the reactive heading toward the goal's own view, and say
     // "arrived" only once the median parallax against it (bearing change beyond the rotation)
     // is at most this; 0: off (arrived on the filter's belief alone).

@@ -28,6 +28,20 @@ TEST(Tuning, ErrorsNameFileLineKeyAndRange) {
   EXPECT_NE(v.message().find("graph: '3' is not a section"), std::string::npos) << v.message();
 }
 
+TEST(Tuning, HomingMethodIsAChoice) {
+  auto t =
+      loadTuningFromString("guide:\n  homing_method: cone\n  homing_agree_deg: 30\n", "c.yaml");
+  ASSERT_TRUE(t.ok()) << t.message();
+  EXPECT_TRUE(t->guide.homing_cone);
+  EXPECT_DOUBLE_EQ(t->guide.homing_agree_deg, 30);
+  auto d = loadTuningFromString("guide:\n  homing_weight: 0\n", "c.yaml");
+  ASSERT_TRUE(d.ok()) << d.message();
+  EXPECT_FALSE(d->guide.homing_cone) << "the pairwise rule unless asked";
+  auto u = loadTuningFromString("guide:\n  homing_method: pairs\n", "c.yaml");
+  ASSERT_FALSE(u.ok());
+  EXPECT_NE(u.message().find("c.yaml:2: guide.homing_method"), std::string::npos) << u.message();
+}
+
 // The rig file keeps the bearing model's lens terms; one written before them loads as linear.
 TEST(RigFile, RoundTripKeepsTheLensTermsAndOlderFilesAreLinear) {
   const std::string dir = ::testing::TempDir();

@@ -200,6 +200,45 @@ TEST(ReactiveHeading, PointsTowardWhereTheTargetViewWasTaken) {
   EXPECT_LT(here.parallax_deg, 0.5);
 }
 
+TEST(ReactiveHeading, ConeLeadsTowardTheTargetWhateverTheLandmarksDistances) {
+  // A corridor 2 m wide: walls 1 m either side, landmarks along them out to 30 m both ways, so
+  // near and far landmarks mix (the pairwise rule's weak case). From several places and
+  // headings, under the true rotation, the cone leads within a few degrees of the target.
+  std::vector<std::pair<double, double>> lm;
+  for (double x = -30; x <= 30; x += 0.75) lm.push_back({x, 1.0}), lm.push_back({x + 0.3, -1.0});
+  const RigModel rig = flatRig();
+  const FeatureSet target = viewFrom(lm, 0, 0, 0);
+  std::vector<Match> matches;
+  for (uint32_t i = 0; i < lm.size(); ++i) matches.push_back({i, i, 0});
+  for (const auto& [px, py, yaw] : std::vector<std::tuple<double, double, double>>{
+           {-2, 0.5, 30}, {1.5, -0.6, -120}, {2.5, 0.2, 90}, {-1, -0.4, 180}, {0.6, 0.6, 0}}) {
+    const FeatureSet now = viewFrom(lm, px, py, yaw);
+    const double want = wrapDeg(std::atan2(-py, -px) * 180 / M_PI - yaw);
+    const Homing h = homingCone(rig, now, target, matches, 45.0, 2.0, yaw);
+    ASSERT_TRUE(h.valid) << "from (" << px << ", " << py << ")";
+    EXPECT_LT(std::fabs(wrapDeg(h.direction_deg - want)), 8.0)
+        << "from (" << px << ", " << py << ") facing " << yaw << ": " << h.direction_deg
+        << " instead of " << want;
+    EXPECT_LT(h.arc_deg, 20.0) << "landmarks on both walls pin the way down";
+    EXPECT_GT(h.consistency, 0.8);
+    EXPECT_NEAR(h.gamma_deg, yaw, 1e-9);
+    // Without a rotation given it measures the views' own, and still leads the right way.
+    const Homing own = homingCone(rig, now, target, matches);
+    ASSERT_TRUE(own.valid);
+    EXPECT_LT(std::fabs(wrapDeg(own.direction_deg - want)), 45.0);
+  }
+  // A rotation given 90° off turns every sector: the heading it gives is not the way.
+  const FeatureSet now = viewFrom(lm, -2, 0.5, 30);
+  const Homing off = homingCone(rig, now, target, matches, 180.0, 2.0, 120);
+  EXPECT_FALSE(
+      off.valid &&
+      std::fabs(wrapDeg(off.direction_deg - wrapDeg(std::atan2(-0.5, 2) * 180 / M_PI - 30))) < 8.0);
+  // On the spot, only turned: every landmark's parallax is zero, no sector says anything.
+  const Homing here = homingCone(rig, viewFrom(lm, 0, 0, 50), target, matches, 45.0, 2.0, 50);
+  EXPECT_FALSE(here.valid);
+  EXPECT_LT(here.parallax_deg, 0.5);
+}
+
 // Landmarks with their own descriptors, seen from a pose (as viewFrom).
 FeatureSet distinctView(const std::vector<std::pair<double, double>>& lm, double px, double py,
                         double yaw_deg) {
