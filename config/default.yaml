@@ -322,6 +322,11 @@ guide:
   retreat_pass_held: true  # ... and only for a lead back that began held (the near landmarks
                           # did not move either): in a corridor the far ones barely move and a
                           # walk looked still (office-loop homing 101 turned round at 1 m/s)
+  retreat_pass_parallax_share: 0  # ... and, over 0, only once the view moved toward the
+                          # node's: its median parallax against the node at most this share of
+                          # the lead back's first (held at the cafeteria's door, mezzanine
+                          # homing 103, the heading jumped 80-100° and ended the lead back after
+                          # 3 s with the person not moved); 0: off [0, 1]
   sidestep_deg: 0         # blocked on the node's spot itself (a door jamb beside the way):
                           # the cue turns this far to one side for sidestep_s, to the other
                           # side the next time; 0: off. 60, tuning seeds: gets home replay 101

@@ -120,6 +120,8 @@ core::Tuning read(config::Reader& r) {
         s->number("retreat_end_p80_deg", 0, 180, t.guide.retreat_end_p80_deg);
     t.guide.retreat_pass_deg = s->number("retreat_pass_deg", 0, 180, t.guide.retreat_pass_deg);
     t.guide.retreat_pass_held = s->boolean("retreat_pass_held", t.guide.retreat_pass_held);
+    t.guide.retreat_pass_parallax_share =
+        s->number("retreat_pass_parallax_share", 0, 1, t.guide.retreat_pass_parallax_share);
     t.guide.retreat_hold_hops = s->integer("retreat_hold_hops", 0, 4, t.guide.retreat_hold_hops);
     t.guide.sidestep_deg = s->number("sidestep_deg", 0, 90, t.guide.sidestep_deg);
     t.guide.sidestep_s = s->number("sidestep_s", 0, 10, t.guide.sidestep_s);

@@ -936,11 +936,15 @@ void Guide::checkBlocked(const FeatureSet& obs, uint32_t node, GuideStep& out, d
         out.retreat_bearing_deg = b;
         if (!retreat_bearing0_set_) {
           retreat_bearing0_deg_ = b;
+          retreat_parallax0_deg_ = back.parallax_deg;
           retreat_bearing0_set_ = true;
         }
         out.retreat_swing_deg = std::fabs(wrapDeg(b - retreat_bearing0_deg_));
+        const bool moved =
+            t_.guide.retreat_pass_parallax_share <= 0 ||
+            back.parallax_deg <= t_.guide.retreat_pass_parallax_share * retreat_parallax0_deg_;
         retreat_behind_ =
-            out.retreat_swing_deg > t_.guide.retreat_pass_deg ? retreat_behind_ + 1 : 0;
+            out.retreat_swing_deg > t_.guide.retreat_pass_deg && moved ? retreat_behind_ + 1 : 0;
         on_spot = retreat_behind_ >= 2;
       } else {
         retreat_behind_ = 0;

@@ -292,6 +292,7 @@ class Guide {
   // a heading (when set), and the frames in a row it has lain past the gate since.
   double retreat_bearing0_deg_ = 0;
   bool retreat_bearing0_set_ = false;
+  double retreat_parallax0_deg_ = 0;  // ... the median parallax against the node then
   int retreat_behind_ = 0;
   bool retreat_held_ = false;  // ... and whether the lead back began held (guide.retreat_pass_held)
   // guide.retreat_hold_hops: the nodes near retreat_node_ on which the lead back goes on, and

@@ -226,6 +226,12 @@ struct Tuning {
     // looked still and a lead back began, which the parallax ended at once and the bearing did
     // not (office-loop homing 101, turned round at 1 m/s).
     bool retreat_pass_held = false;
+    // ... and, over 0, a frame counts toward the spot passed only once the view has moved
+    // toward the node's: its median parallax against the node at most this share of the one on
+    // the lead back's first frame with a heading. A person held at a wall does not pass the
+    // spot, but the heading there jumps by 80-100° from frame to frame (mezzanine homing 103, at
+    // the cafeteria's door: the lead back ended after 3 s and the person had not moved).
+    double retreat_pass_parallax_share = 0;
     // Blocked on the node's spot itself (nothing to retreat to): the cue turns this far to one
     // side for sidestep_s, to the other side the next time; 0: off.
     double sidestep_deg = 0;

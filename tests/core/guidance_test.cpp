@@ -963,6 +963,51 @@ TEST_F(ChainGraph, LeadsBackUntilTheSpotIsPassedWhenAsked) {
   }
 }
 
+// Held a little ahead of the node's spot, the heading to it jumps round while the view does not
+// move (the same parallax, the other way): that ends the lead back on the spot's bearing,
+// unless guide.retreat_pass_parallax_share asks for the view to have moved toward the node's
+// first; walking on past the spot, close to it, ends it either way.
+TEST_F(ChainGraph, AHeadingThatJumpsWithoutTheViewMovingDoesNotPassTheSpotWhenAsked) {
+  auto view = [this](std::mt19937& rng, double p) {
+    return parallaxed(revisit(places[3], rng, 0.8), rig, p, &rng);
+  };
+  tuning.guide.retreat_pass_deg = 90;
+  for (const double share : {0.0, 0.6}) {
+    tuning.guide.retreat_pass_parallax_share = share;
+    std::mt19937 rng(17);
+    Guide g(*graph, rig, tuning);
+    walkToNode3(g, rng);
+    int led = 0;
+    for (int k = 0; k < 40; ++k) {  // held there 4 s: one look after 2 s finds the view still
+      const GuideStep s = g.step(view(rng, 2.5), 0.1);
+      ASSERT_EQ(s.node, 3u);
+      led += s.retreat;
+    }
+    ASSERT_GE(led, 10) << "share " << share << ": led back";
+    int jumped_led = 0;
+    double swing_max = 0;
+    for (int k = 0; k < 10; ++k) {  // the heading now says the spot lies the other way
+      const GuideStep s = g.step(view(rng, -2.5), 0.1);
+      ASSERT_EQ(s.node, 3u);
+      jumped_led += s.retreat;
+      if (!std::isnan(s.retreat_bearing_deg)) swing_max = std::max(swing_max, s.retreat_swing_deg);
+    }
+    EXPECT_GT(swing_max, 90.0) << "share " << share << ": the spot's bearing swung";
+    if (share <= 0) {
+      EXPECT_LE(jumped_led, 2) << "ended on the swing";
+      continue;
+    }
+    EXPECT_EQ(jumped_led, 10) << "the view did not move: still led back";
+    int past_led = 0;
+    for (int k = 0; k < 10; ++k) {  // walked on past the spot, close to it
+      const GuideStep s = g.step(view(rng, -0.8), 0.1);
+      ASSERT_EQ(s.node, 3u);
+      past_led += s.retreat;
+    }
+    EXPECT_LE(past_led, 3) << "ended soon after the spot was passed";
+  }
+}
+
 // With guide.retreat_pass_held the spot's bearing ends only a lead back that began held (the
 // near landmarks still too); one that began while the near landmarks swept by (a walk down a
 // corridor, the far ones still) ends on the parallax as before.
