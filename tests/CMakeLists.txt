@@ -82,6 +82,13 @@ add_test(NAME scenario.corridor_homing
           ${CMAKE_CURRENT_BINARY_DIR}/scenario-corridor)
 set_tests_properties(scenario.corridor_homing PROPERTIES LABELS scenario TIMEOUT 900)
 
+# The open-loop reactive-heading probe in the same world (sim run --scenario heading).
+add_test(NAME scenario.heading_probe
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/check_heading.sh ${BODYNAV_TEST_BINARY}
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/corridor.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-320.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/scenario-heading)
+set_tests_properties(scenario.heading_probe PROPERTIES LABELS scenario TIMEOUT 600)
+
 # Loop closure, the short way home across the closed loop, and kidnapped relocalization, in a
 # corridor round one block (tests/data/worlds/ring.yaml, made by scripts/gen-campus-world.py ring).
 add_test(NAME scenario.ring_loop_closure

@@ -529,11 +529,12 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
                         b.valid[m] ? static_cast<double>(b.within45[m]) / b.valid[m] : 0.0,
                         b.err[m].json().c_str());
           js += e;
-          std::fprintf(stderr,
-                       "  %-8s %-6s %s m: %4zu probes, %4zu valid, median error %5.1f deg, "
-                       "%3.0f %% within 45 deg\n",
-                       names[m], where[w], dist[k], b.tries, b.valid[m], b.err[m].pct(0.5),
-                       b.valid[m] ? 100.0 * b.within45[m] / b.valid[m] : 0.0);
+          if (!spec.quiet)
+            std::fprintf(stderr,
+                         "  %-8s %-6s %s m: %4zu probes, %4zu valid, median error %5.1f deg, "
+                         "%3.0f %% within 45 deg\n",
+                         names[m], where[w], dist[k], b.tries, b.valid[m], b.err[m].pct(0.5),
+                         b.valid[m] ? 100.0 * b.within45[m] / b.valid[m] : 0.0);
         }
       js += "}";
     }
