@@ -504,12 +504,12 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         if (trace)
           std::fprintf(stderr,
                        "  probe node %u at %.2f,%.2f yaw %.0f: %.2f m off, %s, %zu matches, true "
-                       "%.0f, pairwise %s%.0f (%.2f), cone %s%.0f (%.2f), true-gamma cone %s%.0f "
-                       "(%.2f), 3-deg-off cone %s%.0f (%.2f); arcs %.0f %.0f %.0f\n",
+                       "%.0f, pairwise %.0f (%.2f %s), cone %.0f (%.2f %s), true-gamma cone %.0f "
+                       "(%.2f %s), 3-deg-off cone %.0f (%.2f %s); arcs %.0f %.0f %.0f\n",
                        i, p.x, p.y, yaw * 180 / M_PI, d, narrow ? "narrow" : "open", matches.size(),
-                       truth, valid[0] ? "" : "-", got[0], cons[0], valid[1] ? "" : "-", got[1],
-                       cons[1], valid[2] ? "" : "-", got[2], cons[2], valid[3] ? "" : "-", got[3],
-                       cons[3], arc[1], arc[2], arc[3]);
+                       truth, got[0], cons[0], valid[0] ? "ok" : "no", got[1], cons[1],
+                       valid[1] ? "ok" : "no", got[2], cons[2], valid[2] ? "ok" : "no", got[3],
+                       cons[3], valid[3] ? "ok" : "no", arc[1], arc[2], arc[3]);
       }
     }
     std::string js;
