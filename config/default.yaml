@@ -158,8 +158,14 @@ guide:
   homing_min_consistency: 0.1  # |Σ u_ij| / pairs it needs [0, 1]
   homing_min_matches: 20  # matches to the next via point it needs [4, 2000]
   homing_method: pairwise  # the reactive heading every rule that leads by one takes: pairwise
-                          # (Şahin's pairs) or cone (each landmark's sector under the tracked
-                          # rotation, where the agreed run is at most homing_max_arc_deg wide)
+                          # (Şahin's pairs); cone (each landmark's sector under the tracked
+                          # rotation, where the agreed run is at most homing_max_arc_deg wide;
+                          # fresh seeds 200-203, office-loop, atrium, home: 26 of 36 against 29,
+                          # home 4 lost and 1 won; mezzanine homings 101 and 102 lost: not
+                          # adopted); or correct (the pairwise heading, its direction the cone's
+                          # where the cone holds and the median parallax is at least
+                          # homing_cone_min_parallax_deg)
+  homing_cone_min_parallax_deg: 0  # correct: the least median parallax it corrects at [0, 45]
   homing_cone_scale_deg: 2  # cone: a landmark's full vote from this parallax on [0.1, 45]
   homing_max_arc_deg: 40  # cone: the widest run of agreed headings it takes [1, 360]
   homing_agree_deg: 0     # cone: over 0, only where the pairwise heading agrees within this

@@ -472,6 +472,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         constexpr int kEst = 4;
         double got[kEst] = {0}, cons[kEst] = {0}, arc[kEst] = {0};
         bool valid[kEst] = {false};
+        double par = -1;  // the pairwise rule's median parallax
         if (static_cast<int>(matches.size()) >= tuning.guide.homing_min_matches) {
           const core::FeatureSet& then = graph.node(i).features;
           const double true_gamma = core::wrapDeg(yaw * 180 / M_PI - node_pose[i].yaw_deg);
@@ -482,6 +483,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
               core::homingCone(rig, *obs.value(), then, matches, 45.0, scale, true_gamma),
               core::homingCone(rig, *obs.value(), then, matches, 45.0, scale,
                                true_gamma + (k % 2 ? 3.0 : -3.0))};
+          par = hs[0].parallax_deg;
           const bool pairwise_ok =
               hs[0].valid && hs[0].consistency >= tuning.guide.homing_min_consistency;
           for (int m = 0; m < kEst; ++m) {
@@ -502,14 +504,15 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           if (rot.valid) gamma_err.add(std::fabs(core::wrapDeg(rot.gamma_deg - true_gamma)));
         }
         if (trace)
-          std::fprintf(stderr,
-                       "  probe node %u at %.2f,%.2f yaw %.0f: %.2f m off, %s, %zu matches, true "
-                       "%.0f, pairwise %.0f (%.2f %s), cone %.0f (%.2f %s), true-gamma cone %.0f "
-                       "(%.2f %s), 3-deg-off cone %.0f (%.2f %s); arcs %.0f %.0f %.0f\n",
-                       i, p.x, p.y, yaw * 180 / M_PI, d, narrow ? "narrow" : "open", matches.size(),
-                       truth, got[0], cons[0], valid[0] ? "ok" : "no", got[1], cons[1],
-                       valid[1] ? "ok" : "no", got[2], cons[2], valid[2] ? "ok" : "no", got[3],
-                       cons[3], valid[3] ? "ok" : "no", arc[1], arc[2], arc[3]);
+          std::fprintf(
+              stderr,
+              "  probe node %u at %.2f,%.2f yaw %.0f: %.2f m off, %s, %zu matches, true "
+              "%.0f, pairwise %.0f (%.2f %s), cone %.0f (%.2f %s), true-gamma cone %.0f "
+              "(%.2f %s), 3-deg-off cone %.0f (%.2f %s); arcs %.0f %.0f %.0f; parallax %.1f\n",
+              i, p.x, p.y, yaw * 180 / M_PI, d, narrow ? "narrow" : "open", matches.size(), truth,
+              got[0], cons[0], valid[0] ? "ok" : "no", got[1], cons[1], valid[1] ? "ok" : "no",
+              got[2], cons[2], valid[2] ? "ok" : "no", got[3], cons[3], valid[3] ? "ok" : "no",
+              arc[1], arc[2], arc[3], par);
       }
     }
     std::string js;

@@ -81,9 +81,16 @@ core::Tuning read(config::Reader& r) {
         s->number("homing_min_consistency", 0, 1, t.guide.homing_min_consistency);
     t.guide.homing_min_matches =
         static_cast<int>(s->integer("homing_min_matches", 4, 2000, t.guide.homing_min_matches));
-    t.guide.homing_cone =
-        s->choice("homing_method", {"pairwise", "cone"},
-                  t.guide.homing_cone ? std::string("cone") : std::string("pairwise")) == "cone";
+    {
+      const std::string was = !t.guide.homing_cone           ? "pairwise"
+                              : t.guide.homing_cone_corrects ? "correct"
+                                                             : "cone";
+      const std::string m = s->choice("homing_method", {"pairwise", "cone", "correct"}, was);
+      t.guide.homing_cone = m != "pairwise";
+      t.guide.homing_cone_corrects = m == "correct";
+    }
+    t.guide.homing_cone_min_parallax_deg =
+        s->number("homing_cone_min_parallax_deg", 0, 45, t.guide.homing_cone_min_parallax_deg);
     t.guide.homing_cone_scale_deg =
         s->number("homing_cone_scale_deg", 0.1, 45, t.guide.homing_cone_scale_deg);
     t.guide.homing_max_arc_deg =

@@ -1106,7 +1106,15 @@ Homing Guide::homingTo(const FeatureSet& obs, uint32_t node,
   const bool agree = t_.guide.homing_agree_deg <= 0 ||
                      (h.valid && std::fabs(wrapDeg(h.direction_deg - c.direction_deg)) <=
                                      t_.guide.homing_agree_deg);
-  h.valid = c.valid && c.arc_deg <= t_.guide.homing_max_arc_deg && agree;
+  const bool taken = c.valid && c.arc_deg <= t_.guide.homing_max_arc_deg && agree;
+  if (t_.guide.homing_cone_corrects) {
+    // The pairwise rule's heading, validity and consistency, its direction the cone's where
+    // the cone holds and the view is far enough off the node's for the sectors to be narrow.
+    if (h.valid && taken && h.parallax_deg >= t_.guide.homing_cone_min_parallax_deg)
+      h.direction_deg = c.direction_deg, h.arc_deg = c.arc_deg, h.gamma_deg = c.gamma_deg;
+    return h;
+  }
+  h.valid = taken;
   h.direction_deg = c.direction_deg;
   h.consistency = c.consistency;
   h.arc_deg = c.arc_deg;

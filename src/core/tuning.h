@@ -128,6 +128,15 @@ struct Tuning {
     // this (open-loop, 3° off the true rotation: where they agree within 30°, 92-97 % of the
     // cone's headings are within 45° of the way, against 64-86 % where they do not).
     double homing_agree_deg = 0;
+    // The cone only corrects: the pairwise rule's heading is kept, with its validity and
+    // consistency (every rule that needs a heading has one where it had one), and only its
+    // direction is the cone's, where the cone holds and the pairwise median parallax is at least
+    // homing_cone_min_parallax_deg (close to the spot a rotation 3° off turns the narrow sectors
+    // by as much as the parallax: open-loop, 0-1 m off, the cone under the true rotation ±3° is
+    // within 45° in 60-97 % of views against the pairwise rule's 78-89 %; 1-3 m off, 83-93 %
+    // against 54-92 %). homing_method: correct.
+    bool homing_cone_corrects = false;
+    double homing_cone_min_parallax_deg = 0;
     // At the goal node: head by the reactive heading toward the goal's own view, and say
     // "arrived" only once the median parallax against it (bearing change beyond the rotation)
     // is at most this; 0: off (arrived on the filter's belief alone).

@@ -37,6 +37,10 @@ TEST(Tuning, HomingMethodIsAChoice) {
   auto d = loadTuningFromString("guide:\n  homing_weight: 0\n", "c.yaml");
   ASSERT_TRUE(d.ok()) << d.message();
   EXPECT_FALSE(d->guide.homing_cone) << "the pairwise rule unless asked";
+  auto c = loadTuningFromString("guide:\n  homing_method: correct\n", "c.yaml");
+  ASSERT_TRUE(c.ok()) << c.message();
+  EXPECT_TRUE(c->guide.homing_cone && c->guide.homing_cone_corrects);
+  EXPECT_FALSE(t->guide.homing_cone_corrects);
   auto u = loadTuningFromString("guide:\n  homing_method: pairs\n", "c.yaml");
   ASSERT_FALSE(u.ok());
   EXPECT_NE(u.message().find("c.yaml:2: guide.homing_method"), std::string::npos) << u.message();
