@@ -332,7 +332,11 @@ guide:
                           # node's: its median parallax against the node at most this share of
                           # the lead back's first (held at the cafeteria's door, mezzanine
                           # homing 103, the heading jumped 80-100° and ended the lead back after
-                          # 3 s with the person not moved); 0: off [0, 1]
+                          # 3 s with the person not moved); 0: off. 0.6: mezzanine homing 103
+                          # got home (not with it off), 101-104 home, 105 held at the library;
+                          # fresh seeds 200-203 (office-loop, atrium, home) 26 of 36 against
+                          # 29, home 4 against 7 (homing 200, replay and point-to-point 203
+                          # lost): not adopted [0, 1]
   sidestep_deg: 0         # blocked on the node's spot itself (a door jamb beside the way):
                           # the cue turns this far to one side for sidestep_s, to the other
                           # side the next time; 0: off. 60, tuning seeds: gets home replay 101
