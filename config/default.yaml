@@ -164,8 +164,15 @@ guide:
                           # home 4 lost and 1 won; mezzanine homings 101 and 102 lost: not
                           # adopted); or correct (the pairwise heading, its direction the cone's
                           # where the cone holds and the median parallax is at least
-                          # homing_cone_min_parallax_deg)
-  homing_cone_min_parallax_deg: 0  # correct: the least median parallax it corrects at [0, 45]
+                          # homing_cone_min_parallax_deg; 200-203 27 of 36, home 6 against 7
+                          # with its rotation p95 21.8° against 16.6°, atrium 10 against 11;
+                          # mezzanine homings 101 and 102 lost, 102 "arrived" 3.8 m out: not
+                          # adopted). Open-loop (sim run --scenario heading) the cone is the
+                          # better 1-3 m off a spot in sight of it; in the closed loop the
+                          # person is often not in sight of the spot the heading leads to
+  homing_cone_min_parallax_deg: 0  # correct: the least median parallax it corrects at [0, 45];
+                          # 4 (the pairwise heading near the goal): home 200-203 5 of 12
+                          # against 7
   homing_cone_scale_deg: 2  # cone: a landmark's full vote from this parallax on [0.1, 45]
   homing_max_arc_deg: 40  # cone: the widest run of agreed headings it takes [1, 360]
   homing_agree_deg: 0     # cone: over 0, only where the pairwise heading agrees within this
