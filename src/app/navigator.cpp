@@ -236,13 +236,17 @@ void Navigator::handleButtons() {
   }
 }
 
-Result<const core::FeatureSet*> Navigator::observe() {
-  if (auto s = board_.cameras->capture(frames_set_); !s) return s.error();
-  obs_.clear();
+void Navigator::extract(core::FeatureExtractor& ex, core::FeatureSet& into) {
+  into.clear();
   for (size_t c = 0; c < frames_set_.frames.size(); ++c) {
     const auto& f = frames_set_.frames[c];
-    extractor_->extract(f.data, f.width, f.height, f.stride_bytes, static_cast<uint8_t>(c), obs_);
+    ex.extract(f.data, f.width, f.height, f.stride_bytes, static_cast<uint8_t>(c), into);
   }
+}
+
+Result<const core::FeatureSet*> Navigator::observe() {
+  if (auto s = board_.cameras->capture(frames_set_); !s) return s.error();
+  extract(*extractor_, obs_);
   return &obs_;
 }
 
@@ -251,13 +255,6 @@ Result<FrameResult> Navigator::step(double t_s, double dt_s) {
   if (auto s = board_.cameras->capture(frames_set_); !s) return s.error();
   const auto t0 = std::chrono::steady_clock::now();
   ++frames_;
-  auto extract = [&](core::FeatureExtractor& ex, core::FeatureSet& into) {
-    into.clear();
-    for (size_t c = 0; c < frames_set_.frames.size(); ++c) {
-      const auto& f = frames_set_.frames[c];
-      ex.extract(f.data, f.width, f.height, f.stride_bytes, static_cast<uint8_t>(c), into);
-    }
-  };
   r.mode = mode_;
   switch (mode_) {
     case Mode::Idle:

@@ -102,6 +102,8 @@ class Navigator {
  private:
   void cue(const core::Cue& c);
   void rebuildVocabulary();
+  // The features of the frames last captured (frames_set_), every camera's, into `into`.
+  void extract(core::FeatureExtractor& ex, core::FeatureSet& into);
   hal::Board& board_;
   core::Tuning tuning_;
   std::unique_ptr<core::FeatureExtractor> extractor_, train_extractor_;
