@@ -1122,6 +1122,18 @@ Homing Guide::homingTo(const FeatureSet& obs, uint32_t node,
   return h;
 }
 
+namespace {
+// Homing::parallax_deg and parallax_p80_deg from the landmarks' |parallax| (reordered; at
+// least one).
+void setParallax(std::vector<double>& par, Homing& h) {
+  const size_t n = par.size();
+  std::nth_element(par.begin(), par.begin() + static_cast<long>(n / 2), par.end());
+  h.parallax_deg = par[n / 2];
+  std::nth_element(par.begin(), par.begin() + static_cast<long>(n * 4 / 5), par.end());
+  h.parallax_p80_deg = par[n * 4 / 5];
+}
+}  // namespace
+
 Homing homingDirection(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
                        const std::vector<Match>& matches, double inlier_deg, size_t max_landmarks) {
   Homing h;
@@ -1146,10 +1158,7 @@ Homing homingDirection(const RigModel& rig, const FeatureSet& now, const Feature
   const size_t n = cx.size();
   h.landmarks = static_cast<int>(n);
   if (n < 4) return h;
-  std::nth_element(par.begin(), par.begin() + static_cast<long>(n / 2), par.end());
-  h.parallax_deg = par[n / 2];
-  std::nth_element(par.begin(), par.begin() + static_cast<long>(n * 4 / 5), par.end());
-  h.parallax_p80_deg = par[n * 4 / 5];
+  setParallax(par, h);
   double hx = 0, hy = 0;
   size_t pairs = 0;
   for (size_t i = 0; i < n; ++i)
@@ -1219,10 +1228,7 @@ Homing homingCone(const RigModel& rig, const FeatureSet& now, const FeatureSet& 
   h.landmarks = static_cast<int>(n);
   h.gamma_deg = rot.gamma_deg;
   if (n < 4) return h;
-  std::nth_element(par.begin(), par.begin() + static_cast<long>(n / 2), par.end());
-  h.parallax_deg = par[n / 2];
-  std::nth_element(par.begin(), par.begin() + static_cast<long>(n * 4 / 5), par.end());
-  h.parallax_p80_deg = par[n * 4 / 5];
+  setParallax(par, h);
   if (total < 2) return h;  // on the spot: hardly a landmark says anything
   double vote[kBins];
   double run = 0, best = -1;
