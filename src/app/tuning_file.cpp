@@ -1,5 +1,6 @@
 #include "tuning_file.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "bodynav/common/config_reader.h"
@@ -82,12 +83,12 @@ core::Tuning read(config::Reader& r) {
     t.guide.homing_min_matches =
         static_cast<int>(s->integer("homing_min_matches", 4, 2000, t.guide.homing_min_matches));
     {
-      const std::string was = !t.guide.homing_cone           ? "pairwise"
-                              : t.guide.homing_cone_corrects ? "correct"
-                                                             : "cone";
-      const std::string m = s->choice("homing_method", {"pairwise", "cone", "correct"}, was);
-      t.guide.homing_cone = m != "pairwise";
-      t.guide.homing_cone_corrects = m == "correct";
+      // In HomingMethod's order.
+      static const std::vector<std::string> kMethods = {"pairwise", "cone", "correct"};
+      const std::string m = s->choice("homing_method", kMethods,
+                                      kMethods[static_cast<size_t>(t.guide.homing_method)]);
+      t.guide.homing_method = static_cast<core::Tuning::Guide::HomingMethod>(
+          std::find(kMethods.begin(), kMethods.end(), m) - kMethods.begin());
     }
     t.guide.homing_cone_min_parallax_deg =
         s->number("homing_cone_min_parallax_deg", 0, 45, t.guide.homing_cone_min_parallax_deg);

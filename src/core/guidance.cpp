@@ -1088,7 +1088,8 @@ Homing Guide::homingTo(const FeatureSet& obs, uint32_t node,
                        const std::vector<Match>& matches) const {
   if (static_cast<int>(matches.size()) < t_.guide.homing_min_matches) return {};
   Homing h = homingDirection(rig_, obs, g_.node(node).features, matches);
-  if (!t_.guide.homing_cone) return h;
+  using Method = Tuning::Guide::HomingMethod;
+  if (t_.guide.homing_method == Method::Pairwise) return h;
   // The tracked rotation, carried along the edges to another node (as the tracking carries it
   // when the estimate moves on); without one, the views' own (relativeRotation's).
   double seed = NAN;
@@ -1107,7 +1108,7 @@ Homing Guide::homingTo(const FeatureSet& obs, uint32_t node,
                      (h.valid && std::fabs(wrapDeg(h.direction_deg - c.direction_deg)) <=
                                      t_.guide.homing_agree_deg);
   const bool taken = c.valid && c.arc_deg <= t_.guide.homing_max_arc_deg && agree;
-  if (t_.guide.homing_cone_corrects) {
+  if (t_.guide.homing_method == Method::Correct) {
     // The pairwise rule's heading, validity and consistency, its direction the cone's where
     // the cone holds and the view is far enough off the node's for the sectors to be narrow.
     if (h.valid && taken && h.parallax_deg >= t_.guide.homing_cone_min_parallax_deg)

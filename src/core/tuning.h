@@ -116,26 +116,27 @@ struct Tuning {
     double homing_min_consistency = 0.1;
     int homing_min_matches = 20;
     // Which reactive heading every rule that leads by one takes (the lead back, approach, the
-    // turn spot, homing_weight): false, the pairwise rule (homingDirection); true, the
+    // turn spot, homing_weight): Pairwise, the pairwise rule (homingDirection); Cone, the
     // landmarks' sectors under the tracked rotation (homingCone), carried to another node than
     // the estimated one along the edges, and only where the run of headings the landmarks agree
-    // on is at most homing_max_arc_deg wide. The parallax (arrival, the retreat's end) is the
-    // pairwise rule's either way. `bodynav sim run --scenario heading` measures both open-loop.
-    bool homing_cone = false;
+    // on is at most homing_max_arc_deg wide; Correct, see below. The parallax (arrival, the
+    // retreat's end) is the pairwise rule's in all three. `bodynav sim run --scenario heading`
+    // measures the estimators open-loop.
+    enum class HomingMethod { Pairwise, Cone, Correct };
+    HomingMethod homing_method = HomingMethod::Pairwise;
     double homing_cone_scale_deg = 2.0;  // a landmark's full vote from this parallax on
     double homing_max_arc_deg = 40;
     // ... and, over 0, only where the pairwise rule's heading agrees with the cone's within
     // this (open-loop, 3° off the true rotation: where they agree within 30°, 92-97 % of the
     // cone's headings are within 45° of the way, against 64-86 % where they do not).
     double homing_agree_deg = 0;
-    // The cone only corrects: the pairwise rule's heading is kept, with its validity and
+    // Correct: the cone only corrects. The pairwise rule's heading is kept, with its validity and
     // consistency (every rule that needs a heading has one where it had one), and only its
     // direction is the cone's, where the cone holds and the pairwise median parallax is at least
     // homing_cone_min_parallax_deg (close to the spot a rotation 3° off turns the narrow sectors
     // by as much as the parallax: open-loop, 0-1 m off, the cone under the true rotation ±3° is
     // within 45° in 60-97 % of views against the pairwise rule's 78-89 %; 1-3 m off, 83-93 %
-    // against 54-92 %). homing_method: correct.
-    bool homing_cone_corrects = false;
+    // against 54-92 %).
     double homing_cone_min_parallax_deg = 0;
     // At the goal node: head by the reactive heading toward the goal's own view, and say
     // "arrived" only once the median parallax against it (bearing change beyond the rotation)

@@ -32,15 +32,15 @@ TEST(Tuning, HomingMethodIsAChoice) {
   auto t =
       loadTuningFromString("guide:\n  homing_method: cone\n  homing_agree_deg: 30\n", "c.yaml");
   ASSERT_TRUE(t.ok()) << t.message();
-  EXPECT_TRUE(t->guide.homing_cone);
+  using M = bodynav::core::Tuning::Guide::HomingMethod;
+  EXPECT_EQ(t->guide.homing_method, M::Cone);
   EXPECT_DOUBLE_EQ(t->guide.homing_agree_deg, 30);
   auto d = loadTuningFromString("guide:\n  homing_weight: 0\n", "c.yaml");
   ASSERT_TRUE(d.ok()) << d.message();
-  EXPECT_FALSE(d->guide.homing_cone) << "the pairwise rule unless asked";
+  EXPECT_EQ(d->guide.homing_method, M::Pairwise) << "the pairwise rule unless asked";
   auto c = loadTuningFromString("guide:\n  homing_method: correct\n", "c.yaml");
   ASSERT_TRUE(c.ok()) << c.message();
-  EXPECT_TRUE(c->guide.homing_cone && c->guide.homing_cone_corrects);
-  EXPECT_FALSE(t->guide.homing_cone_corrects);
+  EXPECT_EQ(c->guide.homing_method, M::Correct);
   auto u = loadTuningFromString("guide:\n  homing_method: pairs\n", "c.yaml");
   ASSERT_FALSE(u.ok());
   EXPECT_NE(u.message().find("c.yaml:2: guide.homing_method"), std::string::npos) << u.message();
