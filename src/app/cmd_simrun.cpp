@@ -427,9 +427,10 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     // matched with the node's as the guide matches it, and each heading estimator's direction
     // is compared with the true body-frame bearing to the spot. Bins by distance, and by
     // whether the spot is narrow (within 1 m of a wall: doors, corridors) or open.
+    constexpr int kEst = 4;  // heading estimators, named below
     struct Bin {
-      Stats err[4];
-      size_t tries = 0, valid[4] = {0, 0, 0, 0}, within45[4] = {0, 0, 0, 0};
+      Stats err[kEst];
+      size_t tries = 0, valid[kEst] = {0}, within45[kEst] = {0};
     };
     constexpr int kDist = 3;
     Bin bins[2][kDist];  // [narrow][distance bin]
@@ -469,7 +470,6 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         // the closed loop's median is 1.5-4°), each cone only where its agreed run is at most
         // guide.homing_max_arc_deg wide and (with guide.homing_agree_deg) the pairwise rule
         // agrees with it, as the guide takes it.
-        constexpr int kEst = 4;
         double got[kEst] = {0}, cons[kEst] = {0}, arc[kEst] = {0};
         bool valid[kEst] = {false};
         double par = -1;  // the pairwise rule's median parallax
@@ -516,10 +516,10 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       }
     }
     std::string js;
-    const char* names[4] = {"pairwise", "cone", "cone_true_gamma", "cone_gamma_3_off"};
+    const char* names[kEst] = {"pairwise", "cone", "cone_true_gamma", "cone_gamma_3_off"};
     const char* where[2] = {"open", "narrow"};
     const char* dist[kDist] = {"0-1", "1-2", "2-3"};
-    for (int m = 0; m < 4; ++m) {
+    for (int m = 0; m < kEst; ++m) {
       js += std::string(m ? ",\n " : " ") + "\"" + names[m] + "\": {";
       for (int w = 0; w < 2; ++w)
         for (int k = 0; k < kDist; ++k) {
