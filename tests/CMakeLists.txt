@@ -89,6 +89,13 @@ add_test(NAME scenario.heading_probe
           ${CMAKE_CURRENT_BINARY_DIR}/scenario-heading)
 set_tests_properties(scenario.heading_probe PROPERTIES LABELS scenario TIMEOUT 600)
 
+# The open-loop probe of the guide's "on the node's spot" test (sim run --scenario spot).
+add_test(NAME scenario.spot_probe
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/check_spot.sh ${BODYNAV_TEST_BINARY}
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/corridor.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-320.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/scenario-spot)
+set_tests_properties(scenario.spot_probe PROPERTIES LABELS scenario TIMEOUT 600)
+
 # Loop closure, the short way home across the closed loop, and kidnapped relocalization, in a
 # corridor round one block (tests/data/worlds/ring.yaml, made by scripts/gen-campus-world.py ring).
 add_test(NAME scenario.ring_loop_closure

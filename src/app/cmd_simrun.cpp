@@ -18,6 +18,7 @@
 #include "args.h"
 #include "bodynav/hal/board.h"
 #include "commands.h"
+#include "core/resection.h"
 #include "navigator.h"
 #include "sim/person.h"
 #include "sim/plan.h"
@@ -62,7 +63,9 @@ const char* kHelp =
     "poses). Scenario relocalize: --starts N kidnapped starts (default 20) on the recorded map;\n"
     "reports the seconds until the estimated node is right. Scenario heading: --starts N views\n"
     "per node from random poses up to 3 m off its spot; reports each reactive-heading\n"
-    "estimator's error against the true bearing to the spot.\n";
+    "estimator's error against the true bearing to the spot. Scenario spot: --starts N views per\n"
+    "node from random poses up to 3 m off its spot, in sight of it or behind a wall; reports how\n"
+    "often the guide's test takes each for the node's spot, by distance.\n";
 
 }  // namespace
 
@@ -110,9 +113,9 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   const std::string& scenario = spec.scenario;
   const bool trace = std::getenv("BODYNAV_TRACE") != nullptr;  // per-frame lines on stderr
   if (scenario != "homing" && scenario != "replay" && scenario != "point-to-point" &&
-      scenario != "relocalize" && scenario != "heading")
+      scenario != "relocalize" && scenario != "heading" && scenario != "spot")
     return makeError("--scenario: '" + scenario +
-                     "' is not one of: homing, replay, point-to-point, relocalize, heading");
+                     "' is not one of: homing, replay, point-to-point, relocalize, heading, spot");
   std::error_code ec;
   fs::create_directories(spec.out, ec);
   if (ec) return makeError(spec.out + ": cannot create output folder: " + ec.message());
@@ -427,14 +430,15 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     // matched with the node's as the guide matches it, and each heading estimator's direction
     // is compared with the true body-frame bearing to the spot. Bins by distance, and by
     // whether the spot is narrow (within 1 m of a wall: doors, corridors) or open.
-    constexpr int kEst = 4;  // heading estimators, named below
+    constexpr int kEst = 8;  // heading estimators, named below
     struct Bin {
       Stats err[kEst];
       size_t tries = 0, valid[kEst] = {0}, within45[kEst] = {0};
     };
     constexpr int kDist = 3;
     Bin bins[2][kDist];  // [narrow][distance bin]
-    Stats gamma_err;
+    Stats gamma_err, search_gamma_err, resect_gamma_err;
+    std::vector<core::Match> node_pair;
     std::mt19937_64 rng(seed * 6007 + 29);
     std::uniform_real_distribution<double> U(0, 1);
     std::vector<core::Match> matches;
@@ -443,6 +447,22 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       if (!graph.node(i).active()) continue;
       const sim::Vec2 spot{node_pose[i].x, node_pose[i].y};
       const bool narrow = sim::wallClearance(world, spot) < 1.0;
+      // The neighbour for the resection: the one whose view shares the most matches.
+      uint32_t nb = core::kNoNode;
+      const core::Edge* nb_edge = nullptr;
+      {
+        std::vector<core::Match> mm;
+        for (const auto& e : graph.node(i).edges) {
+          if (e.to >= graph.size() || !graph.node(e.to).active() || e.to >= node_pose.size() ||
+              std::isnan(e.frame_rotation_deg))
+            continue;
+          core::matchFeatures(graph.node(i).features, graph.node(e.to).features,
+                              static_cast<float>(tuning.features.ratio), mm);
+          if (nb == core::kNoNode || mm.size() > node_pair.size())
+            nb = e.to, nb_edge = &e, node_pair = mm;
+        }
+        if (nb == core::kNoNode) node_pair.clear();
+      }
       for (size_t k = 0; k < spec.starts; ++k) {
         sim::Vec2 p{};
         double d = 0;
@@ -473,16 +493,53 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         double got[kEst] = {0}, cons[kEst] = {0}, arc[kEst] = {0};
         bool valid[kEst] = {false};
         double par = -1;  // the pairwise rule's median parallax
+        double own_gamma = NAN, found_gamma = NAN, true_gamma = NAN;
         if (static_cast<int>(matches.size()) >= tuning.guide.homing_min_matches) {
           const core::FeatureSet& then = graph.node(i).features;
-          const double true_gamma = core::wrapDeg(yaw * 180 / M_PI - node_pose[i].yaw_deg);
+          true_gamma = core::wrapDeg(yaw * 180 / M_PI - node_pose[i].yaw_deg);
           const double scale = tuning.guide.homing_cone_scale_deg;
-          const core::Homing hs[kEst] = {
+          const core::Rotation rot = core::relativeRotation(rig, *obs.value(), then, matches);
+          own_gamma = rot.valid ? rot.gamma_deg : NAN;
+          const double off3 = true_gamma + (k % 2 ? 3.0 : -3.0);
+          core::Homing hs[kEst] = {
               core::homingDirection(rig, *obs.value(), then, matches),
               core::homingCone(rig, *obs.value(), then, matches, 45.0, scale),
               core::homingCone(rig, *obs.value(), then, matches, 45.0, scale, true_gamma),
-              core::homingCone(rig, *obs.value(), then, matches, 45.0, scale,
-                               true_gamma + (k % 2 ? 3.0 : -3.0))};
+              core::homingCone(rig, *obs.value(), then, matches, 45.0, scale, off3),
+              rot.valid ? core::homingConeSearch(rig, *obs.value(), then, matches, rot.gamma_deg,
+                                                 10.0, 0.5, 45.0, scale)
+                        : core::Homing{},
+              core::homingConeSearch(rig, *obs.value(), then, matches, off3, 6.0, 0.5, 45.0, scale),
+              core::Homing{},
+              core::Homing{}};
+          // The resection against node i and its neighbour: with the edge's departure bearing
+          // and frame rotation, and with the two nodes' true relative pose.
+          for (int m = 6; m < 8 && nb_edge; ++m) {
+            const auto& np = node_pose[nb];
+            const double bearing_true =
+                std::atan2(np.y - spot.y, np.x - spot.x) * 180 / M_PI - node_pose[i].yaw_deg;
+            const core::Resection r =
+                core::resect(rig, *obs.value(), then, graph.node(nb).features, matches, node_pair,
+                             m == 6 ? nb_edge->departure_bearing_deg : bearing_true,
+                             m == 6 ? nb_edge->frame_rotation_deg
+                                    : core::wrapDeg(np.yaw_deg - node_pose[i].yaw_deg),
+                             {});
+            core::Homing& h = hs[m];
+            h.valid = r.valid, h.direction_deg = r.direction_deg;
+            h.consistency = r.landmarks ? static_cast<double>(r.inliers) / r.landmarks : 0;
+            h.arc_deg = 0;
+            if (trace)
+              std::fprintf(
+                  stderr, "  resect %d: landmarks %d inliers %d near %d gamma err %.1f dist %.2f\n",
+                  m, r.landmarks, r.inliers, r.near_inliers,
+                  core::wrapDeg(r.gamma_deg - true_gamma), r.distance);
+            if (m == 6 && r.valid)
+              resect_gamma_err.add(std::fabs(core::wrapDeg(r.gamma_deg - true_gamma)));
+          }
+          if (hs[4].landmarks > 0) {
+            found_gamma = hs[4].gamma_deg;
+            search_gamma_err.add(std::fabs(core::wrapDeg(found_gamma - true_gamma)));
+          }
           par = hs[0].parallax_deg;
           const bool pairwise_ok =
               hs[0].valid && hs[0].consistency >= tuning.guide.homing_min_consistency;
@@ -500,7 +557,6 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
             b.err[m].add(e);
             if (e <= 45) ++b.within45[m];
           }
-          const core::Rotation rot = core::relativeRotation(rig, *obs.value(), then, matches);
           if (rot.valid) gamma_err.add(std::fabs(core::wrapDeg(rot.gamma_deg - true_gamma)));
         }
         if (trace)
@@ -508,15 +564,23 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
               stderr,
               "  probe node %u at %.2f,%.2f yaw %.0f: %.2f m off, %s, %zu matches, true "
               "%.0f, pairwise %.0f (%.2f %s), cone %.0f (%.2f %s), true-gamma cone %.0f "
-              "(%.2f %s), 3-deg-off cone %.0f (%.2f %s); arcs %.0f %.0f %.0f; parallax %.1f\n",
+              "(%.2f %s), 3-deg-off cone %.0f (%.2f %s); arcs %.0f %.0f %.0f; parallax %.1f; "
+              "searched cone %.0f (%.2f %s), 3-deg-off searched cone %.0f (%.2f %s); gamma "
+              "true %.1f own %.1f found %.1f; resection %.0f (%.2f %s), true-edge resection %.0f "
+              "(%.2f %s)\n",
               i, p.x, p.y, yaw * 180 / M_PI, d, narrow ? "narrow" : "open", matches.size(), truth,
               got[0], cons[0], valid[0] ? "ok" : "no", got[1], cons[1], valid[1] ? "ok" : "no",
               got[2], cons[2], valid[2] ? "ok" : "no", got[3], cons[3], valid[3] ? "ok" : "no",
-              arc[1], arc[2], arc[3], par);
+              arc[1], arc[2], arc[3], par, got[4], cons[4], valid[4] ? "ok" : "no", got[5], cons[5],
+              valid[5] ? "ok" : "no", true_gamma, own_gamma, found_gamma, got[6], cons[6],
+              valid[6] ? "ok" : "no", got[7], cons[7], valid[7] ? "ok" : "no");
       }
     }
     std::string js;
-    const char* names[kEst] = {"pairwise", "cone", "cone_true_gamma", "cone_gamma_3_off"};
+    const char* names[kEst] = {"pairwise",        "cone",
+                               "cone_true_gamma", "cone_gamma_3_off",
+                               "cone_searched",   "cone_searched_gamma_3_off",
+                               "resection",       "resection_true_edge"};
     const char* where[2] = {"open", "narrow"};
     const char* dist[kDist] = {"0-1", "1-2", "2-3"};
     for (int m = 0; m < kEst; ++m) {
@@ -549,7 +613,115 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     rep.json = "{\"world\": \"" + world.name +
                "\", \"scenario\": \"heading\", \"seed\": " + std::to_string(seed) +
                ", \"probes\": " + std::to_string(probes) +
-               ", \"gamma_error_deg\": " + gamma_err.json() + ",\n" + js + "}\n";
+               ", \"gamma_error_deg\": " + gamma_err.json() +
+               ", \"searched_gamma_error_deg\": " + search_gamma_err.json() +
+               ", \"resection_gamma_error_deg\": " + resect_gamma_err.json() + ",\n" + js + "}\n";
+    const std::string rp = (fs::path(spec.out) / "report.json").string();
+    std::ofstream f(rp);
+    f << rep.json;
+    if (!f.flush()) return makeError(rp + ": write failed");
+    return rep;
+  }
+
+  if (scenario == "spot") {
+    // Open-loop probe of "on the node's spot": from --starts random poses 0-3 m round each
+    // node's true spot (clear of walls, facing anywhere, in sight of the spot or not: a person
+    // held at a wall beside a door, or in the next room), the view is matched with the node's
+    // as the guide matches it, and the guide's test for "on the spot" (a compared view whose
+    // median parallax is within guide.arrive_parallax_deg) is counted by distance. The lead
+    // back ends on it, and the arrival counts its frames.
+    constexpr int kDist = 5;
+    const double edges[kDist + 1] = {0, 0.5, 1, 1.5, 2, 3};
+    struct Bin {
+      size_t tries = 0, compared = 0, on = 0;
+      Stats par, p80, share;
+    };
+    Bin bins[2][kDist];  // [behind a wall][distance bin]
+    std::mt19937_64 rng(seed * 7919 + 31);
+    std::uniform_real_distribution<double> U(0, 1);
+    std::vector<core::Match> matches;
+    size_t probes = 0;
+    for (uint32_t i = 0; i < node_pose.size() && i < graph.size(); ++i) {
+      if (!graph.node(i).active()) continue;
+      const sim::Vec2 spot{node_pose[i].x, node_pose[i].y};
+      const core::FeatureSet& then = graph.node(i).features;
+      for (size_t k = 0; k < spec.starts; ++k) {
+        sim::Vec2 p{};
+        double d = 0;
+        bool ok = false;
+        for (int tries = 0; tries < 50 && !ok; ++tries) {
+          d = edges[kDist] * U(rng);
+          const double a = 2 * M_PI * U(rng);
+          p = {spot.x + d * std::cos(a), spot.y + d * std::sin(a)};
+          ok = sim::wallClearance(world, p) >= 0.25;
+        }
+        if (!ok) continue;
+        const bool wall = sim::segmentHitsWall(world, spot, p);
+        const double yaw = 2 * M_PI * U(rng);
+        ss.pose = {p.x, p.y, yaw, 0};
+        ss.yaw_rate_rad_s = 0;
+        auto obs = nav.observe();
+        if (!obs) return obs.error();
+        core::matchFeatures(*obs.value(), then, static_cast<float>(tuning.features.ratio), matches);
+        int bi = 0;
+        while (bi + 1 < kDist && d >= edges[bi + 1]) ++bi;
+        Bin& b = bins[wall ? 1 : 0][bi];
+        ++b.tries, ++probes;
+        const double share = static_cast<double>(matches.size()) /
+                             static_cast<double>(std::max<size_t>(1, then.size()));
+        b.share.add(share);
+        core::Homing h;
+        if (static_cast<int>(matches.size()) >= tuning.guide.homing_min_matches)
+          h = core::homingDirection(rig, *obs.value(), then, matches);
+        const bool compared = core::comparedView(h);
+        const bool on = compared && h.parallax_deg <= tuning.guide.arrive_parallax_deg;
+        if (compared) {
+          ++b.compared;
+          b.par.add(h.parallax_deg);
+          b.p80.add(h.parallax_p80_deg);
+        }
+        if (on) ++b.on;
+        if (trace)
+          std::fprintf(stderr,
+                       "  spot node %u at %.2f,%.2f yaw %.0f: %.2f m off, %s, %zu matches of %zu "
+                       "(view %zu), landmarks %d, parallax %.2f p80 %.2f, on %s\n",
+                       i, p.x, p.y, yaw * 180 / M_PI, d, wall ? "wall" : "sight", matches.size(),
+                       then.size(), obs.value()->size(), h.landmarks,
+                       compared ? h.parallax_deg : -1.0, compared ? h.parallax_p80_deg : -1.0,
+                       on ? "yes" : "no");
+      }
+    }
+    std::string js;
+    const char* where[2] = {"sight", "wall"};
+    for (int w = 0; w < 2; ++w)
+      for (int k = 0; k < kDist; ++k) {
+        const Bin& b = bins[w][k];
+        char e[400];
+        std::snprintf(e, sizeof e,
+                      "%s\"%s %.1f-%.1f m\": {\"probes\": %zu, \"compared\": %zu, \"on_spot\": "
+                      "%.3f, \"parallax_deg\": %s, \"parallax_p80_deg\": %s, \"match_share\": %s}",
+                      w + k ? ",\n " : " ", where[w], edges[k], edges[k + 1], b.tries, b.compared,
+                      b.tries ? static_cast<double>(b.on) / b.tries : 0.0, b.par.json().c_str(),
+                      b.p80.json().c_str(), b.share.json().c_str());
+        js += e;
+        if (!spec.quiet)
+          std::fprintf(stderr,
+                       "  %-5s %.1f-%.1f m: %4zu probes, %4zu compared, %3.0f %% on the spot; "
+                       "parallax median %5.1f, p80 median %5.1f deg; match share %.2f\n",
+                       where[w], edges[k], edges[k + 1], b.tries, b.compared,
+                       b.tries ? 100.0 * b.on / b.tries : 0.0, b.par.pct(0.5), b.p80.pct(0.5),
+                       b.share.pct(0.5));
+      }
+    ScenarioReport rep;
+    rep.nodes = graph.activeCount();
+    rep.antisym = rig.antisymmetry_error_deg;
+    rep.circular = rig.circular_error_deg;
+    rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    rep.json = "{\"world\": \"" + world.name +
+               "\", \"scenario\": \"spot\", \"seed\": " + std::to_string(seed) +
+               ", \"probes\": " + std::to_string(probes) +
+               ", \"gate_deg\": " + std::to_string(tuning.guide.arrive_parallax_deg) + ",\n" + js +
+               "}\n";
     const std::string rp = (fs::path(spec.out) / "report.json").string();
     std::ofstream f(rp);
     f << rep.json;
@@ -660,7 +832,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           "%.1f) src %d meas %.1f/%d vo %.1f dir %.0f kind %d goal %.1f m par %.1f lat %.1f av %d "
           "mv %.1f rt %d share %.2f bp "
           "%.1f/%.1f p80 %.1f np %.1f/%.1f nd %.1f %.2f fl %d %.2f %.0f %d rb %.0f %.0f ma %.1f wl "
-          "%.2f %.2f ws %.1f\n",
+          "%.2f %.2f ws %.1f gm %.2f\n",
           t, p.x_m, p.y_m, yaw_deg, gs.node, nearest, gs.confidence, gs.next, gs.gamma_deg,
           gs.node != core::kNoNode ? core::wrapDeg(yaw_deg - node_pose[gs.node].yaw_deg) : 0.0,
           gs.gamma_source, gs.meas_gamma_deg, gs.meas_votes, gs.turned_deg,
@@ -679,7 +851,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           gs.node_heading_deg, gs.node_consistency, gs.flip_landmarks, gs.flip_consistency,
           gs.flip_bearing_deg, gs.flip_counted ? 1 : 0, gs.retreat_bearing_deg,
           gs.retreat_swing_deg, gs.meas_other_gamma_deg, gs.wall_left_m, gs.wall_right_m,
-          gs.wall_steer_deg);
+          gs.wall_steer_deg, gs.goal_mass);
     if (trace && nav.guide())
       for (const auto& sc : nav.guide()->filter().lastScores())
         std::fprintf(
@@ -812,10 +984,11 @@ int cmdSimRun(int argc, char** argv, int first) {
   spec.quiet = a.has("quiet");
   auto rep = runScenario(spec);
   if (!rep) return fail(rep.message());
-  if (spec.scenario == "heading") {
-    std::printf("%s heading seed %llu: %zu nodes probed; %.0f s; report %s/report.json\n",
-                spec.world.c_str(), static_cast<unsigned long long>(spec.seed), rep->nodes,
-                rep->wall_s, spec.out.c_str());
+  if (spec.scenario == "heading" || spec.scenario == "spot") {
+    std::printf("%s %s seed %llu: %zu nodes probed; %.0f s; report %s/report.json\n",
+                spec.world.c_str(), spec.scenario.c_str(),
+                static_cast<unsigned long long>(spec.seed), rep->nodes, rep->wall_s,
+                spec.out.c_str());
     return 0;
   }
   std::printf(
