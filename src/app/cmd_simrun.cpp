@@ -18,7 +18,6 @@
 #include "args.h"
 #include "bodynav/hal/board.h"
 #include "commands.h"
-#include "core/resection.h"
 #include "navigator.h"
 #include "sim/person.h"
 #include "sim/plan.h"
@@ -430,15 +429,14 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     // matched with the node's as the guide matches it, and each heading estimator's direction
     // is compared with the true body-frame bearing to the spot. Bins by distance, and by
     // whether the spot is narrow (within 1 m of a wall: doors, corridors) or open.
-    constexpr int kEst = 8;  // heading estimators, named below
+    constexpr int kEst = 4;  // heading estimators, named below
     struct Bin {
       Stats err[kEst];
       size_t tries = 0, valid[kEst] = {0}, within45[kEst] = {0};
     };
     constexpr int kDist = 3;
     Bin bins[2][kDist];  // [narrow][distance bin]
-    Stats gamma_err, search_gamma_err, resect_gamma_err;
-    std::vector<core::Match> node_pair;
+    Stats gamma_err;
     std::mt19937_64 rng(seed * 6007 + 29);
     std::uniform_real_distribution<double> U(0, 1);
     std::vector<core::Match> matches;
@@ -447,22 +445,6 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       if (!graph.node(i).active()) continue;
       const sim::Vec2 spot{node_pose[i].x, node_pose[i].y};
       const bool narrow = sim::wallClearance(world, spot) < 1.0;
-      // The neighbour for the resection: the one whose view shares the most matches.
-      uint32_t nb = core::kNoNode;
-      const core::Edge* nb_edge = nullptr;
-      {
-        std::vector<core::Match> mm;
-        for (const auto& e : graph.node(i).edges) {
-          if (e.to >= graph.size() || !graph.node(e.to).active() || e.to >= node_pose.size() ||
-              std::isnan(e.frame_rotation_deg))
-            continue;
-          core::matchFeatures(graph.node(i).features, graph.node(e.to).features,
-                              static_cast<float>(tuning.features.ratio), mm);
-          if (nb == core::kNoNode || mm.size() > node_pair.size())
-            nb = e.to, nb_edge = &e, node_pair = mm;
-        }
-        if (nb == core::kNoNode) node_pair.clear();
-      }
       for (size_t k = 0; k < spec.starts; ++k) {
         sim::Vec2 p{};
         double d = 0;
@@ -493,53 +475,16 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         double got[kEst] = {0}, cons[kEst] = {0}, arc[kEst] = {0};
         bool valid[kEst] = {false};
         double par = -1;  // the pairwise rule's median parallax
-        double own_gamma = NAN, found_gamma = NAN, true_gamma = NAN;
         if (static_cast<int>(matches.size()) >= tuning.guide.homing_min_matches) {
           const core::FeatureSet& then = graph.node(i).features;
-          true_gamma = core::wrapDeg(yaw * 180 / M_PI - node_pose[i].yaw_deg);
+          const double true_gamma = core::wrapDeg(yaw * 180 / M_PI - node_pose[i].yaw_deg);
           const double scale = tuning.guide.homing_cone_scale_deg;
-          const core::Rotation rot = core::relativeRotation(rig, *obs.value(), then, matches);
-          own_gamma = rot.valid ? rot.gamma_deg : NAN;
-          const double off3 = true_gamma + (k % 2 ? 3.0 : -3.0);
-          core::Homing hs[kEst] = {
+          const core::Homing hs[kEst] = {
               core::homingDirection(rig, *obs.value(), then, matches),
               core::homingCone(rig, *obs.value(), then, matches, 45.0, scale),
               core::homingCone(rig, *obs.value(), then, matches, 45.0, scale, true_gamma),
-              core::homingCone(rig, *obs.value(), then, matches, 45.0, scale, off3),
-              rot.valid ? core::homingConeSearch(rig, *obs.value(), then, matches, rot.gamma_deg,
-                                                 10.0, 0.5, 45.0, scale)
-                        : core::Homing{},
-              core::homingConeSearch(rig, *obs.value(), then, matches, off3, 6.0, 0.5, 45.0, scale),
-              core::Homing{},
-              core::Homing{}};
-          // The resection against node i and its neighbour: with the edge's departure bearing
-          // and frame rotation, and with the two nodes' true relative pose.
-          for (int m = 6; m < 8 && nb_edge; ++m) {
-            const auto& np = node_pose[nb];
-            const double bearing_true =
-                std::atan2(np.y - spot.y, np.x - spot.x) * 180 / M_PI - node_pose[i].yaw_deg;
-            const core::Resection r =
-                core::resect(rig, *obs.value(), then, graph.node(nb).features, matches, node_pair,
-                             m == 6 ? nb_edge->departure_bearing_deg : bearing_true,
-                             m == 6 ? nb_edge->frame_rotation_deg
-                                    : core::wrapDeg(np.yaw_deg - node_pose[i].yaw_deg),
-                             {});
-            core::Homing& h = hs[m];
-            h.valid = r.valid, h.direction_deg = r.direction_deg;
-            h.consistency = r.landmarks ? static_cast<double>(r.inliers) / r.landmarks : 0;
-            h.arc_deg = 0;
-            if (trace)
-              std::fprintf(
-                  stderr, "  resect %d: landmarks %d inliers %d near %d gamma err %.1f dist %.2f\n",
-                  m, r.landmarks, r.inliers, r.near_inliers,
-                  core::wrapDeg(r.gamma_deg - true_gamma), r.distance);
-            if (m == 6 && r.valid)
-              resect_gamma_err.add(std::fabs(core::wrapDeg(r.gamma_deg - true_gamma)));
-          }
-          if (hs[4].landmarks > 0) {
-            found_gamma = hs[4].gamma_deg;
-            search_gamma_err.add(std::fabs(core::wrapDeg(found_gamma - true_gamma)));
-          }
+              core::homingCone(rig, *obs.value(), then, matches, 45.0, scale,
+                               true_gamma + (k % 2 ? 3.0 : -3.0))};
           par = hs[0].parallax_deg;
           const bool pairwise_ok =
               hs[0].valid && hs[0].consistency >= tuning.guide.homing_min_consistency;
@@ -557,6 +502,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
             b.err[m].add(e);
             if (e <= 45) ++b.within45[m];
           }
+          const core::Rotation rot = core::relativeRotation(rig, *obs.value(), then, matches);
           if (rot.valid) gamma_err.add(std::fabs(core::wrapDeg(rot.gamma_deg - true_gamma)));
         }
         if (trace)
@@ -564,23 +510,15 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
               stderr,
               "  probe node %u at %.2f,%.2f yaw %.0f: %.2f m off, %s, %zu matches, true "
               "%.0f, pairwise %.0f (%.2f %s), cone %.0f (%.2f %s), true-gamma cone %.0f "
-              "(%.2f %s), 3-deg-off cone %.0f (%.2f %s); arcs %.0f %.0f %.0f; parallax %.1f; "
-              "searched cone %.0f (%.2f %s), 3-deg-off searched cone %.0f (%.2f %s); gamma "
-              "true %.1f own %.1f found %.1f; resection %.0f (%.2f %s), true-edge resection %.0f "
-              "(%.2f %s)\n",
+              "(%.2f %s), 3-deg-off cone %.0f (%.2f %s); arcs %.0f %.0f %.0f; parallax %.1f\n",
               i, p.x, p.y, yaw * 180 / M_PI, d, narrow ? "narrow" : "open", matches.size(), truth,
               got[0], cons[0], valid[0] ? "ok" : "no", got[1], cons[1], valid[1] ? "ok" : "no",
               got[2], cons[2], valid[2] ? "ok" : "no", got[3], cons[3], valid[3] ? "ok" : "no",
-              arc[1], arc[2], arc[3], par, got[4], cons[4], valid[4] ? "ok" : "no", got[5], cons[5],
-              valid[5] ? "ok" : "no", true_gamma, own_gamma, found_gamma, got[6], cons[6],
-              valid[6] ? "ok" : "no", got[7], cons[7], valid[7] ? "ok" : "no");
+              arc[1], arc[2], arc[3], par);
       }
     }
     std::string js;
-    const char* names[kEst] = {"pairwise",        "cone",
-                               "cone_true_gamma", "cone_gamma_3_off",
-                               "cone_searched",   "cone_searched_gamma_3_off",
-                               "resection",       "resection_true_edge"};
+    const char* names[kEst] = {"pairwise", "cone", "cone_true_gamma", "cone_gamma_3_off"};
     const char* where[2] = {"open", "narrow"};
     const char* dist[kDist] = {"0-1", "1-2", "2-3"};
     for (int m = 0; m < kEst; ++m) {
@@ -613,9 +551,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     rep.json = "{\"world\": \"" + world.name +
                "\", \"scenario\": \"heading\", \"seed\": " + std::to_string(seed) +
                ", \"probes\": " + std::to_string(probes) +
-               ", \"gamma_error_deg\": " + gamma_err.json() +
-               ", \"searched_gamma_error_deg\": " + search_gamma_err.json() +
-               ", \"resection_gamma_error_deg\": " + resect_gamma_err.json() + ",\n" + js + "}\n";
+               ", \"gamma_error_deg\": " + gamma_err.json() + ",\n" + js + "}\n";
     const std::string rp = (fs::path(spec.out) / "report.json").string();
     std::ofstream f(rp);
     f << rep.json;

@@ -1252,61 +1252,6 @@ Homing homingCone(const RigModel& rig, const FeatureSet& now, const FeatureSet& 
   return h;
 }
 
-Homing homingConeSearch(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
-                        const std::vector<Match>& matches, double gamma0_deg, double range_deg,
-                        double step_deg, double inlier_deg, double parallax_scale_deg) {
-  // Each landmark's bearing now (a) and then (b), once; then, for each rotation tried, the
-  // share of landmarks whose sector (between u and −v) holds the best-agreed direction. Under
-  // the right rotation every landmark whose parallax is over the bearings' noise agrees on
-  // the way; a rotation a few degrees off moves each sector's edges by as much, and those of
-  // the landmarks nearly ahead or behind no longer hold the way. (Unweighted: the weight
-  // min(1, |p| / scale) would change with the rotation tried.)
-  thread_local std::vector<double> ba, bb;
-  ba.clear(), bb.clear();
-  for (const auto& m : matches) {
-    const Feature& fn = now.feature(m.a);
-    const Feature& ft = target.feature(m.b);
-    if (fn.camera >= rig.cameras.size() || ft.camera >= rig.cameras.size()) continue;
-    ba.push_back(rig.cameras[fn.camera].bearingDeg(fn.x));
-    bb.push_back(rig.cameras[ft.camera].bearingDeg(ft.x));
-  }
-  constexpr int kBins = 360;
-  const int steps = std::max(0, static_cast<int>(std::floor(range_deg / std::max(step_deg, 1e-3))));
-  double best_share = -1;
-  int best_lo = 0, best_hi = 0;  // the run of rotations tied at the best share
-  for (int k = -steps; k <= steps; ++k) {
-    const double g = gamma0_deg + k * step_deg;
-    int diff[kBins + 1] = {0};
-    int n = 0;
-    for (size_t i = 0; i < ba.size(); ++i) {
-      const double p = wrapDeg(bb[i] - ba[i] - g);
-      if (std::fabs(p) > inlier_deg) continue;
-      ++n;
-      const double from = p > 0 ? ba[i] - (180.0 - p) : ba[i];
-      int b0 = static_cast<int>(std::floor(from + 0.5)) % kBins;
-      if (b0 < 0) b0 += kBins;
-      const int b1 = b0 + std::max(1, static_cast<int>(std::lround(180.0 - std::fabs(p))));
-      if (b1 <= kBins) {
-        ++diff[b0], --diff[b1];
-      } else {
-        ++diff[b0], --diff[kBins], ++diff[0], --diff[b1 - kBins];
-      }
-    }
-    if (n < 4) continue;
-    int run = 0, top = 0;
-    for (int b = 0; b < kBins; ++b) top = std::max(top, run += diff[b]);
-    const double share = static_cast<double>(top) / n;
-    if (share > best_share + 1e-9) {
-      best_share = share, best_lo = best_hi = k;
-    } else if (share > best_share - 1e-9 && k == best_hi + 1) {
-      best_hi = k;
-    }
-  }
-  if (best_share < 0) return Homing{};
-  const double gamma = gamma0_deg + 0.5 * (best_lo + best_hi) * step_deg;
-  return homingCone(rig, now, target, matches, inlier_deg, parallax_scale_deg, gamma);
-}
-
 void directionToMotors(double dir, const std::vector<double>& az, double strength,
                        std::vector<float>& out) {
   out.assign(az.size(), 0.0f);

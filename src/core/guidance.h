@@ -189,13 +189,6 @@ Homing homingDirection(const RigModel& rig, const FeatureSet& now, const Feature
 Homing homingCone(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
                   const std::vector<Match>& matches, double inlier_deg = 45.0,
                   double parallax_scale_deg = 2.0, double gamma_deg = NAN);
-// homingCone under the rotation, among gamma0_deg ± range_deg in step_deg steps, under which the
-// largest share of landmarks agrees on one way (the run of tied rotations, its middle); the
-// rotation taken is in Homing::gamma_deg. Invalid when no rotation leaves 4 landmarks.
-Homing homingConeSearch(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
-                        const std::vector<Match>& matches, double gamma0_deg, double range_deg,
-                        double step_deg = 0.5, double inlier_deg = 45.0,
-                        double parallax_scale_deg = 2.0);
 // The views were compared: a heading, or (on the spot exactly, where no bearing changed and
 // there is no heading) enough landmarks for the parallax.
 inline bool comparedView(const Homing& h) {
