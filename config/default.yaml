@@ -253,6 +253,21 @@ guide:
                           # tuning seeds 100-102: 20 of 27 either way, two home arrivals sooner
                           # (9 s, 14 s against 20 s, 0.3-0.6 m out); not adopted until measured
                           # where arrival went wrong (mezzanine: "arrived" 2.3 m out) [0, 60]
+  arrive_spot_p80_deg: 0  # ... or on arrive_frames frames in a row on the goal's spot by a
+                          # stricter test, the estimate on the goal or a neighbour of it (the
+                          # belief on the goal itself whatever it is, no edge wait): median
+                          # parallax within arrive_parallax_deg, the 80th percentile within
+                          # this, at least arrive_spot_share of the goal's features matched.
+                          # At a doorway goal walked through three times while recording, the
+                          # belief on the goal was 0.33-0.41 while the person stood on its spot
+                          # (home point-to-point 202). Open-loop, seed 200 (sim run --scenario
+                          # spot), views taken for the spot within 0.5 m / 1-2 m / 2-3 m off:
+                          # the median alone home 62/30/24 %, office-loop 78/66/61 %; with 12°
+                          # and 0.2, 44/0/0 % and 58/8/1 %; 0: off [0, 180]
+  arrive_spot_share: 0.2  # [0, 1]
+  arrive_spot_max_gap_s: 2.5  # ... only where the goal's nearest neighbour was made within this
+                          # of it (in mezzanine's halls the nodes are 4-6 s apart, and 10 % of
+                          # the views 2-3 m off pass the test) [0, 600]
   blocked_s: 2            # blocked: the view has not moved (against the view this long
                           # before: parallax at most blocked_parallax_deg, at least
                           # blocked_share of it matched again) while the belt said go: lead

@@ -117,6 +117,11 @@ core::Tuning read(config::Reader& r) {
     t.guide.arrive_needs_view = s->boolean("arrive_needs_view", t.guide.arrive_needs_view);
     t.guide.arrive_sparse_s = s->number("arrive_sparse_s", 0, 600, t.guide.arrive_sparse_s);
     t.guide.arrive_near_gap_s = s->number("arrive_near_gap_s", 0, 60, t.guide.arrive_near_gap_s);
+    t.guide.arrive_spot_p80_deg =
+        s->number("arrive_spot_p80_deg", 0, 180, t.guide.arrive_spot_p80_deg);
+    t.guide.arrive_spot_share = s->number("arrive_spot_share", 0, 1, t.guide.arrive_spot_share);
+    t.guide.arrive_spot_max_gap_s =
+        s->number("arrive_spot_max_gap_s", 0, 600, t.guide.arrive_spot_max_gap_s);
     t.guide.blocked_s = s->number("blocked_s", 0, 60, t.guide.blocked_s);
     t.guide.blocked_parallax_deg =
         s->number("blocked_parallax_deg", 0, 45, t.guide.blocked_parallax_deg);

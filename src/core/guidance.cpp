@@ -24,6 +24,8 @@ const char* arrivalRuleName(ArrivalRule r) {
       return "sparse";
     case ArrivalRule::Flip:
       return "flip";
+    case ArrivalRule::Spot:
+      return "spot";
     case ArrivalRule::None:
       break;
   }
@@ -269,6 +271,8 @@ void Guide::setGoal(uint32_t goal) {
   goal_best_at_s_ = 0;
   near_.clear();
   goal_around_s_ = arrive_wait_s_ = 0;
+  goal_gap_s_ = -1;
+  spot_frames_ = 0;
   ring_s_ = ring_wait_s_ = 0;
   ring_from_ = kNoNode;
   off_ring_s_ = 0;
@@ -284,6 +288,7 @@ void Guide::setGoal(uint32_t goal) {
       if (edge_s < 0 || gap < edge_s) edge_s = gap;
     }
     if (edge_s > 0) arrive_wait_s_ = t_.guide.arrive_edge_share * edge_s;
+    goal_gap_s_ = edge_s;
   }
   still_ref_at_s_ = retreat_until_s_ = sidestep_until_s_ = -1;
   blocked_at_s_ = -1e9;
@@ -537,6 +542,11 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
     out.arrived_by = ArrivalRule::Flip;
     return out;
   }
+  if (spotArrival(obs, est, ring, out) && ring_s_ >= ring_wait_s_) {
+    out.cue.kind = CueKind::Arrived;
+    out.arrived_by = ArrivalRule::Spot;
+    return out;
+  }
   if (est.node == goal_) {
     // Arrived only when the goal is the MAP node and holds the belief (with its close neighbours
     // only, which share it beside the spot: atrium replay 102, seven frames 0.8-1.0 m from the
@@ -762,6 +772,39 @@ bool Guide::holdWayOn(uint32_t node, size_t hops, double gamma, const Rotation& 
   ahead_seen_s_ = clock_s_;
   ahead_gamma_deg_ = gamma;
   return false;
+}
+
+bool Guide::spotArrival(const FeatureSet& obs, const FilterEstimate& est, bool ring,
+                        GuideStep& out) {
+  // On the goal's spot by the stricter test (guide.arrive_spot_p80_deg), with the estimate on
+  // the goal or a neighbour: beside a doorway goal that the recording walked through three
+  // times, the belief spread over the nodes made there (0.33-0.41 on the goal while the person
+  // stood on its spot, the estimate on the goal for 0.6 s), and neither the belief nor the edge
+  // wait let the frames count (home point-to-point 202). Where the goal's nearest neighbour is
+  // a walk of at most arrive_spot_max_gap_s away: nodes made that close together mean a view
+  // that changes within a step, where the parallax tells the spot from a metre off; in a hall
+  // the nodes are 4-6 s apart, and the view 2-3 m off passes the test one time in three.
+  const double gap = t_.guide.arrive_spot_max_gap_s;
+  if (t_.guide.arrive_spot_p80_deg <= 0 || t_.guide.arrive_parallax_deg <= 0 || !ring ||
+      goal_gap_s_ < 0 || goal_gap_s_ > gap || est.confidence < t_.guide.arrive_confidence) {
+    spot_frames_ = 0;
+    return false;
+  }
+  // (Matched again, as the probe matches: the filter's matches to its MAP node are checked
+  // against the tracked rotation, and a neighbour's are not the goal's.)
+  const FeatureSet& goal = g_.node(goal_).features;
+  matchFeatures(obs, goal, static_cast<float>(t_.features.ratio), goal_matches_);
+  const Homing v = homingTo(obs, goal_, goal_matches_);
+  if (est.node != goal_ && comparedView(v))
+    out.goal_parallax_deg = v.parallax_deg, out.goal_parallax_p80_deg = v.parallax_p80_deg;
+  const double share = static_cast<double>(goal_matches_.size()) /
+                       static_cast<double>(std::max<size_t>(1, goal.size()));
+  // (Not while a look found the view still: held at a wall beside the goal is not on it.)
+  const bool on = comparedView(v) && v.parallax_deg <= t_.guide.arrive_parallax_deg &&
+                  v.parallax_p80_deg <= t_.guide.arrive_spot_p80_deg &&
+                  share >= t_.guide.arrive_spot_share && !view_still_;
+  spot_frames_ = on ? spot_frames_ + 1 : 0;
+  return spot_frames_ >= t_.guide.arrive_frames;
 }
 
 bool Guide::sparseArrival(const Homing& goal_view, double confidence) {

@@ -99,7 +99,7 @@ struct Cue {
 
 // The rules that say "arrived" (guide.arrive_*): frames at the spot, a dwell beside it, the
 // parallax passing its least, a sparse stay within two hops, the spot's bearing flipping.
-enum class ArrivalRule { None, Frames, Dwell, Pass, Sparse, Flip };
+enum class ArrivalRule { None, Frames, Dwell, Pass, Sparse, Flip, Spot };
 const char* arrivalRuleName(ArrivalRule r);
 
 struct GuideStep {
@@ -224,7 +224,10 @@ class Guide {
   int dwell_frames_ = 0;                       // this stay's frames near enough (dwell rule)
   double clock_s_ = 0;                         // time guided so far
   double goal_around_s_ = 0;  // how long the estimate or the belief has been on the goal
-  double arrive_wait_s_ = 0;  // ... before any rule may say "arrived" (guide.arrive_edge_share)
+  double arrive_wait_s_ = 0;
+  double goal_gap_s_ = -1;  // the recording's time from the goal to its nearest neighbour
+  int spot_frames_ = 0;  // frames in a row on the goal's spot by guide.arrive_spot_p80_deg  // ...
+                         // before any rule may say "arrived" (guide.arrive_edge_share)
   // Since the estimate was last two hops or more from the goal (on ring_from_), and the wait
   // that asks for before "arrived" (guide.arrive_ring_share).
   double ring_s_ = 0, ring_wait_s_ = 0;
@@ -265,6 +268,7 @@ class Guide {
   void setGoal(uint32_t goal);
   // guide.arrive_sparse_s: counts a frame on the goal at its spot into this stay, and says
   // whether the stay has now arrived.
+  bool spotArrival(const FeatureSet& obs, const FilterEstimate& est, bool ring, GuideStep& out);
   bool sparseArrival(const Homing& goal_view, double confidence);
   // The recording's time from `from` to `to` along the fewest-hops path.
   double recordedTime(uint32_t from, uint32_t to) const;
@@ -299,7 +303,7 @@ class Guide {
   // guide.retreat_hold_hops: the nodes near retreat_node_ on which the lead back goes on, and
   // the view's matches with retreat_node_ when the estimate is on one of them.
   std::vector<std::pair<uint32_t, int>> retreat_near_;
-  std::vector<Match> retreat_matches_;
+  std::vector<Match> retreat_matches_, goal_matches_;
   double sidestep_until_s_ = -1;  // held on the spot: stepping aside until then
   bool held_ = false;             // the last blocked check: nothing in view moved at all
   double window_turn_deg_ = 0;    // the largest |cue| since the last blocked check

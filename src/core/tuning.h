@@ -196,6 +196,19 @@ struct Tuning {
     // it when the belief on the goal and them is at arrive_confidence, and a frame on one of
     // them does not break the run of frames at the spot.
     double arrive_near_gap_s = 1.5;
+    // ... or on arrive_frames frames in a row on the goal's spot by a stricter test, with the
+    // estimate on the goal or a neighbour of it (filter confidence at arrive_confidence, the
+    // belief on the goal itself whatever it is, no edge wait): the median parallax within
+    // arrive_parallax_deg, the 80th percentile within this, and at least arrive_spot_share of
+    // the goal's features matched; only where the goal's nearest neighbour was made at most
+    // arrive_spot_max_gap_s from it. Over the open-loop probe's views (sim run --scenario
+    // spot, seed 200; share of views taken for the spot within 0.5 m / 1-2 m / 2-3 m off):
+    // the median alone, home 62/30/24 %, office-loop 78/66/61 %, atrium 100/47/35 %; with the
+    // 80th percentile within 12° and a share of 0.2, 44/0/0 %, 58/8/1 %, 89/10/1 %. In
+    // mezzanine's halls (nodes 4-6 s apart) 81/23/10 %. 0: off.
+    double arrive_spot_p80_deg = 0;
+    double arrive_spot_share = 0.2;
+    double arrive_spot_max_gap_s = 2.5;
     // Blocked: when the view has not moved (against the view blocked_s earlier: parallax, the
     // body's turning taken out, at most blocked_parallax_deg, and at least blocked_share of it
     // matched again) while the belt said go, the

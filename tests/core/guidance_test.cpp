@@ -1845,6 +1845,43 @@ TEST_F(ChainGraph, ArrivesOnFramesAtTheSpotNotInARowWhenAsked) {
   EXPECT_EQ(walk(5, two_off, 10u, 2), 0) << "held";
 }
 
+// With the estimate on a neighbour of the goal (node 9, made 3 s after it: not a close one, and
+// the belief on it rather than on the goal), a view whose part shared with the goal's is on the
+// goal's spot says "arrived" with guide.arrive_spot_p80_deg, by the stricter test (the 80th
+// percentile of the parallax within it too), where the goal's nearest neighbour was made within
+// guide.arrive_spot_max_gap_s of it. A view whose near landmarks moved (the median within the
+// gate, the 80th percentile not) is not the spot.
+TEST_F(ChainGraph, ArrivesOnTheGoalsSpotFromANeighbourWhenAsked) {
+  tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
+  tuning.guide.arrive_dwell_s = 0;
+  auto walk = [&](double p80_deg, double max_gap_s, double near_sweep_deg) {
+    tuning.guide.arrive_spot_p80_deg = p80_deg;
+    tuning.guide.arrive_spot_max_gap_s = max_gap_s;
+    std::mt19937 rng(41);
+    Guide g(*graph, rig, tuning);
+    if (approachGoal8(g, rng)) return -1;
+    int on_nine = 0;
+    for (int i = 0; i < 30; ++i) {
+      FeatureSet goal_part = revisit(places[8], rng, 0.35);
+      if (near_sweep_deg > 0) goal_part = nearSwept(goal_part, rig, near_sweep_deg);
+      const GuideStep st = g.step(joined(revisit(places[9], rng, 0.8), goal_part), 0.1);
+      on_nine += st.node == 9u;
+      if (st.cue.kind == CueKind::Arrived) {
+        EXPECT_EQ(st.arrived_by, ArrivalRule::Spot) << arrivalRuleName(st.arrived_by);
+        EXPECT_GE(on_nine, i) << "the estimate must stay on node 9 in this test";
+        EXPECT_GE(st.goal_parallax_p80_deg, 0) << "the goal's view was compared";
+        return i + 1;
+      }
+    }
+    EXPECT_GE(on_nine, 28) << "the estimate must stay on node 9 in this test";
+    return 0;
+  };
+  EXPECT_EQ(walk(0, 5, 0), 0) << "off: the estimate is not on the goal";
+  EXPECT_EQ(walk(12, 5, 0), 5) << "five frames at the goal's spot";
+  EXPECT_EQ(walk(12, 5, 30), 0) << "the near landmarks moved: not the spot";
+  EXPECT_EQ(walk(12, 2, 0), 0) << "the goal's neighbours were made 3 s from it: a hall's spacing";
+}
+
 // A view of the goal too thin to compare with the goal's (under homing_min_matches matches) counts
 // toward the run at the spot by default; with guide.arrive_needs_view it does not: against a
 // wall 7.7 m from the goal the estimate sat on the goal on a few matches of 600 and the unit
