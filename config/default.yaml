@@ -34,6 +34,10 @@ graph:
                           # against 4 (point-to-point 100 lost 3.1 m out; homing's node
                           # accuracy 0.36/0.26/0.77 -> 0.48/0.59/0.53, none home): not adopted
                           # [0, 180]
+  departure_lead_s: 0     # an edge's departure bearing: the mean heading walked over this long
+                          # after the source node was made (a walk that turns before the next
+                          # node has its mean heading along the chord, across a door's jamb or
+                          # a table); 0: over the whole edge [0, 60]
   new_node_turn_deg: 0    # a new node once the body has turned this far from the last node's
                           # frame: in a hall a turn barely changes the view, and an edge round
                           # a corner led along its chord, across what the walk went round

@@ -83,7 +83,12 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
   // The heading walked (relative to the last node's frame): the tracked rotation, else this
   // frame's own measurement when it is fair.
   const bool tracked = updateTrack(obs, t_s, rot, rig);
-  if (tracked || (rot.valid && rot.confidence > 0.2)) {
+  // (With graph.departure_lead_s, the heading of the walk's first seconds from the node only:
+  // a walk that turns before the next node has its mean heading along the chord, across what it
+  // went round — a door's jamb, a table.)
+  const double lead = t_.graph.departure_lead_s;
+  if ((tracked || (rot.valid && rot.confidence > 0.2)) &&
+      (lead <= 0 || t_s - last_made_s_ <= lead)) {
     const double g = tracked ? track_deg_ : rot.gamma_deg;
     dep_sx_ += std::cos(g * M_PI / 180.0);
     dep_sy_ += std::sin(g * M_PI / 180.0);

@@ -42,6 +42,9 @@ struct Tuning {
     // The way back along an edge is turned by the tracked frame rotation only when that is
     // more than this off the way walked (a clear turn); else it is straight behind.
     double back_turn_deg = 20;
+    // An edge's departure bearing: the mean heading walked over this long after the source node
+    // was made; 0: over the whole edge.
+    double departure_lead_s = 0;
     // A new node once the body has turned this far from the last node's frame: in a hall a
     // turn barely changes the view, and the edge round a corner led along its chord, across
     // what the walk went round (mezzanine: an L of 16 m round the library's reading tables).

@@ -561,6 +561,31 @@ TEST_F(PlaceGraphEdges, FrameRotationIsTrackedFrameToFrame) {
               0.0, 1e-6);
 }
 
+// With graph.departure_lead_s the departure is the heading of the walk's first moments from the
+// node (here straight on for 0.3 s, then turning left 15° a frame), not its mean over the edge.
+TEST_F(PlaceGraphEdges, DepartureIsTheWaysFirstHeadingWhenAsked) {
+  auto departure = [&](double lead_s) {
+    tuning.graph.departure_lead_s = lead_s;
+    startAt(100, 12);
+    const FeatureSet q = place(rng);
+    for (int k = 1; k <= 6; ++k) {
+      FeatureSet view(DescriptorKind::Orb, p.size() + q.size());
+      addTurned(revisit(p, rng, 0.95), 15.0 * k, view);
+      addTurned(revisit(q, rng, 0.15 * k), 15.0 * k, view);
+      graph->observe(view, 0.4 + 0.1 * k, rig);
+    }
+    FeatureSet view(DescriptorKind::Orb, p.size() + q.size());
+    addTurned(revisit(p, rng, 0.03), 105.0, view);
+    addTurned(revisit(q, rng, 0.95), 105.0, view);
+    graph->observe(view, 1.1, rig);
+    EXPECT_EQ(graph->size(), 2u);
+    const Edge* fwd = graph->edge(0, 1);
+    return fwd ? fwd->departure_bearing_deg : NAN;
+  };
+  EXPECT_GT(departure(0), 30.0) << "the mean over the edge turns with the walk";
+  EXPECT_NEAR(departure(0.35), 0.0, 3.0) << "the first 0.35 s went straight on";
+}
+
 // Where the recording stops is where the user stands when they ask for the way home: it becomes
 // a node of its own, linked to the last one with the rotation tracked since.
 TEST_F(PlaceGraphEdges, TheEndOfARecordingIsANodeOfItsOwn) {
