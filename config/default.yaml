@@ -267,7 +267,12 @@ guide:
                           # (home point-to-point 202). Open-loop, seed 200 (sim run --scenario
                           # spot), views taken for the spot within 0.5 m / 1-2 m / 2-3 m off:
                           # the median alone home 62/30/24 %, office-loop 78/66/61 %; with 12°
-                          # and 0.2, 44/0/0 % and 58/8/1 %; 0: off [0, 180]
+                          # and 0.2, 44/0/0 % and 58/8/1 %. 12 with share 0.15, fresh seeds
+                          # 200-203: 30 of 36 against 29 (home point-to-point 202 home 0.08 m
+                          # out, office-loop replay 201 won), but atrium point-to-point 202
+                          # "arrived" by it 2.20 m out: walking straight at the spot the
+                          # landmarks ahead and behind keep their bearings, and 2.7-2.2 m off
+                          # the 80th percentile was 6-10°. Not adopted; 0: off [0, 180]
   arrive_spot_share: 0.2  # [0, 1]
   arrive_spot_max_gap_s: 2.5  # ... only where the goal's nearest neighbour was made within this
                           # of it (in mezzanine's halls the nodes are 4-6 s apart, and 10 % of
