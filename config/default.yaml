@@ -32,12 +32,18 @@ graph:
                           # homing 100's map the ways back's error falls from a median of 9.5°
                           # (max 33°) to 5.7° (max 22°), yet home's tuning seeds give 3 of 9
                           # against 4 (point-to-point 100 lost 3.1 m out; homing's node
-                          # accuracy 0.36/0.26/0.77 -> 0.48/0.59/0.53, none home): not adopted
-                          # [0, 180]
+                          # accuracy 0.36/0.26/0.77 -> 0.48/0.59/0.53, none home): not adopted.
+                          # 180 (always straight behind: through the door the walk came in by,
+                          # not along the chord into its jamb), home seeds 110-113: 6 of 12
+                          # against 8 (homing 111, point-to-point 110 and 111 lost): not
+                          # adopted [0, 180]
   departure_lead_s: 0     # an edge's departure bearing: the mean heading walked over this long
                           # after the source node was made (a walk that turns before the next
                           # node has its mean heading along the chord, across a door's jamb or
-                          # a table); 0: over the whole edge [0, 60]
+                          # a table); 0: over the whole edge. 1 s, home seeds 110-113: 4 of
+                          # 12 against 8 (every replay lost, rotation p95 20.5° against 10.2°;
+                          # the way back is still turned from it as from the mean): not
+                          # adopted [0, 60]
   new_node_turn_deg: 0    # a new node once the body has turned this far from the last node's
                           # frame: in a hall a turn barely changes the view, and an edge round
                           # a corner led along its chord, across what the walk went round
@@ -258,8 +264,8 @@ guide:
                           # (9 s, 14 s against 20 s, 0.3-0.6 m out); not adopted until measured
                           # where arrival went wrong (mezzanine: "arrived" 2.3 m out) [0, 60]
   arrive_spot_p80_deg: 0  # ... or on arrive_frames frames in a row on the goal's spot by a
-                          # stricter test, the estimate on the goal or a neighbour of it (the
-                          # belief on the goal itself whatever it is, no edge wait): median
+                          # stricter test, the estimate on the goal (the belief on the goal
+                          # itself whatever it is, no edge wait): median
                           # parallax within arrive_parallax_deg, the 80th percentile within
                           # this, at least arrive_spot_share of the goal's features matched.
                           # At a doorway goal walked through three times while recording, the
@@ -268,11 +274,13 @@ guide:
                           # spot), views taken for the spot within 0.5 m / 1-2 m / 2-3 m off:
                           # the median alone home 62/30/24 %, office-loop 78/66/61 %; with 12°
                           # and 0.2, 44/0/0 % and 58/8/1 %. 12 with share 0.15, fresh seeds
-                          # 200-203: 30 of 36 against 29 (home point-to-point 202 home 0.08 m
-                          # out, office-loop replay 201 won), but atrium point-to-point 202
-                          # "arrived" by it 2.20 m out: walking straight at the spot the
-                          # landmarks ahead and behind keep their bearings, and 2.7-2.2 m off
-                          # the 80th percentile was 6-10°. Not adopted; 0: off [0, 180]
+                          # 200-203, the estimate on the goal or a neighbour (ddfb5ea): 30 of
+                          # 36 against 29 (home point-to-point 202 home 0.08 m out,
+                          # office-loop replay 201 won), but atrium point-to-point 202
+                          # "arrived" by it 2.20 m out, the estimate on the neighbour: walking
+                          # straight at the spot the landmarks ahead and behind keep their
+                          # bearings, and 2.7-2.2 m off the 80th percentile was 6-10°. Not
+                          # adopted; 0: off [0, 180]
   arrive_spot_share: 0.2  # [0, 1]
   arrive_spot_max_gap_s: 2.5  # ... only where the goal's nearest neighbour was made within this
                           # of it (in mezzanine's halls the nodes are 4-6 s apart, and 10 % of

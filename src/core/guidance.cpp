@@ -542,7 +542,7 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
     out.arrived_by = ArrivalRule::Flip;
     return out;
   }
-  if (spotArrival(obs, est, ring, out) && ring_s_ >= ring_wait_s_) {
+  if (spotArrival(obs, est) && ring_s_ >= ring_wait_s_) {
     out.cue.kind = CueKind::Arrived;
     out.arrived_by = ArrivalRule::Spot;
     return out;
@@ -774,29 +774,29 @@ bool Guide::holdWayOn(uint32_t node, size_t hops, double gamma, const Rotation& 
   return false;
 }
 
-bool Guide::spotArrival(const FeatureSet& obs, const FilterEstimate& est, bool ring,
-                        GuideStep& out) {
+bool Guide::spotArrival(const FeatureSet& obs, const FilterEstimate& est) {
   // On the goal's spot by the stricter test (guide.arrive_spot_p80_deg), with the estimate on
-  // the goal or a neighbour: beside a doorway goal that the recording walked through three
-  // times, the belief spread over the nodes made there (0.33-0.41 on the goal while the person
-  // stood on its spot, the estimate on the goal for 0.6 s), and neither the belief nor the edge
-  // wait let the frames count (home point-to-point 202). Where the goal's nearest neighbour is
+  // the goal: beside a doorway goal that the recording walked through three times, the belief
+  // spread over the nodes made there (0.33-0.41 on the goal while the person stood on its spot,
+  // the estimate on the goal for 0.6 s), and neither the belief nor the edge wait let the
+  // frames count (home point-to-point 202). (Not on a neighbour: walking straight at the spot
+  // the landmarks ahead and behind keep their bearings, and 2.7-2.2 m off, the estimate on the
+  // neighbour, the 80th percentile was 6-10°: atrium point-to-point 202.) Where the goal's
+  // nearest neighbour is
   // a walk of at most arrive_spot_max_gap_s away: nodes made that close together mean a view
   // that changes within a step, where the parallax tells the spot from a metre off; in a hall
   // the nodes are 4-6 s apart, and the view 2-3 m off passes the test one time in three.
   const double gap = t_.guide.arrive_spot_max_gap_s;
-  if (t_.guide.arrive_spot_p80_deg <= 0 || t_.guide.arrive_parallax_deg <= 0 || !ring ||
+  if (t_.guide.arrive_spot_p80_deg <= 0 || t_.guide.arrive_parallax_deg <= 0 || est.node != goal_ ||
       goal_gap_s_ < 0 || goal_gap_s_ > gap || est.confidence < t_.guide.arrive_confidence) {
     spot_frames_ = 0;
     return false;
   }
   // (Matched again, as the probe matches: the filter's matches to its MAP node are checked
-  // against the tracked rotation, and a neighbour's are not the goal's.)
+  // against the tracked rotation.)
   const FeatureSet& goal = g_.node(goal_).features;
   matchFeatures(obs, goal, static_cast<float>(t_.features.ratio), goal_matches_);
   const Homing v = homingTo(obs, goal_, goal_matches_);
-  if (est.node != goal_ && comparedView(v))
-    out.goal_parallax_deg = v.parallax_deg, out.goal_parallax_p80_deg = v.parallax_p80_deg;
   const double share = static_cast<double>(goal_matches_.size()) /
                        static_cast<double>(std::max<size_t>(1, goal.size()));
   // (Not while a look found the view still: held at a wall beside the goal is not on it.)

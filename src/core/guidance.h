@@ -268,7 +268,7 @@ class Guide {
   void setGoal(uint32_t goal);
   // guide.arrive_sparse_s: counts a frame on the goal at its spot into this stay, and says
   // whether the stay has now arrived.
-  bool spotArrival(const FeatureSet& obs, const FilterEstimate& est, bool ring, GuideStep& out);
+  bool spotArrival(const FeatureSet& obs, const FilterEstimate& est);
   bool sparseArrival(const Homing& goal_view, double confidence);
   // The recording's time from `from` to `to` along the fewest-hops path.
   double recordedTime(uint32_t from, uint32_t to) const;

@@ -200,8 +200,8 @@ struct Tuning {
     // them does not break the run of frames at the spot.
     double arrive_near_gap_s = 1.5;
     // ... or on arrive_frames frames in a row on the goal's spot by a stricter test, with the
-    // estimate on the goal or a neighbour of it (filter confidence at arrive_confidence, the
-    // belief on the goal itself whatever it is, no edge wait): the median parallax within
+    // estimate on the goal (filter confidence at arrive_confidence, the belief on the goal
+    // itself whatever it is, no edge wait): the median parallax within
     // arrive_parallax_deg, the 80th percentile within this, and at least arrive_spot_share of
     // the goal's features matched; only where the goal's nearest neighbour was made at most
     // arrive_spot_max_gap_s from it. Over the open-loop probe's views (sim run --scenario

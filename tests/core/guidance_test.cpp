@@ -1870,41 +1870,50 @@ TEST_F(ChainGraph, ArrivesOnFramesAtTheSpotNotInARowWhenAsked) {
   EXPECT_EQ(walk(5, two_off, 10u, 2), 0) << "held";
 }
 
-// With the estimate on a neighbour of the goal (node 9, made 3 s after it: not a close one, and
-// the belief on it rather than on the goal), a view whose part shared with the goal's is on the
-// goal's spot says "arrived" with guide.arrive_spot_p80_deg, by the stricter test (the 80th
-// percentile of the parallax within it too), where the goal's nearest neighbour was made within
-// guide.arrive_spot_max_gap_s of it. A view whose near landmarks moved (the median within the
-// gate, the 80th percentile not) is not the spot.
-TEST_F(ChainGraph, ArrivesOnTheGoalsSpotFromANeighbourWhenAsked) {
+// With guide.arrive_spot_p80_deg, five frames on the goal's spot by the stricter test (the 80th
+// percentile of the parallax within it too, a share of the goal's features matched) say
+// "arrived" with the estimate on the goal, before the edge wait (here 3 s) that the other rules
+// keep, where the goal's nearest neighbour was made within guide.arrive_spot_max_gap_s of it. A
+// view whose near landmarks moved (the median within the gate, the 80th percentile not) is not
+// the spot; nor is the goal's spot seen with the estimate on a neighbour.
+TEST_F(ChainGraph, ArrivesOnTheGoalsSpotBeforeTheWaitWhenAsked) {
   tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
   tuning.guide.arrive_dwell_s = 0;
-  auto walk = [&](double p80_deg, double max_gap_s, double near_sweep_deg) {
+  tuning.guide.arrive_edge_share = 1;  // 3 s from the goal to its neighbours: 30 frames
+  tuning.guide.blocked_s = 0;          // (the views repeat: no look for a still view)
+  // The frame (from 1) it said "arrived" on and by which rule; 0 if it did not in 20 frames.
+  auto walk = [&](double p80_deg, double max_gap_s, double near_sweep_deg, bool beside,
+                  ArrivalRule& by) {
     tuning.guide.arrive_spot_p80_deg = p80_deg;
     tuning.guide.arrive_spot_max_gap_s = max_gap_s;
     std::mt19937 rng(41);
     Guide g(*graph, rig, tuning);
+    by = ArrivalRule::None;
     if (approachGoal8(g, rng)) return -1;
-    int on_nine = 0;
-    for (int i = 0; i < 30; ++i) {
-      FeatureSet goal_part = revisit(places[8], rng, 0.35);
-      if (near_sweep_deg > 0) goal_part = nearSwept(goal_part, rig, near_sweep_deg);
-      const GuideStep st = g.step(joined(revisit(places[9], rng, 0.8), goal_part), 0.1);
-      on_nine += st.node == 9u;
+    int on_node = 0;
+    const uint32_t node = beside ? 9u : 8u;
+    for (int i = 0; i < 20; ++i) {
+      FeatureSet view = revisit(places[8], rng, beside ? 0.35 : 0.7);
+      if (near_sweep_deg > 0) view = nearSwept(view, rig, near_sweep_deg);
+      if (beside) view = joined(revisit(places[9], rng, 0.8), view);
+      const GuideStep st = g.step(view, 0.1);
+      on_node += st.node == node;
       if (st.cue.kind == CueKind::Arrived) {
-        EXPECT_EQ(st.arrived_by, ArrivalRule::Spot) << arrivalRuleName(st.arrived_by);
-        EXPECT_GE(on_nine, i) << "the estimate must stay on node 9 in this test";
-        EXPECT_GE(st.goal_parallax_p80_deg, 0) << "the goal's view was compared";
+        by = st.arrived_by;
+        EXPECT_GE(on_node, i) << "the estimate must stay on node " << node << " in this test";
         return i + 1;
       }
     }
-    EXPECT_GE(on_nine, 28) << "the estimate must stay on node 9 in this test";
+    EXPECT_GE(on_node, 18) << "the estimate must stay on node " << node << " in this test";
     return 0;
   };
-  EXPECT_EQ(walk(0, 5, 0), 0) << "off: the estimate is not on the goal";
-  EXPECT_EQ(walk(12, 5, 0), 5) << "five frames at the goal's spot";
-  EXPECT_EQ(walk(12, 5, 30), 0) << "the near landmarks moved: not the spot";
-  EXPECT_EQ(walk(12, 2, 0), 0) << "the goal's neighbours were made 3 s from it: a hall's spacing";
+  ArrivalRule by;
+  EXPECT_EQ(walk(0, 5, 0, false, by), 0) << "off: the edge wait holds it";
+  EXPECT_EQ(walk(12, 5, 0, false, by), 5) << "five frames at the goal's spot";
+  EXPECT_EQ(by, ArrivalRule::Spot) << arrivalRuleName(by);
+  EXPECT_EQ(walk(12, 5, 30, false, by), 0) << "the near landmarks moved: not the spot";
+  EXPECT_EQ(walk(12, 2, 0, false, by), 0) << "the goal's neighbours were made 3 s from it";
+  EXPECT_EQ(walk(12, 5, 0, true, by), 0) << "the estimate on a neighbour";
 }
 
 // A view of the goal too thin to compare with the goal's (under homing_min_matches matches) counts
