@@ -423,6 +423,40 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     return rep;
   }
 
+  // The open-loop probes (heading, spot): a pose `d0` to `d0 + span` metres off a node's spot in
+  // a random direction, at least 0.25 m from any wall (and, with in_sight, in sight of the spot);
+  // false after 50 tries.
+  auto offSpot = [&world](sim::Vec2 spot, double d0, double span, bool in_sight,
+                          std::mt19937_64& rng, sim::Vec2& p, double& d) {
+    std::uniform_real_distribution<double> U(0, 1);
+    for (int tries = 0; tries < 50; ++tries) {
+      d = d0 + span * U(rng);
+      const double a = 2 * M_PI * U(rng);
+      p = {spot.x + d * std::cos(a), spot.y + d * std::sin(a)};
+      if (sim::wallClearance(world, p) >= 0.25 &&
+          (!in_sight || !sim::segmentHitsWall(world, spot, p)))
+        return true;
+    }
+    return false;
+  };
+  // ... and its report: the rig's figures, and `body` after the probes' count.
+  auto probeReport = [&](const char* name, size_t probes,
+                         const std::string& body) -> Result<ScenarioReport> {
+    ScenarioReport rep;
+    rep.nodes = graph.activeCount();
+    rep.antisym = rig.antisymmetry_error_deg;
+    rep.circular = rig.circular_error_deg;
+    rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    rep.json = "{\"world\": \"" + world.name + "\", \"scenario\": \"" + name +
+               "\", \"seed\": " + std::to_string(seed) + ", \"probes\": " + std::to_string(probes) +
+               body + "}\n";
+    const std::string rp = (fs::path(spec.out) / "report.json").string();
+    std::ofstream f(rp);
+    f << rep.json;
+    if (!f.flush()) return makeError(rp + ": write failed");
+    return rep;
+  };
+
   if (scenario == "heading") {
     // Open-loop probe of the reactive heading: from --starts random poses around each node's
     // true spot (0.3-3 m off, in sight of it, clear of walls, facing anywhere), the view is
@@ -448,14 +482,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       for (size_t k = 0; k < spec.starts; ++k) {
         sim::Vec2 p{};
         double d = 0;
-        bool ok = false;
-        for (int tries = 0; tries < 50 && !ok; ++tries) {
-          d = 0.3 + 2.7 * U(rng);
-          const double a = 2 * M_PI * U(rng);
-          p = {spot.x + d * std::cos(a), spot.y + d * std::sin(a)};
-          ok = sim::wallClearance(world, p) >= 0.25 && !sim::segmentHitsWall(world, spot, p);
-        }
-        if (!ok) continue;
+        if (!offSpot(spot, 0.3, 2.7, true, rng, p, d)) continue;
         const double yaw = 2 * M_PI * U(rng);
         ss.pose = {p.x, p.y, yaw, 0};
         ss.yaw_rate_rad_s = 0;
@@ -543,20 +570,8 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         }
       js += "}";
     }
-    ScenarioReport rep;
-    rep.nodes = graph.activeCount();
-    rep.antisym = rig.antisymmetry_error_deg;
-    rep.circular = rig.circular_error_deg;
-    rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    rep.json = "{\"world\": \"" + world.name +
-               "\", \"scenario\": \"heading\", \"seed\": " + std::to_string(seed) +
-               ", \"probes\": " + std::to_string(probes) +
-               ", \"gamma_error_deg\": " + gamma_err.json() + ",\n" + js + "}\n";
-    const std::string rp = (fs::path(spec.out) / "report.json").string();
-    std::ofstream f(rp);
-    f << rep.json;
-    if (!f.flush()) return makeError(rp + ": write failed");
-    return rep;
+    return probeReport("heading", probes,
+                       ", \"gamma_error_deg\": " + gamma_err.json() + ",\n" + js);
   }
 
   if (scenario == "spot") {
@@ -584,14 +599,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       for (size_t k = 0; k < spec.starts; ++k) {
         sim::Vec2 p{};
         double d = 0;
-        bool ok = false;
-        for (int tries = 0; tries < 50 && !ok; ++tries) {
-          d = edges[kDist] * U(rng);
-          const double a = 2 * M_PI * U(rng);
-          p = {spot.x + d * std::cos(a), spot.y + d * std::sin(a)};
-          ok = sim::wallClearance(world, p) >= 0.25;
-        }
-        if (!ok) continue;
+        if (!offSpot(spot, 0, edges[kDist], false, rng, p, d)) continue;
         const bool wall = sim::segmentHitsWall(world, spot, p);
         const double yaw = 2 * M_PI * U(rng);
         ss.pose = {p.x, p.y, yaw, 0};
@@ -648,21 +656,9 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
                        b.tries ? 100.0 * b.on / b.tries : 0.0, b.par.pct(0.5), b.p80.pct(0.5),
                        b.share.pct(0.5));
       }
-    ScenarioReport rep;
-    rep.nodes = graph.activeCount();
-    rep.antisym = rig.antisymmetry_error_deg;
-    rep.circular = rig.circular_error_deg;
-    rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    rep.json = "{\"world\": \"" + world.name +
-               "\", \"scenario\": \"spot\", \"seed\": " + std::to_string(seed) +
-               ", \"probes\": " + std::to_string(probes) +
-               ", \"gate_deg\": " + std::to_string(tuning.guide.arrive_parallax_deg) + ",\n" + js +
-               "}\n";
-    const std::string rp = (fs::path(spec.out) / "report.json").string();
-    std::ofstream f(rp);
-    f << rep.json;
-    if (!f.flush()) return makeError(rp + ": write failed");
-    return rep;
+    return probeReport(
+        "spot", probes,
+        ", \"gate_deg\": " + std::to_string(tuning.guide.arrive_parallax_deg) + ",\n" + js);
   }
 
   // 3. Scenario: start pose and goal node.
