@@ -753,7 +753,9 @@ TEST_F(ChainGraph, HoldsTheWayOnThroughAFallBackOfOneHop) {
       held += s.held_way;
     }
     ASSERT_GE(on2, 12) << "hold " << hold;
-    if (hold == 0) EXPECT_EQ(held, 0);
+    if (hold == 0) {
+      EXPECT_EQ(held, 0);
+    }
     // Longer than the hold on node 2: its own way on, toward node 3 straight ahead.
     EXPECT_FALSE(s.held_way) << "hold " << hold;
     EXPECT_EQ(s.next, 3u);
