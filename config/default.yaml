@@ -263,7 +263,7 @@ guide:
                           # tuning seeds 100-102: 20 of 27 either way, two home arrivals sooner
                           # (9 s, 14 s against 20 s, 0.3-0.6 m out); not adopted until measured
                           # where arrival went wrong (mezzanine: "arrived" 2.3 m out) [0, 60]
-  arrive_spot_p80_deg: 0  # ... or on arrive_frames frames in a row on the goal's spot by a
+  arrive_spot_p80_deg: 12 # ... or on arrive_frames frames in a row on the goal's spot by a
                           # stricter test, the estimate on the goal (the belief on the goal
                           # itself whatever it is, no edge wait): median
                           # parallax within arrive_parallax_deg, the 80th percentile within
@@ -280,8 +280,13 @@ guide:
                           # "arrived" by it 2.20 m out, the estimate on the neighbour: walking
                           # straight at the spot the landmarks ahead and behind keep their
                           # bearings, and 2.7-2.2 m off the 80th percentile was 6-10°. Not
-                          # adopted; 0: off [0, 180]
-  arrive_spot_share: 0.2  # [0, 1]
+                          # adopted. On the goal only (ffa1b5b), 12 with share 0.15: fresh
+                          # seeds 200-203 30 of 36 against 29 (home point-to-point 202 home
+                          # 0.08 m out, nothing else changed; 11 runs "arrived" by it, each
+                          # where another rule would have, 0.08-1.94 m out); mezzanine homings
+                          # 101-108 as before (101, 102, 106, 107 home). Adopted; 0: off
+                          # [0, 180]
+  arrive_spot_share: 0.15 # [0, 1]
   arrive_spot_max_gap_s: 2.5  # ... only where the goal's nearest neighbour was made within this
                           # of it (in mezzanine's halls the nodes are 4-6 s apart, and 10 % of
                           # the views 2-3 m off pass the test) [0, 600]
