@@ -781,11 +781,11 @@ bool Guide::spotArrival(const FeatureSet& obs, const FilterEstimate& est) {
   // the estimate on the goal for 0.6 s), and neither the belief nor the edge wait let the
   // frames count (home point-to-point 202). (Not on a neighbour: walking straight at the spot
   // the landmarks ahead and behind keep their bearings, and 2.7-2.2 m off, the estimate on the
-  // neighbour, the 80th percentile was 6-10°: atrium point-to-point 202.) Where the goal's
-  // nearest neighbour is
-  // a walk of at most arrive_spot_max_gap_s away: nodes made that close together mean a view
-  // that changes within a step, where the parallax tells the spot from a metre off; in a hall
-  // the nodes are 4-6 s apart, and the view 2-3 m off passes the test one time in three.
+  // neighbour, the 80th percentile was 6-10°: atrium point-to-point 202.) Only where the goal's
+  // nearest neighbour is a walk of at most arrive_spot_max_gap_s away: nodes made that close
+  // together mean a view that changes within a step, where the parallax tells the spot from a
+  // metre off; in mezzanine's halls the nodes are 4-6 s apart, and a fifth of the views 2-3 m
+  // off pass the test.
   const double gap = t_.guide.arrive_spot_max_gap_s;
   if (t_.guide.arrive_spot_p80_deg <= 0 || t_.guide.arrive_parallax_deg <= 0 || est.node != goal_ ||
       goal_gap_s_ < 0 || goal_gap_s_ > gap || est.confidence < t_.guide.arrive_confidence) {

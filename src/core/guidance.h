@@ -224,10 +224,9 @@ class Guide {
   int dwell_frames_ = 0;                       // this stay's frames near enough (dwell rule)
   double clock_s_ = 0;                         // time guided so far
   double goal_around_s_ = 0;  // how long the estimate or the belief has been on the goal
-  double arrive_wait_s_ = 0;
-  double goal_gap_s_ = -1;  // the recording's time from the goal to its nearest neighbour
-  int spot_frames_ = 0;  // frames in a row on the goal's spot by guide.arrive_spot_p80_deg  // ...
-                         // before any rule may say "arrived" (guide.arrive_edge_share)
+  double arrive_wait_s_ = 0;  // ... before any rule may say "arrived" (guide.arrive_edge_share)
+  double goal_gap_s_ = -1;    // the recording's time from the goal to its nearest neighbour
+  int spot_frames_ = 0;       // frames in a row on the goal's spot (guide.arrive_spot_p80_deg)
   // Since the estimate was last two hops or more from the goal (on ring_from_), and the wait
   // that asks for before "arrived" (guide.arrive_ring_share).
   double ring_s_ = 0, ring_wait_s_ = 0;
@@ -266,9 +265,11 @@ class Guide {
   bool flipArrival(const FeatureSet& obs, uint32_t node, const Homing& goal_view, GuideStep& out);
   // A new walk to goal: clears what start and startLost share (clock, arrival, blocked, tracking).
   void setGoal(uint32_t goal);
+  // guide.arrive_spot_p80_deg: counts a frame on the goal's spot by the stricter test into the
+  // run, and says whether the run has now arrived.
+  bool spotArrival(const FeatureSet& obs, const FilterEstimate& est);
   // guide.arrive_sparse_s: counts a frame on the goal at its spot into this stay, and says
   // whether the stay has now arrived.
-  bool spotArrival(const FeatureSet& obs, const FilterEstimate& est);
   bool sparseArrival(const Homing& goal_view, double confidence);
   // The recording's time from `from` to `to` along the fewest-hops path.
   double recordedTime(uint32_t from, uint32_t to) const;
