@@ -138,6 +138,16 @@ filter:
                           # the kitchen door; point-to-point 100 and replay 102 lost, node
                           # accuracy 0.92 -> 0.29, 0.90 -> 0.28). 60: home 3 of 9 (homing
                           # 100 "arrived" 4.2 m out). Not adopted [0, 180]
+  global_verify_deg: 0    # the global check's candidates count only by their matches within
+                          # this of the rotation the tracked γ predicts for them (carried
+                          # through any number of hops; tracked γ and the node frames are fixed
+                          # to the ground, so it holds where the estimate is wrong): home homing
+                          # 201 walked into the study, never recorded, and the estimate jumped
+                          # seven hops to a living room node on 34 matches 78° off; 0: off
+                          # [0, 180]
+  global_verify_hop_deg: 0  # ... plus this much per hop carried over (each edge's frame
+                          # rotation was measured while recording: in home, 14 hops from the
+                          # tracked node, the chain was 38° off) [0, 90]
 guide:
   smoothing_s: 0.8        # cue direction time constant [0, 10]
   hysteresis_deg: 12      # belt moves to another motor only past this [0, 90]

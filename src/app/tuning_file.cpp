@@ -67,6 +67,9 @@ core::Tuning read(config::Reader& r) {
     t.filter.advance_bias = s->number("advance_bias", 0, 5, t.filter.advance_bias);
     t.filter.verify_bin_deg = s->number("verify_bin_deg", 0, 45, t.filter.verify_bin_deg);
     t.filter.verify_track_deg = s->number("verify_track_deg", 0, 180, t.filter.verify_track_deg);
+    t.filter.global_verify_deg = s->number("global_verify_deg", 0, 180, t.filter.global_verify_deg);
+    t.filter.global_verify_hop_deg =
+        s->number("global_verify_hop_deg", 0, 90, t.filter.global_verify_hop_deg);
   }
   if (auto s = r.optionalChild("guide")) {
     t.guide.smoothing_s = s->number("smoothing_s", 0, 10, t.guide.smoothing_s);

@@ -43,6 +43,7 @@ NodeFilter::NodeFilter(const PlaceGraph& g, const Tuning& t) : g_(g), t_(t) {
   scores_.reserve(t.graph.max_nodes);
   map_matches_.reserve(t.features.per_camera * 16);
   pred_rot_.assign(t.graph.max_nodes, 0.0);
+  pred_hops_.assign(t.graph.max_nodes, 0);
   pred_stamp_.assign(t.graph.max_nodes, 0);
   bfs_.reserve(t.graph.max_nodes);
   bfs_hops_.reserve(t.graph.max_nodes);
@@ -52,11 +53,13 @@ void NodeFilter::predictRotations() {
   // One BFS from the tracked node over the edges with a known frame rotation, up to a few hops
   // past the window (the window is centred on the estimate, which may have moved on from it).
   if (pred_node_ >= g_.size() || !g_.node(pred_node_).active()) return;
-  const int limit = t_.filter.neighbourhood_hops + 3;
+  // (The global check's candidates may lie anywhere: with global_verify_deg, the whole graph.)
+  const int limit = verify_global_ ? static_cast<int>(g_.size()) : t_.filter.neighbourhood_hops + 3;
   bfs_.clear();
   bfs_.push_back(pred_node_);
   pred_stamp_[pred_node_] = stamp_;
   pred_rot_[pred_node_] = 0;
+  pred_hops_[pred_node_] = 0;
   bfs_hops_.clear();
   bfs_hops_.push_back(0);
   for (size_t k = 0; k < bfs_.size(); ++k) {
@@ -67,6 +70,7 @@ void NodeFilter::predictRotations() {
         continue;
       pred_stamp_[e.to] = stamp_;
       pred_rot_[e.to] = pred_rot_[v] + e.frame_rotation_deg;  // yaw(to) − yaw(pred_node_)
+      pred_hops_[e.to] = bfs_hops_[k] + 1;
       bfs_.push_back(e.to);
       bfs_hops_.push_back(bfs_hops_[k] + 1);
     }
@@ -174,7 +178,9 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
   }
   for (uint32_t i : window_) in_window_[i] = stamp_;
   use_pred_ = !global && rig_ && t_.filter.verify_track_deg > 0 && pred_node_ != kNoNode;
-  if (use_pred_) predictRotations();
+  verify_global_ = !global && rig_ && t_.filter.global_verify_deg > 0 && pred_node_ != kNoNode &&
+                   window_.size() > widened;
+  if (use_pred_ || verify_global_) predictRotations();
   // Prediction: Gaussian over hops from every node with belief.
   const double s2 = 2 * t_.filter.transition_sigma_hops * t_.filter.transition_sigma_hops;
   for (uint32_t i : window_) prior_[i] = 0;
@@ -220,7 +226,16 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
   for (size_t k = widened; k < window_.size(); ++k) {
     const uint32_t i = window_[k];
     score(i, obs, lik_[i]);
-    const int m = scores_.back().matches;
+    int m = scores_.back().matches;
+    if (verify_global_ && m > 0 && pred_stamp_[i] == stamp_) {
+      // (Each edge's frame rotation was measured while recording, a few degrees off: the
+      // tolerance grows with the hops it was carried over.)
+      const double tol = std::min(
+          180.0, t_.filter.global_verify_deg + t_.filter.global_verify_hop_deg * pred_hops_[i]);
+      m = matchesAgreeingWith(*rig_, obs, g_.node(i).features, scratch_,
+                              wrapDeg(pred_gamma_deg_ - pred_rot_[i]), tol);
+      scores_.back().agreeing = m;
+    }
     const bool strong = m >= t_.filter.global_min_matches &&
                         m >= t_.filter.global_ratio * static_cast<double>(window_best);
     prior_[i] = strong ? top * lik_[i] : 0.0;

@@ -95,6 +95,19 @@ struct Tuning {
     // A node with no known rotation path is checked as verify_bin_deg checks, about its own
     // peak, within as much. 0: off.
     double verify_track_deg = 0;
+    // The same check for the global check's candidates alone (global_check_frames), carried
+    // through any number of hops: a candidate enters only where its matches within this of the
+    // rotation the tracked γ predicts for it meet global_min_matches and global_ratio (then it
+    // is weighed on all its matches, as without the check). Tracked γ and the node frames are
+    // both fixed to the ground, so the prediction holds wherever the person is, even when the
+    // estimate is wrong; a look-alike room's walls match under a rotation tens of degrees off
+    // (home: a study never walked matched a living room node by 34 matches under a rotation 78°
+    // off, and the estimate jumped there seven hops from the right one). A candidate with no
+    // known rotation path is weighed as without the check. 0: off.
+    double global_verify_deg = 0;
+    // ... plus this much per hop it was carried over (each edge's frame rotation was measured
+    // while recording: home, 14 hops from the tracked node, the chain was 38° off).
+    double global_verify_hop_deg = 0;
   } filter;
   struct Guide {
     double smoothing_s = 0.8;

@@ -1534,6 +1534,87 @@ TEST_F(ChainGraph, AStrongViewOfSomewhereElseOutsideTheWindowMovesTheEstimate) {
   }
 }
 
+// As above, with the view of place 9 turned by 90° (each landmark one camera on: a look-alike
+// room's walls match coherently, under a rotation far from the tracked one). The tracked rotation
+// is 0 against node 1 and every frame rotation along the chain about 0, so it predicts about 0
+// for node 9 too. With filter.global_verify_deg only the candidate's matches near that count:
+// turned, node 9 stays out; seen as recorded, it comes in as without the check. The tolerance
+// grows with the hops carried over (filter.global_verify_hop_deg): 8 hops at 10° lets 90° in.
+TEST_F(ChainGraph, AGlobalCandidateUnderAWrongRotationStaysOut) {
+  // (The chain's places share nothing, so its recording knew no frame rotation: 0 here.)
+  std::vector<Node> nodes;
+  for (uint32_t i = 0; i < graph->size(); ++i) {
+    nodes.push_back(graph->node(i));
+    for (Edge& e : nodes.back().edges) e.frame_rotation_deg = 0;
+  }
+  PlaceGraph chain(tuning, DescriptorKind::Orb);
+  chain.restore(nodes);
+  Vocabulary v(DescriptorKind::Orb, VocabularyOptions{});
+  for (uint32_t i = 0; i < chain.size(); ++i) v.addNode(i, chain.node(i).features);
+  auto turned = [](const FeatureSet& a) {
+    FeatureSet b(a.kind(), a.size());
+    for (size_t i = 0; i < a.size(); ++i) {
+      Feature f = a.feature(i);
+      f.camera = static_cast<uint8_t>((f.camera + 1) % 4);
+      b.push(f, a.descriptor(i));
+    }
+    return b;
+  };
+  struct Case {
+    double verify, per_hop;
+    bool turn, moves;
+  };
+  for (const Case c : {Case{0, 0, true, true}, Case{20, 0, true, false}, Case{20, 0, false, true},
+                       Case{20, 3, true, false}, Case{20, 10, true, true}}) {
+    Tuning t = tuning;
+    t.filter.global_check_frames = 3;
+    t.filter.global_min_matches = 60;
+    t.filter.global_verify_deg = c.verify;
+    t.filter.global_verify_hop_deg = c.per_hop;
+    std::mt19937 rng(12);
+    NodeFilter f(chain, t);
+    f.setVocabulary(&v);
+    f.setRig(&rig);
+    f.reset(1);
+    for (int k = 0; k < 6; ++k) {
+      f.setPredictedRotation(1, 0.0);
+      f.update(revisit(places[1], rng, 0.8));
+    }
+    FilterEstimate e;
+    bool relocalized = false;
+    int checked = 0;  // frames node 9 was weighed as a candidate with the check
+    for (int k = 0; k < 6; ++k) {
+      const FeatureSet a = revisit(places[9], rng, 0.7);
+      f.setPredictedRotation(1, 0.0);
+      e = f.update(joined(c.turn ? turned(a) : a, revisit(places[1], rng, 0.3)));
+      relocalized |= e.relocalized;
+      for (const auto& s : f.lastScores()) {
+        if (s.node != 9) continue;
+        if (c.verify <= 0) {
+          EXPECT_EQ(s.agreeing, -1) << "not checked";
+        } else if (s.agreeing >= 0) {
+          ++checked;
+          if (c.turn && c.moves)
+            EXPECT_GT(s.agreeing, s.matches * 9 / 10) << "within 20° + 8 x 10°";
+          else if (c.turn)
+            EXPECT_LT(s.agreeing, 5) << "90° off the prediction";
+          else
+            EXPECT_GT(s.agreeing, s.matches * 9 / 10) << "as predicted";
+        }
+      }
+    }
+    if (c.verify > 0) EXPECT_GE(checked, 1) << "node 9 was checked as a candidate";
+    if (c.moves) {
+      EXPECT_EQ(e.node, 9u) << c.verify << "+" << c.per_hop << " " << c.turn;
+      EXPECT_TRUE(relocalized);
+    } else {
+      EXPECT_LE(e.node, 5u) << c.verify << "+" << c.per_hop << " " << c.turn
+                            << ": within the window of node 1";
+      EXPECT_FALSE(relocalized);
+    }
+  }
+}
+
 // A global check that lets no candidate in leaves the update exactly as with the check off,
 // while the window moves along the walk (a candidate that was in the window a frame before
 // brings none of its belief back into the prediction).
