@@ -1594,16 +1594,17 @@ TEST_F(ChainGraph, AGlobalCandidateUnderAWrongRotationStaysOut) {
           EXPECT_EQ(s.agreeing, -1) << "not checked";
         } else if (s.agreeing >= 0) {
           ++checked;
-          if (c.turn && c.moves)
-            EXPECT_GT(s.agreeing, s.matches * 9 / 10) << "within 20° + 8 x 10°";
-          else if (c.turn)
+          if (c.turn && !c.moves) {
             EXPECT_LT(s.agreeing, 5) << "90° off the prediction";
-          else
-            EXPECT_GT(s.agreeing, s.matches * 9 / 10) << "as predicted";
+          } else {
+            EXPECT_GT(s.agreeing, s.matches * 9 / 10) << "as predicted, or within 20° + 8 x 10°";
+          }
         }
       }
     }
-    if (c.verify > 0) EXPECT_GE(checked, 1) << "node 9 was checked as a candidate";
+    if (c.verify > 0) {
+      EXPECT_GE(checked, 1) << "node 9 was checked as a candidate";
+    }
     if (c.moves) {
       EXPECT_EQ(e.node, 9u) << c.verify << "+" << c.per_hop << " " << c.turn;
       EXPECT_TRUE(relocalized);
