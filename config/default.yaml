@@ -138,16 +138,23 @@ filter:
                           # the kitchen door; point-to-point 100 and replay 102 lost, node
                           # accuracy 0.92 -> 0.29, 0.90 -> 0.28). 60: home 3 of 9 (homing
                           # 100 "arrived" 4.2 m out). Not adopted [0, 180]
-  global_verify_deg: 0    # the global check's candidates count only by their matches within
+  global_verify_deg: 20   # the global check's candidates count only by their matches within
                           # this of the rotation the tracked γ predicts for them (carried
                           # through any number of hops; tracked γ and the node frames are fixed
                           # to the ground, so it holds where the estimate is wrong): home homing
                           # 201 walked into the study, never recorded, and the estimate jumped
-                          # seven hops to a living room node on 34 matches 78° off; 0: off
-                          # [0, 180]
-  global_verify_hop_deg: 0  # ... plus this much per hop carried over (each edge's frame
+                          # seven hops to a living room node on 34 matches 78° off; 0: off.
+                          # 30 alone kept out the good jump there too (14 hops from the right
+                          # node, the chain 35° off). 20 with global_verify_hop_deg 3: fresh
+                          # seeds 200-203 (office-loop, atrium, home) 31 of 36 against 30
+                          # (home homing 201 home 0.27 m out, nothing else changed; node
+                          # accuracy mean 0.921 against 0.916); mezzanine homings 101-108 5 of 8
+                          # against 4 (108 won; 101, 102, 106, 107 home as before), but their
+                          # node accuracy median 0.67 against 0.88 (104 0.70 -> 0.27, 107 0.90
+                          # -> 0.63). Adopted by its rule [0, 180]
+  global_verify_hop_deg: 3  # ... plus this much per hop carried over (each edge's frame
                           # rotation was measured while recording: in home, 14 hops from the
-                          # tracked node, the chain was 38° off) [0, 90]
+                          # tracked node, the chain was 38° off; in atrium, 30 hops, 23°) [0, 90]
 guide:
   smoothing_s: 0.8        # cue direction time constant [0, 10]
   hysteresis_deg: 12      # belt moves to another motor only past this [0, 90]
