@@ -44,6 +44,20 @@ graph:
                           # 12 against 8 (every replay lost, rotation p95 20.5° against 10.2°;
                           # the way back is still turned from it as from the mean): not
                           # adopted [0, 60]
+  track_correct_max_s: 0  # the rotation tracked while recording is corrected toward the last
+                          # node's own measurement only within this long after the node was
+                          # made (walking on, a wall beside the walk pulls that measurement by
+                          # its parallax: mezzanine's frame rotations 4-9° off on straight
+                          # stretches of 2 s, 40° on one edge); 0: all along the edge. Open
+                          # loop, seed 200, each edge's frame rotation against the truth (|error|
+                          # median / 90th percentile / max, and the sum over the route) with 0,
+                          # 0.5 and 0.01 s: home 2.9/6.1/9.1° 28°, 2.7/5.9/7.2° 27°, 1.8/3.9/
+                          # 7.9° 24°; atrium 2.2/7.6/10.9° 54°, 1.8/5.5/7.5° 29°, 1.5/5.5/7.8°
+                          # 24°; office-loop 1.4/4.3/21.6° -49°, 1.7/5.9/13.3° -47°, 1.9/6.8/
+                          # 12.6° -30°; mezzanine 1.5/7.5/38.8° 3°, 2.5/6.5/30.6° 67°, 2.3/6.3/
+                          # 30.7° 72°. Without the correction the tracking drifts on its own (a
+                          # degree every two edges in mezzanine), and the worst edges (7-11 s
+                          # long, round a hall's corner) stay 30° off: not screened [0, 600]
   new_node_turn_deg: 0    # a new node once the body has turned this far from the last node's
                           # frame: in a hall a turn barely changes the view, and an edge round
                           # a corner led along its chord, across what the walk went round

@@ -38,6 +38,8 @@ core::Tuning read(config::Reader& r) {
     t.graph.finish_min_frames = static_cast<size_t>(
         s->integer("finish_min_frames", 0, 1000, static_cast<long>(t.graph.finish_min_frames)));
     t.graph.back_turn_deg = s->number("back_turn_deg", 0, 180, t.graph.back_turn_deg);
+    t.graph.track_correct_max_s =
+        s->number("track_correct_max_s", 0, 600, t.graph.track_correct_max_s);
     t.graph.departure_lead_s = s->number("departure_lead_s", 0, 60, t.graph.departure_lead_s);
     t.graph.new_node_turn_deg = s->number("new_node_turn_deg", 0, 180, t.graph.new_node_turn_deg);
     t.graph.new_node_turn_min_s =

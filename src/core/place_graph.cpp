@@ -152,7 +152,9 @@ bool PlaceGraph::updateTrack(const FeatureSet& obs, double t_s, const Rotation& 
   if (!stepped) {
     track_valid_ = strong;  // lost the thread: only a confident measurement picks it up
     if (strong) track_deg_ = rot.gamma_deg;
-  } else if (strong && std::fabs(wrapDeg(rot.gamma_deg - track_deg_)) <= t_.guide.gamma_gate_deg) {
+  } else if (strong && std::fabs(wrapDeg(rot.gamma_deg - track_deg_)) <= t_.guide.gamma_gate_deg &&
+             (t_.graph.track_correct_max_s <= 0 ||
+              t_s - last_made_s_ <= t_.graph.track_correct_max_s)) {
     // The same correction as guidance's tracked γ (guide.gamma_gate_deg, guide.gamma_gain).
     track_deg_ = wrapDeg(track_deg_ + t_.guide.gamma_gain * wrapDeg(rot.gamma_deg - track_deg_));
   }

@@ -45,6 +45,12 @@ struct Tuning {
     // An edge's departure bearing: the mean heading walked over this long after the source node
     // was made; 0: over the whole edge.
     double departure_lead_s = 0;
+    // The rotation tracked while recording (frame to frame) is corrected toward the last node's
+    // own measurement (guide.gamma_gate_deg, guide.gamma_gain) only within this long after the
+    // node was made, near its spot. Walking on, a wall beside the walk pulls that measurement
+    // by its parallax, and the correction pulled each edge's frame rotation with it (mezzanine:
+    // 4-9° on straight stretches of 2 s, 40° on one edge). 0: all along the edge.
+    double track_correct_max_s = 0;
     // A new node once the body has turned this far from the last node's frame: in a hall a
     // turn barely changes the view, and the edge round a corner led along its chord, across
     // what the walk went round (mezzanine: an L of 16 m round the library's reading tables).

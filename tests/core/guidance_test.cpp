@@ -586,6 +586,39 @@ TEST_F(PlaceGraphEdges, DepartureIsTheWaysFirstHeadingWhenAsked) {
   EXPECT_NEAR(departure(0.35), 0.0, 3.0) << "the first 0.35 s went straight on";
 }
 
+// Walking on from a node, its own view is pulled by the parallax of what is beside the walk;
+// here its landmarks all seem turned by 10° while the rest of the view (a new place, three times
+// as many landmarks, seen from the first frame on) keeps still, so frame to frame nothing
+// turns. Corrected toward the node's own measurement all along the edge, the tracked rotation
+// (and with it the edge's frame rotation) drifts toward the 10°; with
+// graph.track_correct_max_s only the frames soon after the node correct it, and it stays at 0.
+TEST_F(PlaceGraphEdges, TheNodesOwnPulledViewCorrectsTheTrackOnlySoonAfterItWhenAsked) {
+  auto frameRotation = [&](double max_s) {
+    tuning.graph.track_correct_max_s = max_s;
+    startAt(100, 15);
+    FeatureSet q(DescriptorKind::Orb, 600);
+    for (int k = 0; k < 3; ++k) {
+      const FeatureSet a = place(rng);
+      for (size_t i = 0; i < a.size(); ++i) q.push(a.feature(i), a.descriptor(i));
+    }
+    auto frame = [&](double turn_deg, double keep_p) {
+      FeatureSet view(DescriptorKind::Orb, p.size() + q.size());
+      addTurned(revisit(p, rng, keep_p), turn_deg, view);
+      addTurned(revisit(q, rng, 0.95), 0.0, view);
+      return view;
+    };
+    graph->observe(frame(0.0, 0.95), 0.4, rig);
+    for (int k = 0; k < 20; ++k) graph->observe(frame(10.0, 0.95), 0.5 + 0.1 * k, rig);
+    EXPECT_EQ(graph->size(), 1u) << "the node's place is still in view";
+    graph->observe(frame(10.0, 0.02), 2.5, rig);  // and then gone
+    EXPECT_EQ(graph->size(), 2u);
+    const Edge* fwd = graph->edge(0, 1);
+    return fwd ? fwd->frame_rotation_deg : NAN;
+  };
+  EXPECT_GT(std::fabs(frameRotation(0)), 7.0) << "pulled toward the node's own 10°";
+  EXPECT_NEAR(frameRotation(0.3), 0.0, 2.0) << "only the first frames corrected it";
+}
+
 // Where the recording stops is where the user stands when they ask for the way home: it becomes
 // a node of its own, linked to the last one with the rotation tracked since.
 TEST_F(PlaceGraphEdges, TheEndOfARecordingIsANodeOfItsOwn) {
