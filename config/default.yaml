@@ -152,7 +152,7 @@ filter:
                           # the kitchen door; point-to-point 100 and replay 102 lost, node
                           # accuracy 0.92 -> 0.29, 0.90 -> 0.28). 60: home 3 of 9 (homing
                           # 100 "arrived" 4.2 m out). Not adopted [0, 180]
-  global_verify_deg: 20   # the global check's candidates count only by their matches within
+  global_verify_deg: 0    # the global check's candidates count only by their matches within
                           # this of the rotation the tracked γ predicts for them (carried
                           # through any number of hops; tracked γ and the node frames are fixed
                           # to the ground, so it holds where the estimate is wrong): home homing
@@ -165,8 +165,14 @@ filter:
                           # accuracy mean 0.921 against 0.916); mezzanine homings 101-108 5 of 8
                           # against 4 (108 won; 101, 102, 106, 107 home as before), but their
                           # node accuracy median 0.67 against 0.88 (104 0.70 -> 0.27, 107 0.90
-                          # -> 0.63). Adopted by its rule [0, 180]
-  global_verify_hop_deg: 3  # ... plus this much per hop carried over (each edge's frame
+                          # -> 0.63). It met its rule, but not where the chain is wrong: in
+                          # mezzanine (seed 104) the frame rotations of a few long edges round
+                          # a hall's corner are 15-40° off, and past them the chain is 60-100°
+                          # off, so the check keeps the right node out. Seeds 1-3, all four
+                          # worlds: 23 of 36 either way (office-loop replay 1 won, mezzanine
+                          # point-to-point 3 lost), mezzanine node accuracy median 0.27 against
+                          # 0.91. Off until the chain's bad edges are known [0, 180]
+  global_verify_hop_deg: 0  # ... plus this much per hop carried over (each edge's frame
                           # rotation was measured while recording: in home, 14 hops from the
                           # tracked node, the chain was 38° off; in atrium, 30 hops, 23°) [0, 90]
 guide:
