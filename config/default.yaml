@@ -47,7 +47,7 @@ graph:
   track_correct_max_s: 0  # the rotation tracked while recording is corrected toward the last
                           # node's own measurement only within this long after the node was
                           # made (walking on, a wall beside the walk pulls that measurement by
-                          # its parallax: mezzanine's frame rotations 4-9° off on straight
+                          # its parallax; mezzanine's frame rotations were 4-9° off on straight
                           # stretches of 2 s, 40° on one edge); 0: all along the edge. Open
                           # loop, seed 200, each edge's frame rotation against the truth (|error|
                           # median / 90th percentile / max, and the sum over the route) with 0,

@@ -47,9 +47,9 @@ struct Tuning {
     double departure_lead_s = 0;
     // The rotation tracked while recording (frame to frame) is corrected toward the last node's
     // own measurement (guide.gamma_gate_deg, guide.gamma_gain) only within this long after the
-    // node was made, near its spot. Walking on, a wall beside the walk pulls that measurement
-    // by its parallax, and the correction pulled each edge's frame rotation with it (mezzanine:
-    // 4-9° on straight stretches of 2 s, 40° on one edge). 0: all along the edge.
+    // node was made, near its spot: walking on, a wall beside the walk pulls that measurement
+    // by its parallax. (Open loop it was not the main source of the edges' frame rotation
+    // errors: see config/default.yaml.) 0: all along the edge.
     double track_correct_max_s = 0;
     // A new node once the body has turned this far from the last node's frame: in a hall a
     // turn barely changes the view, and the edge round a corner led along its chord, across
@@ -109,7 +109,9 @@ struct Tuning {
     // estimate is wrong; a look-alike room's walls match under a rotation tens of degrees off
     // (home: a study never walked matched a living room node by 34 matches under a rotation 78°
     // off, and the estimate jumped there seven hops from the right one). A candidate with no
-    // known rotation path is weighed as without the check. 0: off.
+    // known rotation path is weighed as without the check. The prediction is only as good as
+    // the chain: in mezzanine it is 60-100° off past a few bad edges, and there the check kept
+    // the right node out. 0: off.
     double global_verify_deg = 0;
     // ... plus this much per hop it was carried over (each edge's frame rotation was measured
     // while recording: home, 14 hops from the tracked node, the chain was 38° off).
