@@ -46,7 +46,6 @@ NodeFilter::NodeFilter(const PlaceGraph& g, const Tuning& t) : g_(g), t_(t) {
   pred_hops_.assign(t.graph.max_nodes, 0);
   pred_stamp_.assign(t.graph.max_nodes, 0);
   bfs_.reserve(t.graph.max_nodes);
-  bfs_hops_.reserve(t.graph.max_nodes);
 }
 
 void NodeFilter::predictRotations() {
@@ -60,19 +59,16 @@ void NodeFilter::predictRotations() {
   pred_stamp_[pred_node_] = stamp_;
   pred_rot_[pred_node_] = 0;
   pred_hops_[pred_node_] = 0;
-  bfs_hops_.clear();
-  bfs_hops_.push_back(0);
   for (size_t k = 0; k < bfs_.size(); ++k) {
     const uint32_t v = bfs_[k];
-    if (bfs_hops_[k] >= limit) continue;
+    if (pred_hops_[v] >= limit) continue;
     for (const Edge& e : g_.node(v).edges) {
       if (e.to >= g_.size() || pred_stamp_[e.to] == stamp_ || std::isnan(e.frame_rotation_deg))
         continue;
       pred_stamp_[e.to] = stamp_;
       pred_rot_[e.to] = pred_rot_[v] + e.frame_rotation_deg;  // yaw(to) − yaw(pred_node_)
-      pred_hops_[e.to] = bfs_hops_[k] + 1;
+      pred_hops_[e.to] = pred_hops_[v] + 1;
       bfs_.push_back(e.to);
-      bfs_hops_.push_back(bfs_hops_[k] + 1);
     }
   }
 }

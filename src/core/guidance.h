@@ -69,9 +69,8 @@ class NodeFilter {
   // Per node, the rotation predicted for this update (valid where pred_stamp_ == stamp_): one
   // bounded BFS from pred_node_ composing the edges' frame rotations.
   std::vector<double> pred_rot_;
-  std::vector<int> pred_hops_;  // ... and over how many hops
+  std::vector<int> pred_hops_;  // ... and over how many hops (the BFS's own depth too)
   std::vector<uint32_t> pred_stamp_, bfs_;
-  std::vector<int> bfs_hops_;
   bool use_pred_ = false;       // this update checks the matches against pred_rot_
   bool verify_global_ = false;  // ... and its global check's candidates (global_verify_deg)
   void predictRotations();

@@ -1567,7 +1567,7 @@ TEST_F(ChainGraph, AStrongViewOfSomewhereElseOutsideTheWindowMovesTheEstimate) {
   }
 }
 
-// As above, with the view of place 9 turned by 90° (each landmark one camera on: a look-alike
+// As above, with the view of place 9 turned by 90° (each landmark a camera over: a look-alike
 // room's walls match coherently, under a rotation far from the tracked one). The tracked rotation
 // is 0 against node 1 and every frame rotation along the chain about 0, so it predicts about 0
 // for node 9 too. With filter.global_verify_deg only the candidate's matches near that count:
@@ -1586,11 +1586,7 @@ TEST_F(ChainGraph, AGlobalCandidateUnderAWrongRotationStaysOut) {
   for (uint32_t i = 0; i < chain.size(); ++i) v.addNode(i, chain.node(i).features);
   auto turned = [](const FeatureSet& a) {
     FeatureSet b(a.kind(), a.size());
-    for (size_t i = 0; i < a.size(); ++i) {
-      Feature f = a.feature(i);
-      f.camera = static_cast<uint8_t>((f.camera + 1) % 4);
-      b.push(f, a.descriptor(i));
-    }
+    addTurned(a, 90.0, b);
     return b;
   };
   struct Case {
