@@ -578,4 +578,9 @@ closure:                  # loop closure and relocalization (incremental bag of 
   retrace_min_s: 3        # a walk back the way it came to where it was between this and
                           # exclude_s ago (a detour into a room and out by the same door) closes
                           # on one strong pair turned round; 0: off [0, 3600]
+  retrace_follow: false   # ... and the walk on from it is followed node by node as from a
+                          # closed loop (candidates at least retrace_min_s old): walking back
+                          # along a hall, with the one pair merged the two passes stayed apart
+                          # and the plan led out to the turn and back (home homing 112: 40 s to
+                          # and fro between two nodes 0.5 m apart); false: the one pair only
   relocalize_candidates: 12   # vocabulary hits a lost filter compares [1, 500]

@@ -176,8 +176,11 @@ bool LoopCloser::tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig) {
   double best_expected = std::numeric_limits<double>::quiet_NaN();
   // Each map node within 3 hops of the root (not through the new node), with the departure
   // bearing of the root's edge it is reached by.
+  // (After a retrace the old walk is seconds old: closure.retrace_follow.)
+  const double min_age =
+      follow_retrace_ && !confirming_opening ? t_.closure.retrace_min_s : t_.closure.exclude_s;
   walkOut(g, root, 3, id, [&](uint32_t v, int, double first) {
-    if (g.node(v).created_s < t_new - t_.closure.exclude_s) {
+    if (g.node(v).created_s < t_new - min_age) {
       Check c;
       // Once a node has not merged, a weak view is not enough: the walk may have left the
       // revisit (at a junction it turns off, and a view a few metres along the old walk still
@@ -365,6 +368,7 @@ bool LoopCloser::tryAlign(PlaceGraph& g, double t_s, const RigModel& rig) {
   pending_opening_ = true;
   pending_misses_ = 0;
   follow_ = kNoNode;
+  follow_retrace_ = false;  // (an opening's follow asks exclude_s again)
   recent_.clear();
   if (t_.closure.confirm_nodes == 0) {
     follow_ = pending_.back().b;
@@ -439,6 +443,12 @@ bool LoopCloser::tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigMod
   if (best == kNoNode) return false;
   mergePair(g, id, best, best_check, best_walked, best_pair_matches_, rig);
   recent_.clear();
+  if (t_.closure.retrace_follow) {
+    // The walk goes on back along the old one: followed from this pair (tryFollow).
+    follow_ = best;
+    follow_misses_ = 0;
+    follow_retrace_ = true;
+  }
   return true;
 }
 

@@ -112,6 +112,9 @@ class LoopCloser {
   std::vector<Match> scratch_, best_pair_matches_, neighbour_matches_;
   std::vector<std::pair<uint32_t, int>> near_;  // BFS scratch
   uint32_t follow_ = kNoNode;                   // map node of the last merge, while following
+  // ... and whether that follow began at a retrace (closure.retrace_follow): its candidates are
+  // the map nodes at least retrace_min_s old, not exclude_s.
+  bool follow_retrace_ = false;
   int follow_misses_ = 0;
   size_t closures_ = 0, unconfirmed_ = 0, follows_unconfirmed_ = 0;
   FollowMiss miss_;

@@ -382,6 +382,13 @@ struct Tuning {
     // A walk that turns back to where it was between retrace_min_s and exclude_s ago closes on
     // one pair (LoopCloser::tryRetrace); 0: off.
     double retrace_min_s = 3;
+    // ... and the walk on from a retrace is followed node by node as from a closed loop, its
+    // candidates the map nodes at least retrace_min_s old (not exclude_s): the walk back along a
+    // hall makes a node every metre or so beside the ones made walking out, and with only the
+    // one pair merged the two passes stayed apart, so the plan from a node of the walk back led
+    // out to the turn and back again (home homing 112: 40 s to and fro in the hall between two
+    // nodes 0.5 m apart). false: only the one pair.
+    bool retrace_follow = false;
     size_t relocalize_candidates = 12;  // vocabulary hits the lost filter looks at
   } closure;
 };

@@ -422,6 +422,46 @@ TEST(LoopCloser, ATurnBackCloseInTimeClosesOnOnePairTheWalkAgreesWith) {
   }
 }
 
+// After a turn back, the walk goes on back along the places it passed (closure.retrace_follow):
+// each node sees the place before, turned round. With the key the walk is followed from the
+// retrace's pair and each node merges into the place it saw, so the plan from the last one leads
+// straight on back; without it, the node beside the turn's pair stays apart, and the plan from
+// the last node is longer. A walk that turns off into places not seen before merges nothing more.
+TEST(LoopCloser, TheWalkBackFromARetraceIsFollowedWhenAsked) {
+  // 0: key off; 1: on; 2: on, and the walk turns off into new places after the turn back
+  for (const int variant : {0, 1, 2}) {
+    Tuning t;
+    t.closure.retrace_follow = variant != 0;
+    Walk w(t);
+    std::mt19937 rng(11);
+    const std::vector<FeatureSet> places = w.newPlaces(rng, 10, 1.0);  // nodes 0..9, 1 s apart
+    const uint32_t turn = w.add(ringRevisit(places[7], rng, 2), 10.0, 180.0);
+    ASSERT_EQ(w.merged, 1u) << "variant " << variant;  // the retrace itself, into place 7
+    EXPECT_EQ(w.events[0].from, turn);
+    uint32_t last = turn;
+    for (int p = 6; p >= 4; --p)
+      last = w.add(variant == 2 ? ringPlace(rng, 60) : ringRevisit(places[p], rng, 2),
+                   10.0 + (7 - p), 0.0);
+    if (variant == 1) {
+      ASSERT_EQ(w.merged, 4u);
+      for (size_t k = 1; k < 4; ++k) {
+        EXPECT_EQ(w.events[k].from, turn + k);
+        EXPECT_EQ(w.events[k].into, 7u - k);
+        EXPECT_NEAR(std::fabs(w.events[k].gamma_deg), 180.0, 2.0) << k;
+      }
+      EXPECT_EQ(w.g.path(w.g.resolve(last), 0).size(), 5u);  // 4, 3, 2, 1, 0
+    } else if (variant == 0) {
+      // (The retrace rule alone still takes a node three hops on from the turn, place 5, but not
+      // the one beside the turn's pair: place 6, two hops from it.)
+      EXPECT_LT(w.merged, 4u);
+      for (const auto& m : w.events) EXPECT_NE(m.from, turn + 1);
+      EXPECT_GT(w.g.path(w.g.resolve(last), 0).size(), 5u);
+    } else {
+      EXPECT_EQ(w.merged, 1u);
+    }
+  }
+}
+
 // Twelve places 10 s apart, then places 2..6 again from t = 130 s, straight on: one loop closes
 // (the test asserts it), and the walk is being followed. add() goes on 10 s after the last node.
 struct Following {
