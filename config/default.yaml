@@ -582,5 +582,10 @@ closure:                  # loop closure and relocalization (incremental bag of 
                           # closed loop (candidates at least retrace_min_s old): walking back
                           # along a hall, with the one pair merged the two passes stayed apart
                           # and the plan led out to the turn and back (home homing 112: 40 s to
-                          # and fro between two nodes 0.5 m apart); false: the one pair only
+                          # and fro between two nodes 0.5 m apart); false: the one pair only.
+                          # True, home tuning seeds 200-203 and 110-113 (office-loop, atrium and
+                          # mezzanine tuning maps have no merge, so no run of theirs changes):
+                          # 16 of 24 either way (homing 201 won, point-to-point 203 lost: held
+                          # west of the bathroom's door, then the rotation 25-127° off), node
+                          # accuracy median 0.937 against 0.920, no false merge. Not adopted
   relocalize_candidates: 12   # vocabulary hits a lost filter compares [1, 500]
