@@ -199,6 +199,13 @@ guide:
                           # only after a jump: office-loop 6 of 9 (homing 100 led into a side
                           # room). Not adopted [0, 64]
   gamma_reanchor_share: 0.8  # [0.5, 1]
+  gamma_fallback_mad_deg: 0  # after 30 frames on the tracked rotation alone the node's own
+                          # measurement is taken; over 0, only once its disagreements with the
+                          # tracked one over those frames agree (median absolute deviation at
+                          # most this). Open loop over 39 traces the fallback made the rotation
+                          # better 48 times, worse 49; under a 5° deviation, better 18, worse 9
+                          # (held beside a door, the jambs' parallax pulls each measurement its
+                          # own way: home homing 112, 38° off). 0: as before [0, 180]
   homing_weight: 0        # reactive heading (Şahin) toward the next via point's view, blended
                           # with departure − γ at this weight; 0: off (not yet an improvement
                           # in the worlds) [0, 100]

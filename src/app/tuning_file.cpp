@@ -79,6 +79,8 @@ core::Tuning read(config::Reader& r) {
     t.guide.arrive_confidence = s->number("arrive_confidence", 0, 1, t.guide.arrive_confidence);
     t.guide.gamma_gate_deg = s->number("gamma_gate_deg", 1, 180, t.guide.gamma_gate_deg);
     t.guide.gamma_gain = s->number("gamma_gain", 0, 1, t.guide.gamma_gain);
+    t.guide.gamma_fallback_mad_deg =
+        s->number("gamma_fallback_mad_deg", 0, 180, t.guide.gamma_fallback_mad_deg);
     t.guide.gamma_reanchor_frames =
         static_cast<int>(s->integer("gamma_reanchor_frames", 0, 64, t.guide.gamma_reanchor_frames));
     t.guide.gamma_reanchor_share =

@@ -315,6 +315,7 @@ void Guide::setGoal(uint32_t goal) {
   innov_n_ = innov_at_ = 0;
   since_jump_ = -1;
   track_valid_ = false;
+  rejected_n_ = 0;  // (rejected_ carries on, as it always has)
   have_dir_ = false;
   arrive_frames_ = beside_frames_ = lost_frames_ = 0;
   last_node_ = came_from_ = turn_node_ = ahead_node_ = kNoNode;
@@ -466,24 +467,27 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
       reanchor(wrapDeg(meas.gamma_deg - pred), shift)) {
     gamma = wrapDeg(pred + shift);
     gamma_ok = true;
-    rejected_ = 0;
+    rejected_ = rejected_n_ = 0;
     out.gamma_source = 4;
   } else if (predicted && meas_strong &&
              std::fabs(wrapDeg(meas.gamma_deg - pred)) <= t_.guide.gamma_gate_deg) {
     gamma = wrapDeg(pred + t_.guide.gamma_gain * wrapDeg(meas.gamma_deg - pred));
     gamma_ok = true;
-    rejected_ = 0;
+    rejected_ = rejected_n_ = 0;
     out.gamma_source = 1;
-  } else if (predicted && (rejected_ < 30 || !meas_ok)) {
-    // The node disagrees (parallax, a wrong peak): trust the prediction for a while.
+  } else if (predicted && (rejected_ < 30 || !meas_ok ||
+                           (t_.guide.gamma_fallback_mad_deg > 0 && !rejectionsAgree()))) {
+    // The node disagrees (parallax, a wrong peak): trust the prediction for a while (and,
+    // with guide.gamma_fallback_mad_deg, until the node's disagreements agree with each other).
     gamma = wrapDeg(pred);
     gamma_ok = true;
     ++rejected_;
+    if (meas_ok) rejected_innov_[rejected_n_++ % kMaxRejected] = wrapDeg(meas.gamma_deg - pred);
     out.gamma_source = 2;
   } else if (meas_ok) {
     gamma = meas.gamma_deg;
     gamma_ok = true;
-    rejected_ = 0;
+    rejected_ = rejected_n_ = 0;
     out.gamma_source = 3;
   }
   track_valid_ = gamma_ok;
@@ -762,6 +766,23 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   out.cue.kind = std::fabs(out.cue.direction_body_deg) > 135.0 ? CueKind::TurnAround : CueKind::Go;
   out.cue.strength = std::clamp(est.confidence, 0.3, 1.0);
   return out;
+}
+
+bool Guide::rejectionsAgree() const {
+  // The median absolute deviation of the run's disagreements (the last kMaxRejected), about
+  // their median taken on the circle (unwrapped about the first): a tracked γ that is off
+  // shows the same disagreement frame after frame; parallax beside a wall or a door jamb moves
+  // it with every step and turn.
+  const int n = std::min(rejected_n_, kMaxRejected);
+  if (n < 10) return false;
+  double d[kMaxRejected];
+  for (int i = 0; i < n; ++i) d[i] = wrapDeg(rejected_innov_[i] - rejected_innov_[0]);
+  std::nth_element(d, d + n / 2, d + n);
+  const double med = d[n / 2];
+  for (int i = 0; i < n; ++i)
+    d[i] = std::fabs(wrapDeg(rejected_innov_[i] - rejected_innov_[0]) - med);
+  std::nth_element(d, d + n / 2, d + n);
+  return d[n / 2] <= t_.guide.gamma_fallback_mad_deg;
 }
 
 bool Guide::holdWayOn(uint32_t node, size_t hops, double gamma, const Rotation& d,

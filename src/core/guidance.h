@@ -361,6 +361,12 @@ class Guide {
   double track_gamma_deg_ = 0;
   uint32_t track_node_ = kNoNode;
   int rejected_ = 0;
+  // guide.gamma_fallback_mad_deg: the disagreements of the node's measurements with the tracked
+  // γ in this run of rejections (a ring), how many; and whether they agree with each other.
+  static constexpr int kMaxRejected = 32;
+  double rejected_innov_[kMaxRejected] = {};
+  int rejected_n_ = 0;
+  bool rejectionsAgree() const;
 };
 
 // Belt mapping: intensities per motor for a direction — the nearest motor, or the two adjacent

@@ -133,6 +133,14 @@ struct Tuning {
     // wrong peak that persists (office-loop corridors). 0: off.
     int gamma_reanchor_frames = 0;
     double gamma_reanchor_share = 0.8;  // ... share of them within gamma_gate_deg of their median
+    // After 30 frames in a row on the tracked γ alone (the node's measurement outside
+    // gamma_gate_deg, or too weak), the node's measurement is taken instead; with this over 0,
+    // only once its disagreements with the tracked γ over those frames agree with each other:
+    // their median absolute deviation at most this. Open loop over 39 traces the fallback made
+    // γ better 48 times and worse 49; where the disagreements had a deviation under 5° it was
+    // better 18 times and worse 9 (held beside a door, the jambs' parallax pulled each
+    // measurement its own way: home homing 112, 38° off). 0: the fallback as before.
+    double gamma_fallback_mad_deg = 0;
     // Reactive heading (Şahin) toward the next via point's view, blended with departure − γ:
     // its weight relative to the departure bearing (0: off), and the least consistency
     // (|Σ u_ij| / pairs) and matches it needs to count.

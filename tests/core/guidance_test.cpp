@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
 #include <tuple>
@@ -452,6 +453,13 @@ class ChainGraph : public ::testing::Test {
       }
     return 0;
   }
+  // (ReanchorsTheTrackedRotationAfterAJump) The frames until γ settles after a wrong edge.
+  // `view` (when set) makes the k-th frame's view at `to` (from 1), and `fallback_at` (when set)
+  // gets the first of those frames whose γ is the node's measurement alone (0: none).
+  int framesToSettleAfterAWrongEdge(
+      const Tuning& t, uint32_t to, int frames,
+      const std::function<FeatureSet(std::mt19937&, int)>& view = nullptr,
+      int* fallback_at = nullptr) const;
   Tuning tuning;
   RigModel rig = flatRig();
   std::vector<FeatureSet> places;
@@ -2095,7 +2103,13 @@ TEST_F(ChainGraph, AFrameOnACloseNeighbourDoesNotBreakTheRunAtTheSpot) {
 // with guide.gamma_reanchor_frames the tracked γ takes it once that many agree, after a jump of
 // two hops (not after a step along one edge: a run of measurements against the tracked γ there
 // is more often a wrong peak that persists).
-TEST_F(ChainGraph, ReanchorsTheTrackedRotationAfterAJump) {
+// The chain with edge 4 -> 5's frame rotation measured 40° wrong (truly 0: the places' views
+// are not turned), guided 0..4 and then on to `to`: the frame at `to` (from 1) on which γ came
+// within 5° of the truth; -1 when it stayed 40° off for `frames` frames, -2 when γ was lost, -3
+// when the wrong rotation was not carried.
+int ChainGraph::framesToSettleAfterAWrongEdge(
+    const Tuning& t, uint32_t to, int frames,
+    const std::function<FeatureSet(std::mt19937&, int)>& view, int* fallback_at) const {
   std::vector<Node> nodes = graph->nodes();
   auto setRotation = [&](uint32_t a, uint32_t b, double deg) {
     for (Edge& e : nodes[a].edges)
@@ -2103,38 +2117,48 @@ TEST_F(ChainGraph, ReanchorsTheTrackedRotationAfterAJump) {
     for (Edge& e : nodes[b].edges)
       if (e.to == a) e.frame_rotation_deg = -deg;
   };
-  setRotation(4, 5, 40);  // truly 0: the places' views are not turned
+  setRotation(4, 5, 40);
   setRotation(5, 6, 0);
   PlaceGraph wrong(tuning, DescriptorKind::Orb);
   wrong.restore(nodes);
-  // Walks 0..4, then on to `to`; the frames at `to` until γ is within 5° of the truth (0): -1
-  // when it stayed 40° off for 20 frames, -3 when the wrong rotation was not carried.
+  Guide g(wrong, rig, t);
+  g.start(0, 11);
+  std::mt19937 rng(21);
+  for (uint32_t n : {0u, 1u, 2u, 3u, 4u})
+    for (int k = 0; k < 4; ++k) g.step(revisit(places[n], rng, 0.9), 0.1);
+  // On the way the view holds both for a moment (the rotation frame to frame needs a view
+  // shared with the last frame).
+  for (int k = 0; k < 2; ++k) {
+    const FeatureSet a = revisit(places[4], rng, 0.9), b = revisit(places[to], rng, 0.9);
+    FeatureSet both(DescriptorKind::Orb, a.size() + b.size());
+    for (const FeatureSet* v : {&a, &b})
+      for (size_t i = 0; i < v->size(); ++i) both.push(v->feature(i), v->descriptor(i));
+    g.step(both, 0.1);
+  }
+  bool carried = false;
+  if (fallback_at) *fallback_at = 0;
+  for (int k = 1; k <= frames; ++k) {
+    const GuideStep s = g.step(view ? view(rng, k) : revisit(places[to], rng, 0.9), 0.1);
+    if (s.node != to) continue;
+    if (!s.gamma_valid) return -2;
+    if (fallback_at && *fallback_at == 0 && s.gamma_source == 3) *fallback_at = k;
+    if (std::fabs(wrapDeg(s.gamma_deg + 40.0)) < 3.0) carried = true;
+    if (carried && std::fabs(s.gamma_deg) < 5.0) return k;
+  }
+  return carried ? -1 : -3;
+}
+
+// A jump of the estimate carries γ along the edges' frame rotations; one measured 40° wrong
+// (an error of the recording's tracking) leaves the tracked γ 40° off where the estimate lands,
+// whose own measurement says so on every frame. The old rule waits 30 rejected frames for it;
+// with guide.gamma_reanchor_frames the tracked γ takes it once that many agree, after a jump of
+// two hops (not after a step along one edge: a run of measurements against the tracked γ there
+// is more often a wrong peak that persists).
+TEST_F(ChainGraph, ReanchorsTheTrackedRotationAfterAJump) {
   auto framesToSettle = [&](int reanchor, uint32_t to) {
     Tuning t = tuning;
     t.guide.gamma_reanchor_frames = reanchor;
-    Guide g(wrong, rig, t);
-    g.start(0, 11);
-    std::mt19937 rng(21);
-    for (uint32_t n : {0u, 1u, 2u, 3u, 4u})
-      for (int k = 0; k < 4; ++k) g.step(revisit(places[n], rng, 0.9), 0.1);
-    // On the way the view holds both for a moment (the rotation frame to frame needs a view
-    // shared with the last frame).
-    for (int k = 0; k < 2; ++k) {
-      const FeatureSet a = revisit(places[4], rng, 0.9), b = revisit(places[to], rng, 0.9);
-      FeatureSet both(DescriptorKind::Orb, a.size() + b.size());
-      for (const FeatureSet* v : {&a, &b})
-        for (size_t i = 0; i < v->size(); ++i) both.push(v->feature(i), v->descriptor(i));
-      g.step(both, 0.1);
-    }
-    bool carried = false;
-    for (int k = 1; k <= 20; ++k) {
-      const GuideStep s = g.step(revisit(places[to], rng, 0.9), 0.1);
-      if (s.node != to) continue;
-      if (!s.gamma_valid) return -2;
-      if (std::fabs(wrapDeg(s.gamma_deg + 40.0)) < 3.0) carried = true;
-      if (carried && std::fabs(s.gamma_deg) < 5.0) return k;
-    }
-    return carried ? -1 : -3;
+    return framesToSettleAfterAWrongEdge(t, to, 20);
   };
   EXPECT_EQ(framesToSettle(0, 6), -1) << "the old rule waits 30 frames";
   const int with = framesToSettle(10, 6);
@@ -2142,4 +2166,46 @@ TEST_F(ChainGraph, ReanchorsTheTrackedRotationAfterAJump) {
   EXPECT_GE(with, 5) << "not on the first disagreeing frames";
   EXPECT_LE(with, 10);
   EXPECT_EQ(framesToSettle(10, 5), -1) << "one step along an edge does not arm it";
+}
+
+// After 30 frames on the tracked γ alone the node's measurement is taken (the 40° wrong edge
+// above, one step along it). With guide.gamma_fallback_mad_deg, only once the run's
+// disagreements agree with each other: where they all say 40°, a gate of 5° takes it on the
+// same frame as the old rule; where they swing by 40° from frame to frame, it does not.
+TEST_F(ChainGraph, FallsBackOnTheNodesRotationOnlyWhenItsDisagreementsAgree) {
+  auto framesToSettle = [&](double mad) {
+    Tuning t = tuning;
+    t.guide.gamma_fallback_mad_deg = mad;
+    return framesToSettleAfterAWrongEdge(t, 5, 45);
+  };
+  const int old_rule = framesToSettle(0);
+  EXPECT_GT(old_rule, 25) << "the old rule waits 30 rejected frames";
+  EXPECT_LE(old_rule, 33);
+  EXPECT_EQ(framesToSettle(5), old_rule) << "disagreements that agree";
+  // Parallax-like: the node's landmarks seem turned by 20° one frame and by -20° the next,
+  // while a larger set of landmarks the map never saw holds the rotation frame to frame at 0
+  // (the person stands still). The disagreements alternate between 20° and 60°.
+  std::mt19937 far_rng(5);
+  const FeatureSet far = revisit(place(far_rng), far_rng, 1.0), far2 = place(far_rng);
+  auto swinging = [&](std::mt19937& rng, int k) {
+    FeatureSet v(DescriptorKind::Orb, 600);
+    addTurned(revisit(places[5], rng, 0.9), k == 1 ? 0.0 : (k % 2 ? 20.0 : -20.0), v);
+    for (const FeatureSet* q : {&far, &far2}) {
+      const FeatureSet r = revisit(*q, rng, 0.9);
+      for (size_t i = 0; i < r.size(); ++i) v.push(r.feature(i), r.descriptor(i));
+    }
+    return v;
+  };
+  auto fallbackAt = [&](double mad) {
+    Tuning t = tuning;
+    t.guide.gamma_fallback_mad_deg = mad;
+    int at = -1;
+    framesToSettleAfterAWrongEdge(t, 5, 45, swinging, &at);
+    return at;
+  };
+  const int old_swinging = fallbackAt(0);
+  EXPECT_GT(old_swinging, 25) << "the old rule takes the swinging measurement after 30 frames";
+  EXPECT_LE(old_swinging, 33);
+  EXPECT_EQ(fallbackAt(5), 0) << "disagreements 20° apart are not taken with a 5° gate";
+  EXPECT_EQ(fallbackAt(30), old_swinging) << "... but are with a gate wider than their spread";
 }
