@@ -205,7 +205,11 @@ guide:
                           # most this). Open loop over 39 traces the fallback made the rotation
                           # better 48 times, worse 49; under a 5° deviation, better 18, worse 9
                           # (held beside a door, the jambs' parallax pulls each measurement its
-                          # own way: home homing 112, 38° off). 0: as before [0, 180]
+                          # own way: home homing 112, 38° off). 5, fresh seeds 200-203
+                          # (office-loop, atrium, home): 29 of 36 against 30 (office-loop and
+                          # atrium replays 201 won; home 5 against 8: homing 200, point-to-point
+                          # 202 and 203 lost), node accuracy mean 0.896 against 0.916. Not
+                          # adopted; 0: as before [0, 180]
   homing_weight: 0        # reactive heading (Şahin) toward the next via point's view, blended
                           # with departure − γ at this weight; 0: off (not yet an improvement
                           # in the worlds) [0, 100]
