@@ -505,6 +505,18 @@ guide:
                           # landmarks ahead − tracked rotation), the parallax of drifting
                           # sideways, which steers back onto the taught path; 0: off [0, 5]
   ahead_cone_deg: 60      # "ahead": within this of the way to go [10, 180]
+  backtrack_after_s: 0    # back out of what the map never saw: the estimated node sharing
+                          # fewer than backtrack_matches matches with the view for this long
+                          # while the belt says go (or a second of it when the filter is about
+                          # to say "lost"), the cue leads back the way the body walked since
+                          # (the reverse of its mean heading, fixed to the ground by the tracked
+                          # turning) for up to backtrack_factor times as long, or until the map
+                          # is in view again; only then "lost". Mezzanine homing 108 (tuning
+                          # seed): led 4 m into a side room off the corridor on the tracked
+                          # rotation alone, 2-6 matches with any node, then "lost" at its far
+                          # wall for 11 minutes with the door 4 m behind. 0: off [0, 600]
+  backtrack_matches: 10   # [0, 2000]
+  backtrack_factor: 1.5   # [0.1, 10]
   wall_clear_m: 0.4       # off the walls: a wall nearer than this beside the walk (the step's
                           # parallax, core::sideFlow, at walk_speed_mps) turns the cue away
                           # from it, by up to wall_turn_deg at the wall itself; walls near on

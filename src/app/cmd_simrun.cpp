@@ -777,6 +777,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           : gs.approach  ? 4
           : gs.turn_spot ? 5
           : gs.held_way  ? 6
+          : gs.backtrack ? 7
                          : 0,
           gs.moved_share, gs.retreat_parallax_deg, gs.retreat_parallax_p80_deg,
           gs.goal_parallax_p80_deg, gs.node_parallax_deg, gs.node_parallax_p80_deg,

@@ -162,6 +162,10 @@ core::Tuning read(config::Reader& r) {
     t.guide.detour_gap_s = s->number("detour_gap_s", 0, 60, t.guide.detour_gap_s);
     t.guide.ahead_gain = s->number("ahead_gain", 0, 5, t.guide.ahead_gain);
     t.guide.ahead_cone_deg = s->number("ahead_cone_deg", 10, 180, t.guide.ahead_cone_deg);
+    t.guide.backtrack_after_s = s->number("backtrack_after_s", 0, 600, t.guide.backtrack_after_s);
+    t.guide.backtrack_matches =
+        static_cast<int>(s->integer("backtrack_matches", 0, 2000, t.guide.backtrack_matches));
+    t.guide.backtrack_factor = s->number("backtrack_factor", 0.1, 10, t.guide.backtrack_factor);
     t.guide.wall_clear_m = s->number("wall_clear_m", 0, 3, t.guide.wall_clear_m);
     t.guide.wall_turn_deg = s->number("wall_turn_deg", 0, 90, t.guide.wall_turn_deg);
     t.guide.walk_speed_mps = s->number("walk_speed_mps", 0.2, 3, t.guide.walk_speed_mps);

@@ -313,6 +313,8 @@ void Guide::setGoal(uint32_t goal) {
   detour_legs_ = 0;
   window_turn_deg_ = 0;
   innov_n_ = innov_at_ = 0;
+  off_map_s_ = off_x_ = off_y_ = 0;
+  backtrack_until_s_ = -1;
   since_jump_ = -1;
   track_valid_ = false;
   rejected_n_ = 0;  // (rejected_ carries on, as it always has)
@@ -498,6 +500,7 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   rot.gamma_deg = gamma;
   out.gamma_valid = gamma_ok;
   out.gamma_deg = gamma;
+  if (t_.guide.backtrack_after_s > 0 && backtrack(dt_s, out)) return out;
   if (est.confidence < t_.filter.lost_confidence || !out.gamma_valid) {
     if (++lost_frames_ >= 5) {
       out.cue.kind = CueKind::Lost;
@@ -766,6 +769,41 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   out.cue.kind = std::fabs(out.cue.direction_body_deg) > 135.0 ? CueKind::TurnAround : CueKind::Go;
   out.cue.strength = std::clamp(est.confidence, 0.3, 1.0);
   return out;
+}
+
+bool Guide::backtrack(double dt_s, GuideStep& out) {
+  // (On the map again: guidance as before, the filter's global check finds the place.)
+  if (static_cast<int>(filter_.mapMatches().size()) >= t_.guide.backtrack_matches) {
+    off_map_s_ = off_x_ = off_y_ = 0;
+    backtrack_until_s_ = -1;
+    return false;
+  }
+  if (backtrack_until_s_ < 0) {
+    // Walking off the map: the belt said go (a direction shown, not lost) on the last frame. It
+    // leads back after backtrack_after_s of it, or sooner when the filter is about to say
+    // "lost" (a frame before it would) after a second of it.
+    if (!have_dir_) return false;
+    if (lost_frames_ == 0) {
+      off_map_s_ += dt_s;
+      off_x_ += std::cos(turned_deg_ * M_PI / 180), off_y_ += std::sin(turned_deg_ * M_PI / 180);
+    }
+    const bool losing = lost_frames_ >= 4 && off_map_s_ >= 1.0;
+    if (off_map_s_ < t_.guide.backtrack_after_s && !losing) return false;
+    if (std::hypot(off_x_, off_y_) < 1e-6) return false;  // turning on the spot: no way back
+    backtrack_deg_ = wrapDeg(std::atan2(off_y_, off_x_) * 180 / M_PI + 180.0);
+    backtrack_until_s_ = clock_s_ + t_.guide.backtrack_factor * off_map_s_;
+  }
+  if (clock_s_ > backtrack_until_s_) return false;  // led back as long: "lost" from here
+  // (Shown as it is, the ground-fixed direction kept for the smoothing after it.)
+  shown_deg_ = backtrack_deg_;
+  smooth_x_ = std::cos(backtrack_deg_ * M_PI / 180);
+  smooth_y_ = std::sin(backtrack_deg_ * M_PI / 180);
+  out.backtrack = true;
+  out.raw_direction_deg = wrapDeg(backtrack_deg_ - turned_deg_);
+  out.cue.direction_body_deg = out.raw_direction_deg;
+  out.cue.kind = std::fabs(out.cue.direction_body_deg) > 135.0 ? CueKind::TurnAround : CueKind::Go;
+  out.cue.strength = 0.5;
+  return true;
 }
 
 bool Guide::rejectionsAgree() const {

@@ -123,6 +123,7 @@ struct GuideStep {
   bool retreat = false;    // blocked: leading back to the node's own spot
   bool sidestep = false;   // blocked on the spot itself: stepping to one side
   bool detour = false;     // no step nearer the goal for a while: round an obstacle
+  bool backtrack = false;  // off the map for a while: back the way the body walked since
   bool approach = false;   // far from the node's own spot: toward it before its way on
   bool turn_spot = false;  // at a turn: toward the node's own spot before its way on
   bool held_way = false;   // the estimate fell back a hop: the way on of the node it left
@@ -275,6 +276,13 @@ class Guide {
   // The recording's time from `from` to `to` along the fewest-hops path.
   double recordedTime(uint32_t from, uint32_t to) const;
   int lost_frames_ = 0;
+  // guide.backtrack_after_s: how long the view has been off the map (the estimated node sharing
+  // under backtrack_matches with it) while the belt said go, the ground-fixed heading walked
+  // meanwhile (a sum of unit vectors), and the lead back: its direction and until when.
+  double off_map_s_ = 0, off_x_ = 0, off_y_ = 0;
+  double backtrack_deg_ = 0, backtrack_until_s_ = -1;
+  // Sets the cue (and true) while leading back out of what the map never saw.
+  bool backtrack(double dt_s, GuideStep& out);
   // γ tracking: the rotation since the previous frame (many matches, little parallax) predicts γ;
   // the node's own measurement corrects it when it agrees (see Guide::step).
   FeatureSet prev_obs_;

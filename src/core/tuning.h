@@ -341,6 +341,18 @@ struct Tuning {
     // parallax, sideFlow, at a pace of walk_speed_mps) turns the cue away from it, up to
     // wall_turn_deg at the wall itself; with walls near on both sides (a doorway) the nearer
     // one wins by its margin; 0: off.
+    // Back out of what the map never saw: when the estimated node shares fewer than
+    // backtrack_matches matches with the view for backtrack_after_s while the belt says go (the
+    // person has walked off the map: into a room the recording never entered), the cue leads
+    // back the way the body walked since it last shared them (the reverse of the mean heading
+    // walked, fixed to the ground by the tracked turning) for up to backtrack_factor times as
+    // long, or until the map is in view again; only then "lost". Mezzanine homing 108: led 4 m
+    // into a side room off the corridor on the tracked rotation alone (the estimate on a node
+    // 15 m off, 2-6 matches with any node), then "lost" at its far wall for 11 minutes, turning
+    // on the spot with the door 4 m behind. 0: off.
+    double backtrack_after_s = 0;
+    int backtrack_matches = 10;
+    double backtrack_factor = 1.5;
     double wall_clear_m = 0;
     double wall_turn_deg = 30;
     double walk_speed_mps = 1.1;

@@ -1283,6 +1283,62 @@ TEST_F(ChainGraph, DetoursToAlternateSidesWhileNoStepIsMade) {
   }
 }
 
+// Walking off the map (guide.backtrack_after_s): past node 3 the views are of a place the
+// recording never saw, and the belt goes on saying go (the estimate holds, the rotation tracked
+// frame to frame). After a second of it the cue leads back the way the body walked: behind; once
+// the body has turned round, straight ahead; on the map again, the way on as before. Led back
+// for up to 1.5 times as long as the walk off it took; without the key, never.
+TEST_F(ChainGraph, LeadsBackTheWayItWalkedOffTheMap) {
+  for (const double after : {1.0, 0.0}) {
+    tuning.guide.blocked_s = 0;
+    tuning.guide.backtrack_after_s = after;
+    std::mt19937 rng(21);
+    Guide g(*graph, rig, tuning);
+    walkToNode3(g, rng);
+    std::mt19937 other(99);
+    const FeatureSet far = place(other);  // no node's
+    // The view off the map: the unseen place, and a few of node 3's landmarks still in sight
+    // (fewer than backtrack_matches), so that the estimate holds as it did in the hall.
+    auto unseenView = [&](double turned) {
+      FeatureSet v(DescriptorKind::Orb, far.size() + places[3].size());
+      addTurned(revisit(far, rng, 0.9), turned, v);
+      addTurned(revisit(places[3], rng, 0.02), turned, v);
+      return v;
+    };
+    int first = -1;  // the first frame (from 0) leading back
+    GuideStep s;
+    for (int k = 0; k < 14; ++k) {
+      s = g.step(unseenView(0), 0.1);
+      if (s.backtrack && first < 0) first = k;
+    }
+    if (after == 0) {
+      EXPECT_EQ(first, -1) << "never without the key";
+      continue;
+    }
+    EXPECT_GE(first, 9) << "not before a second off the map";
+    EXPECT_LE(first, 13);
+    EXPECT_TRUE(s.backtrack);
+    EXPECT_NEAR(std::fabs(s.cue.direction_body_deg), 180.0, 10.0) << "behind";
+    EXPECT_EQ(s.cue.kind, CueKind::TurnAround);
+    // The body turns round, 15° a frame: the way back comes round to straight ahead.
+    for (int k = 1; k <= 12; ++k) s = g.step(unseenView(15.0 * k), 0.1);
+    EXPECT_TRUE(s.backtrack);
+    EXPECT_NEAR(s.cue.direction_body_deg, 0.0, 15.0) << "the way back, now ahead";
+    // Back on the map (node 3's view, turned round as the body is): the way on again.
+    for (int k = 0; k < 3; ++k) {
+      FeatureSet v(DescriptorKind::Orb, places[3].size());
+      addTurned(revisit(places[3], rng, 0.8), 180.0, v);
+      s = g.step(v, 0.1);
+    }
+    EXPECT_FALSE(s.backtrack) << "on the map again";
+    // Off it once more, and held there: led back for at most 1.5 times the second walked off.
+    int led = 0;
+    for (int k = 0; k < 60; ++k) led += g.step(unseenView(180.0), 0.1).backtrack ? 1 : 0;
+    EXPECT_GT(led, 0);
+    EXPECT_LE(led, 20) << "1.5 x the second or so walked off, and a frame";
+  }
+}
+
 // A pause in the cue (the rotation unknown, then lost: the person is told to stand still) starts
 // the blocked check afresh: standing still through it is not being blocked, until the person
 // stands for blocked_s with the belt saying go again.
