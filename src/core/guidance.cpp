@@ -792,11 +792,6 @@ bool Guide::backtrack(double dt_s, GuideStep& out) {
     if (std::hypot(off_x_, off_y_) < 1e-6) return false;  // turning on the spot: no way back
     backtrack_deg_ = wrapDeg(std::atan2(off_y_, off_x_) * 180 / M_PI + 180.0);
     backtrack_until_s_ = clock_s_ + t_.guide.backtrack_factor * off_map_s_;
-    // The estimate held on nothing it saw: the filter starts again from every node, and the
-    // rotation from the node's own measurement once the map is in view. (Carried on from the
-    // node held, the rotation was 157° off when the view came back: mezzanine homing 108.)
-    filter_.resetUniform();
-    track_valid_ = false;
   }
   if (clock_s_ > backtrack_until_s_) return false;  // led back as long: "lost" from here
   // (Shown as it is, the ground-fixed direction kept for the smoothing after it.)

@@ -346,8 +346,7 @@ struct Tuning {
     // person has walked off the map: into a room the recording never entered), the cue leads
     // back the way the body walked since it last shared them (the reverse of the mean heading
     // walked, fixed to the ground by the tracked turning) for up to backtrack_factor times as
-    // long, or until the map is in view again (the filter starting again from every node, the
-    // rotation from the node's own measurement); only then "lost". Mezzanine homing 108: led 4 m
+    // long, or until the map is in view again; only then "lost". Mezzanine homing 108: led 4 m
     // into a side room off the corridor on the tracked rotation alone (the estimate on a node
     // 15 m off, 2-6 matches with any node), then "lost" at its far wall for 11 minutes, turning
     // on the spot with the door 4 m behind. 0: off.
