@@ -514,7 +514,13 @@ guide:
                           # is in view again; only then "lost". Mezzanine homing 108 (tuning
                           # seed): led 4 m into a side room off the corridor on the tracked
                           # rotation alone, 2-6 matches with any node, then "lost" at its far
-                          # wall for 11 minutes with the door 4 m behind. 0: off [0, 600]
+                          # wall for 11 minutes with the door 4 m behind. 3 s, one look at 108:
+                          # led out of the room's door in 4.5 s, but the rotation carried on
+                          # from the node held was 157° off when the map came back, and it was
+                          # lost again 2 m on. Restarting the filter from every node at the lead
+                          # back (tried on the same run, then taken out) was worse: the estimate
+                          # jumped to look-alikes 90 nodes off once the corridor was in view.
+                          # 0: off [0, 600]
   backtrack_matches: 10   # [0, 2000]
   backtrack_factor: 1.5   # [0.1, 10]
   wall_clear_m: 0.4       # off the walls: a wall nearer than this beside the walk (the step's
