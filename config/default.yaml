@@ -520,7 +520,11 @@ guide:
                           # lost again 2 m on. Restarting the filter from every node at the lead
                           # back (tried on the same run, then taken out) was worse: the estimate
                           # jumped to look-alikes 90 nodes off once the corridor was in view.
-                          # 0: off [0, 600]
+                          # 3 s, screened: fresh seeds 200-203 (office-loop, atrium, home) 30 of
+                          # 36, every run as with it off; mezzanine homings 101-108 4 of 8, only
+                          # 108 changed (lost either way, 56.9 m out against 52.3). Its rule was
+                          # met, but it changed no outcome; left off until the recovery after the
+                          # lead back is right and seeds 1-3 are run with it. 0: off [0, 600]
   backtrack_matches: 10   # [0, 2000]
   backtrack_factor: 1.5   # [0.1, 10]
   wall_clear_m: 0.4       # off the walls: a wall nearer than this beside the walk (the step's
