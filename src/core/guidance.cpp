@@ -6,6 +6,11 @@
 namespace bodynav::core {
 
 namespace {
+// A cue toward `direction_body_deg`: "go", or "turn round" when the way lies behind.
+CueKind goKind(double direction_body_deg) {
+  return std::fabs(direction_body_deg) > 135.0 ? CueKind::TurnAround : CueKind::Go;
+}
+
 // The time between two nodes' creation while recording.
 double createdGap(const PlaceGraph& g, uint32_t a, uint32_t b) {
   return std::fabs(g.node(a).created_s - g.node(b).created_s);
@@ -766,7 +771,7 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   if (std::fabs(wrapDeg(smoothed - shown_deg_)) > t_.guide.hysteresis_deg * 0.5)
     shown_deg_ = smoothed;
   out.cue.direction_body_deg = wrapDeg(shown_deg_ - turned_deg_);
-  out.cue.kind = std::fabs(out.cue.direction_body_deg) > 135.0 ? CueKind::TurnAround : CueKind::Go;
+  out.cue.kind = goKind(out.cue.direction_body_deg);
   out.cue.strength = std::clamp(est.confidence, 0.3, 1.0);
   return out;
 }
@@ -801,7 +806,7 @@ bool Guide::backtrack(double dt_s, GuideStep& out) {
   out.backtrack = true;
   out.raw_direction_deg = wrapDeg(backtrack_deg_ - turned_deg_);
   out.cue.direction_body_deg = out.raw_direction_deg;
-  out.cue.kind = std::fabs(out.cue.direction_body_deg) > 135.0 ? CueKind::TurnAround : CueKind::Go;
+  out.cue.kind = goKind(out.cue.direction_body_deg);
   out.cue.strength = 0.5;
   return true;
 }
@@ -813,12 +818,11 @@ bool Guide::rejectionsAgree() const {
   // it with every step and turn.
   const int n = std::min(rejected_n_, kMaxRejected);
   if (n < 10) return false;
-  double d[kMaxRejected];
-  for (int i = 0; i < n; ++i) d[i] = wrapDeg(rejected_innov_[i] - rejected_innov_[0]);
+  double u[kMaxRejected], d[kMaxRejected];
+  for (int i = 0; i < n; ++i) u[i] = d[i] = wrapDeg(rejected_innov_[i] - rejected_innov_[0]);
   std::nth_element(d, d + n / 2, d + n);
   const double med = d[n / 2];
-  for (int i = 0; i < n; ++i)
-    d[i] = std::fabs(wrapDeg(rejected_innov_[i] - rejected_innov_[0]) - med);
+  for (int i = 0; i < n; ++i) d[i] = std::fabs(u[i] - med);
   std::nth_element(d, d + n / 2, d + n);
   return d[n / 2] <= t_.guide.gamma_fallback_mad_deg;
 }

@@ -337,10 +337,6 @@ struct Tuning {
     // taught path; 0: off.
     double ahead_gain = 1;
     double ahead_cone_deg = 60;
-    // Keeping off the walls: a wall nearer than wall_clear_m beside the walk (from the step's
-    // parallax, sideFlow, at a pace of walk_speed_mps) turns the cue away from it, up to
-    // wall_turn_deg at the wall itself; with walls near on both sides (a doorway) the nearer
-    // one wins by its margin; 0: off.
     // Back out of what the map never saw: when the estimated node shares fewer than
     // backtrack_matches matches with the view for backtrack_after_s while the belt says go (the
     // person has walked off the map: into a room the recording never entered), the cue leads
@@ -353,6 +349,10 @@ struct Tuning {
     double backtrack_after_s = 0;
     int backtrack_matches = 10;
     double backtrack_factor = 1.5;
+    // Keeping off the walls: a wall nearer than wall_clear_m beside the walk (from the step's
+    // parallax, sideFlow, at a pace of walk_speed_mps) turns the cue away from it, up to
+    // wall_turn_deg at the wall itself; with walls near on both sides (a doorway) the nearer
+    // one wins by its margin; 0: off.
     double wall_clear_m = 0;
     double wall_turn_deg = 30;
     double walk_speed_mps = 1.1;
