@@ -44,6 +44,13 @@ graph:
                           # 12 against 8 (every replay lost, rotation p95 20.5° against 10.2°;
                           # the way back is still turned from it as from the mean): not
                           # adopted [0, 60]
+  arrival_lead: false     # with departure_lead_s: an edge's way back is the reverse of the
+                          # heading walked over the edge's last departure_lead_s (the way the
+                          # walk came in), not of its first; false: as the departure. With
+                          # departure_lead_s 1, home 110-125 homings: 1 of 16 against 7 (won
+                          # none, lost 6; stopped there). The body turns into a corner before
+                          # its spot (the walker heads for a point 0.7 m on), so the heading
+                          # near a node is the next edge's, not this one's. Not adopted
   track_correct_max_s: 0  # the rotation tracked while recording is corrected toward the last
                           # node's own measurement only within this long after the node was
                           # made (walking on, a wall beside the walk pulls that measurement by

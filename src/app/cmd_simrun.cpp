@@ -731,6 +731,9 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   bool arrived = false;
   core::ArrivalRule arrived_by = core::ArrivalRule::None;
   double t = 0;
+  // The nearest the person came to the goal (a run out of time close by is a missed arrival;
+  // one far off never got there).
+  double closest_m = std::numeric_limits<double>::infinity();
   while (t <= time_limit) {
     ss.pose = person.pose();
     ss.yaw_rate_rad_s = person.yawRate();
@@ -807,12 +810,15 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     }
     person.step(t, dt);
     guided.push_back({person.pose().x_m, person.pose().y_m});
+    closest_m = std::min(
+        closest_m, std::hypot(person.pose().x_m - goal_pose.x, person.pose().y_m - goal_pose.y));
     t += dt;
     clock->advanceNs(dt_ns);
   }
   const auto& pf = person.pose();
   ScenarioReport rep;
   rep.final_distance_m = std::hypot(pf.x_m - goal_pose.x, pf.y_m - goal_pose.y);
+  closest_m = std::min(closest_m, rep.final_distance_m);
   rep.success = arrived && rep.final_distance_m <= 2.0 && t <= time_limit;
   rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   rep.rot_median = rot_err.pct(0.5);
@@ -846,11 +852,11 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         " \"arrived\": %s, \"arrived_by\": \"%s\", \"taught_route_m\": %.2f, \"taught_time_s\": "
         "%.2f, \"time_limit_s\": "
         "%.2f,"
-        " \"marked_places\": %zu, \"wall_time_s\": %.1f}\n",
+        " \"closest_to_goal_m\": %.3f, \"marked_places\": %zu, \"wall_time_s\": %.1f}\n",
         rep.node_accuracy, graph.activeCount(), frames_n, deadline_misses, ms_frame.pct(0.5),
         ms_frame.pct(0.95), rig.antisymmetry_error_deg, rig.circular_error_deg,
         arrived ? "true" : "false", core::arrivalRuleName(arrived_by), taught_len, taught_time,
-        time_limit, marked.size(), rep.wall_s);
+        time_limit, closest_m, marked.size(), rep.wall_s);
     rep.json += b;
   }
   const std::string rp = (fs::path(spec.out) / "report.json").string();

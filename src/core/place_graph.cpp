@@ -10,6 +10,7 @@ PlaceGraph::PlaceGraph(const Tuning& t, DescriptorKind kind)
     : t_(t), kind_(kind), max_nodes_(t.graph.max_nodes) {
   nodes_.reserve(max_nodes_);
   scratch_.reserve(t.features.per_camera * 16);
+  arrival_.reserve(kArrivalFrames);
 }
 
 uint32_t PlaceGraph::addNode(const FeatureSet& obs, double t_s) {
@@ -45,6 +46,7 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
     r.created = true;
     r.node = addNode(obs, t_s);
     dep_sx_ = dep_sy_ = 0;
+    clearArrival();
     track_deg_ = 0;
     track_valid_ = true;
     prev_obs_.assign(obs);
@@ -95,6 +97,14 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
     last_gamma_deg_ = g;
     last_gamma_valid_ = true;
   }
+  if (lead > 0 && t_.graph.arrival_lead && (tracked || (rot.valid && rot.confidence > 0.2))) {
+    const Heading h{t_s, tracked ? track_deg_ : rot.gamma_deg};
+    if (arrival_.size() < kArrivalFrames)
+      arrival_.push_back(h);
+    else
+      arrival_[arrival_next_] = h;
+    arrival_next_ = (arrival_next_ + 1) % kArrivalFrames;
+  }
   r.node = last.id;
   return r;
 }
@@ -112,16 +122,32 @@ uint32_t PlaceGraph::addLinkedNode(const FeatureSet& obs, double t_s, bool known
   // turned since `last` — at a corner the way back is not straight behind. Only the tracked
   // rotation turns it, and only for a clear turn (graph.back_turn_deg off the way walked);
   // otherwise straight behind.
-  const bool turned = known && std::fabs(wrapDeg(frame_rot - dep)) > t_.graph.back_turn_deg;
-  const double back = turned ? dep + 180.0 - frame_rot : 180.0;
+  // (With graph.departure_lead_s and graph.arrival_lead, the heading the walk came in on over
+  // its last departure_lead_s instead of the mean: the reverse of a walk that turned through a
+  // door is not the reverse of its first steps.)
+  const double in =
+      t_.graph.departure_lead_s > 0 && t_.graph.arrival_lead ? arrivalHeading(t_s, dep) : dep;
+  const bool turned = known && std::fabs(wrapDeg(frame_rot - in)) > t_.graph.back_turn_deg;
+  const double back = turned ? in + 180.0 - frame_rot : 180.0;
   nodes_[id].edges.push_back({prev, wrapDeg(back), std::isnan(frame_rot) ? frame_rot : -frame_rot});
   dep_sx_ = dep_sy_ = 0;
+  clearArrival();
   last_gamma_valid_ = false;
   track_deg_ = 0;  // the new node's frame is this frame
   track_valid_ = true;
   ref_matches_ = -1;
   frames_since_node_ = 0;
   return id;
+}
+
+double PlaceGraph::arrivalHeading(double t_s, double fallback_deg) const {
+  double sx = 0, sy = 0;
+  for (const Heading& h : arrival_)
+    if (t_s - h.t_s <= t_.graph.departure_lead_s) {
+      sx += std::cos(h.gamma_deg * M_PI / 180.0);
+      sy += std::sin(h.gamma_deg * M_PI / 180.0);
+    }
+  return sx == 0 && sy == 0 ? fallback_deg : std::atan2(sy, sx) * 180.0 / M_PI;
 }
 
 uint32_t PlaceGraph::finish(double t_s) {
@@ -263,6 +289,7 @@ void PlaceGraph::merge(uint32_t from, uint32_t into, double gamma_deg,
     const double x = dep_sx_ * c - dep_sy_ * s;
     dep_sy_ = dep_sx_ * s + dep_sy_ * c;
     dep_sx_ = x;
+    for (Heading& h : arrival_) h.gamma_deg = wrapDeg(h.gamma_deg + gamma_deg);
   }
 }
 
@@ -273,6 +300,7 @@ void PlaceGraph::restore(std::vector<Node> nodes) {
       std::count_if(nodes_.begin(), nodes_.end(), [](const Node& n) { return !n.active(); }));
   last_ = nodes_.empty() ? kNoNode : static_cast<uint32_t>(nodes_.size() - 1);
   dep_sx_ = dep_sy_ = 0;
+  clearArrival();
   last_gamma_valid_ = track_valid_ = false;
   prev_obs_.clear();
   ref_matches_ = -1;

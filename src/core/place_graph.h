@@ -99,6 +99,17 @@ class PlaceGraph {
   double dep_sx_ = 0, dep_sy_ = 0;
   double last_gamma_deg_ = 0;
   bool last_gamma_valid_ = false;
+  // With graph.arrival_lead: the same rotations of the last frames before the next node, with
+  // their times (a ring of fixed size; past kArrivalFrames the oldest fall out): their mean is
+  // the heading the walk came in on, and the reverse of it the way back.
+  static constexpr size_t kArrivalFrames = 128;
+  struct Heading {
+    double t_s, gamma_deg;
+  };
+  std::vector<Heading> arrival_;  // ring, kArrivalFrames long once full
+  size_t arrival_next_ = 0;       // the slot the next frame goes in
+  void clearArrival() { arrival_.clear(), arrival_next_ = 0; }
+  double arrivalHeading(double t_s, double fallback_deg) const;
   // The rotation of the current frame against the last node, tracked frame to frame (many
   // matches, little parallax) and corrected by the node's own confident measurements: the
   // frame that makes a new node has, by definition, little overlap left with the last one, so

@@ -45,6 +45,9 @@ struct Tuning {
     // An edge's departure bearing: the mean heading walked over this long after the source node
     // was made; 0: over the whole edge.
     double departure_lead_s = 0;
+    // With departure_lead_s, the way back is the reverse of the heading walked over the last
+    // departure_lead_s before the next node (the way the walk came in), not of the departure.
+    bool arrival_lead = false;
     // The rotation tracked while recording (frame to frame) is corrected toward the last node's
     // own measurement (guide.gamma_gate_deg, guide.gamma_gain) only within this long after the
     // node was made, near its spot: walking on, a wall beside the walk pulls that measurement

@@ -16,6 +16,8 @@ problems = []
 if not r["success"]: problems.append(f"not successful ({r['final_distance_m']:.1f} m from the goal)")
 if r["final_distance_m"] > 2.0: problems.append("ended more than 2 m from the goal")
 if r["duration_s"] > 3 * r["taught_length_m"] / 1.0: problems.append("took more than 3x the taught time")
+if not r.get("closest_to_goal_m", 1e9) <= r["final_distance_m"] + 1e-3:
+    problems.append(f"closest to the goal {r.get('closest_to_goal_m')} m, yet it ended {r['final_distance_m']} m out")
 if r["nodes"] < 4: problems.append(f"only {r['nodes']} nodes over {r['taught_length_m']} m")
 if r["node_accuracy"] < 0.9: problems.append(f"node accuracy {r['node_accuracy']:.2f} < 0.9")
 if r["rotation_error_deg"]["count"] == 0: problems.append("no rotation checkpoints")

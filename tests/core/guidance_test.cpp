@@ -508,6 +508,8 @@ class PlaceGraphEdges : public ::testing::Test {
     for (int k = 0; k < 4; ++k) graph->observe(revisit(p, rng, 0.95), k * 0.1, rig);
     ASSERT_EQ(graph->size(), 1u);
   }
+  std::pair<const Edge*, const Edge*> walkTurningBeforeTheNextNode(double lead_s,
+                                                                   bool arrival_lead);
   Tuning tuning;
   std::mt19937 rng;
   FeatureSet p{DescriptorKind::Orb, 0};
@@ -539,28 +541,35 @@ TEST_F(PlaceGraphEdges, WayBackAfterACornerIsTurned) {
   EXPECT_NEAR(back->departure_bearing_deg, 90.0, 3.0);
 }
 
-// The frame that makes a new node has little left in common with the last node, so its own
-// rotation against it is weak; the rotation between the two nodes' frames is tracked frame to
-// frame instead (here the body keeps turning in that last frame: only the tracking knows).
-TEST_F(PlaceGraphEdges, FrameRotationIsTrackedFrameToFrame) {
-  ASSERT_NO_FATAL_FAILURE(startAt(100, 12));
+// A walk from node 0 straight on for 0.3 s, then turning left on the spot 15° a frame while the
+// next place comes into view, until the old place is all but gone at 105°: a new node. Returns
+// the edges 0 -> 1 and 1 -> 0 (null where missing).
+std::pair<const Edge*, const Edge*> PlaceGraphEdges::walkTurningBeforeTheNextNode(
+    double lead_s, bool arrival_lead) {
+  tuning.graph.departure_lead_s = lead_s;
+  tuning.graph.arrival_lead = arrival_lead;
+  startAt(100, 12);
   const FeatureSet q = place(rng);  // what comes into view
-  // Turn left on the spot, 15° a frame, while the next place comes into view.
   for (int k = 1; k <= 6; ++k) {
     FeatureSet view(DescriptorKind::Orb, p.size() + q.size());
     addTurned(revisit(p, rng, 0.95), 15.0 * k, view);
     addTurned(revisit(q, rng, 0.15 * k), 15.0 * k, view);
     graph->observe(view, 0.4 + 0.1 * k, rig);
-    ASSERT_EQ(graph->size(), 1u) << "frame " << k;
+    EXPECT_EQ(graph->size(), 1u) << "frame " << k;
   }
-  // One more 15°, and the old place is all but gone: a new node.
   FeatureSet view(DescriptorKind::Orb, p.size() + q.size());
   addTurned(revisit(p, rng, 0.03), 105.0, view);
   addTurned(revisit(q, rng, 0.95), 105.0, view);
   graph->observe(view, 1.1, rig);
-  ASSERT_EQ(graph->size(), 2u);
-  const Edge* fwd = graph->edge(0, 1);
-  const Edge* back = graph->edge(1, 0);
+  EXPECT_EQ(graph->size(), 2u);
+  return {graph->edge(0, 1), graph->edge(1, 0)};
+}
+
+// The frame that makes a new node has little left in common with the last node, so its own
+// rotation against it is weak; the rotation between the two nodes' frames is tracked frame to
+// frame instead (here the body keeps turning in that last frame: only the tracking knows).
+TEST_F(PlaceGraphEdges, FrameRotationIsTrackedFrameToFrame) {
+  const auto [fwd, back] = walkTurningBeforeTheNextNode(0, false);
   ASSERT_TRUE(fwd && back);
   EXPECT_NEAR(fwd->frame_rotation_deg, 105.0, 3.0);
   EXPECT_NEAR(back->frame_rotation_deg, -105.0, 3.0);
@@ -570,28 +579,29 @@ TEST_F(PlaceGraphEdges, FrameRotationIsTrackedFrameToFrame) {
 }
 
 // With graph.departure_lead_s the departure is the heading of the walk's first moments from the
-// node (here straight on for 0.3 s, then turning left 15° a frame), not its mean over the edge.
+// node, not its mean over the edge.
 TEST_F(PlaceGraphEdges, DepartureIsTheWaysFirstHeadingWhenAsked) {
-  auto departure = [&](double lead_s) {
-    tuning.graph.departure_lead_s = lead_s;
-    startAt(100, 12);
-    const FeatureSet q = place(rng);
-    for (int k = 1; k <= 6; ++k) {
-      FeatureSet view(DescriptorKind::Orb, p.size() + q.size());
-      addTurned(revisit(p, rng, 0.95), 15.0 * k, view);
-      addTurned(revisit(q, rng, 0.15 * k), 15.0 * k, view);
-      graph->observe(view, 0.4 + 0.1 * k, rig);
-    }
-    FeatureSet view(DescriptorKind::Orb, p.size() + q.size());
-    addTurned(revisit(p, rng, 0.03), 105.0, view);
-    addTurned(revisit(q, rng, 0.95), 105.0, view);
-    graph->observe(view, 1.1, rig);
-    EXPECT_EQ(graph->size(), 2u);
-    const Edge* fwd = graph->edge(0, 1);
-    return fwd ? fwd->departure_bearing_deg : NAN;
-  };
-  EXPECT_GT(departure(0), 30.0) << "the mean over the edge turns with the walk";
-  EXPECT_NEAR(departure(0.35), 0.0, 3.0) << "the first 0.35 s went straight on";
+  const Edge* mean = walkTurningBeforeTheNextNode(0, false).first;
+  ASSERT_TRUE(mean);
+  EXPECT_GT(mean->departure_bearing_deg, 30.0) << "the mean over the edge turns with the walk";
+  const Edge* lead = walkTurningBeforeTheNextNode(0.35, false).first;
+  ASSERT_TRUE(lead);
+  EXPECT_NEAR(lead->departure_bearing_deg, 0.0, 3.0) << "the first 0.35 s went straight on";
+}
+
+// With graph.arrival_lead too, the way back is the reverse of the heading the walk came in on
+// (its last 0.35 s: 60°, 75° and 90° in node 0's frame, so 255° - 105° = 150° in node 1's), not
+// of its first steps (180° - 105° = 75°): through a door and round, the way back goes back
+// through the door.
+TEST_F(PlaceGraphEdges, TheWayBackIsTheReverseOfTheWayInWhenAsked) {
+  const auto [fwd, back] = walkTurningBeforeTheNextNode(0.35, true);
+  ASSERT_TRUE(fwd && back);
+  EXPECT_NEAR(fwd->departure_bearing_deg, 0.0, 3.0) << "the departure is as without arrival_lead";
+  EXPECT_NEAR(back->departure_bearing_deg, 150.0, 4.0);
+  const Edge* first = walkTurningBeforeTheNextNode(0.35, false).second;
+  ASSERT_TRUE(first);
+  EXPECT_NEAR(first->departure_bearing_deg, 75.0, 4.0)
+      << "without it, the reverse of the first steps";
 }
 
 // Walking on from a node, its own view is pulled by the parallax of what is beside the walk;
