@@ -36,7 +36,8 @@ if(BODYNAV_BACKEND_V4L2)
   target_include_directories(v4l2_tests PRIVATE ${PROJECT_SOURCE_DIR}/hal)
 endif()
 bodynav_test(sim_tests sim/world_test.cpp sim/renderer_test.cpp sim/walker_test.cpp sim/person_test.cpp)
-bodynav_test(app_tests app/sim_walk_test.cpp app/tuning_test.cpp app/service_test.cpp)
+bodynav_test(app_tests app/sim_walk_test.cpp app/tuning_test.cpp app/service_test.cpp
+  app/batch_compare_test.cpp)
 bodynav_test(core_algo_tests core/rig_training_test.cpp core/guidance_test.cpp core/shift_test.cpp
   core/loop_closure_test.cpp)
 bodynav_test(map_tests core/map_file_test.cpp app/map_store_test.cpp)
@@ -49,6 +50,8 @@ bodynav_cli_error(unknown_world "unknown world 'atlantis'" sim walk --world atla
 bodynav_cli_error(bad_seed "--seed: 'x1' is not an integer" sim walk --world home --seed x1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
 bodynav_cli_error(negative_seed "--seed: -4 is out of range" sim walk --world home --seed -4 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
 bodynav_cli_error(unwritable_out "cannot create output folder" sim walk --world home --seed 1 --out /proc/bodynav-no/out)
+bodynav_cli_error(compare_one_batch "sim compare needs two batch folders" sim compare ${CMAKE_CURRENT_BINARY_DIR})
+bodynav_cli_error(compare_no_summary "cli-none/summary.json: no batch summary here" sim compare ${CMAKE_CURRENT_BINARY_DIR}/cli-none ${CMAKE_CURRENT_BINARY_DIR}/cli-none)
 bodynav_cli_error(unknown_route "has no route 'nowhere'" sim walk --world home --route nowhere --seed 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
 bodynav_cli_error(unknown_option "unknown option --speed" sim walk --world home --speed 3)
 bodynav_cli_error(bad_at "--at: '1,2' is not X,Y,YAW_DEG" sim render --world home --at 1,2 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)

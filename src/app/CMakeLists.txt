@@ -1,5 +1,5 @@
 add_library(bodynav_app STATIC args.cpp tuning_file.cpp cmd_sim.cpp rig_file.cpp cmd_train.cpp cmd_simrun.cpp navigator.cpp cmd_run.cpp cmd_compare.cpp map_store.cpp cmd_map.cpp
-  service.cpp control.cpp cmd_ctl.cpp)
+  service.cpp control.cpp cmd_ctl.cpp batch_compare.cpp)
 target_include_directories(bodynav_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(bodynav_app PRIVATE BODYNAV_SOURCE_DIR="${BODYNAV_SOURCE_DIR}")
 target_link_libraries(bodynav_app PUBLIC Threads::Threads bodynav_core bodynav_hal bodynav_sim bodynav_common

@@ -10,6 +10,7 @@ int cmdCheck(int argc, char** argv, int first);
 int cmdTrain(int argc, char** argv, int first);
 int cmdSimRun(int argc, char** argv, int first);
 int cmdSimBatch(int argc, char** argv, int first);
+int cmdSimCompare(int argc, char** argv, int first);
 int cmdRun(int argc, char** argv, int first);
 int cmdCompare(int argc, char** argv, int first);
 int cmdMap(int argc, char** argv, int first);

@@ -15,6 +15,7 @@ const char* kHelp =
     "  sim render   render one frame set at a given pose\n"
     "  sim run      closed loop: train the rig, record a route, guide a simulated person home\n"
     "  sim batch    many sim runs (worlds × scenarios × seeds) on all cores, with a summary\n"
+    "  sim compare  two batches run by run: runs won and lost, with the sign test on them\n"
     "Navigation:\n"
     "  run          the navigator loop on a board (the device service's job)\n"
     "  train        learn the rig model from a turn-in-place recording\n"
@@ -40,7 +41,9 @@ int main(int argc, char** argv) {
     if (sub == "render") return cmdSimRender(argc, argv, 3);
     if (sub == "run") return cmdSimRun(argc, argv, 3);
     if (sub == "batch") return cmdSimBatch(argc, argv, 3);
-    std::fprintf(stderr, "bodynav: sim needs walk, render, run or batch (see bodynav --help)\n");
+    if (sub == "compare") return cmdSimCompare(argc, argv, 3);
+    std::fprintf(stderr,
+                 "bodynav: sim needs walk, render, run, batch or compare (see bodynav --help)\n");
     return 1;
   }
   if (cmd == "check") return cmdCheck(argc, argv, 2);
