@@ -628,4 +628,9 @@ closure:                  # loop closure and relocalization (incremental bag of 
                           # 16 of 24 either way (homing 201 won, point-to-point 203 lost: held
                           # west of the bathroom's door, then the rotation 25-127° off), node
                           # accuracy median 0.937 against 0.920, no false merge. Not adopted
+  retrace_max_parallax_deg: 0  # ... and only where the two views are of (about) the same spot:
+                          # their landmarks' median parallax at most this (a pair a metre apart
+                          # merged, the room's door and a step inside it, and the walk out's
+                          # next edge then led from the door along its chord into the wall
+                          # beside it: home replays 114, 119); 0: any [0, 90]
   relocalize_candidates: 12   # vocabulary hits a lost filter compares [1, 500]

@@ -225,10 +225,11 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
                   : "; held, " + std::to_string(m.held_next_matches) + " matches with the next's";
           std::fprintf(stderr,
                        "  merge %u -> %u: gamma %.1f (true %.1f, walk %.1f), %d matches (%.0f "
-                       "%% in a sector, %.0f %% in a half), %.1f m apart%s%s\n",
+                       "%% in a sector, %.0f %% in a half), parallax %.1f, %.1f m apart%s%s\n",
                        m.from, m.into, m.gamma_deg,
                        core::wrapDeg(node_pose[m.from].yaw_deg - node_pose[m.into].yaw_deg),
                        m.expected_deg, m.matches, 100 * m.sector_share, 100 * m.half_share,
+                       m.parallax_deg,
                        std::hypot(node_pose[m.from].x - node_pose[m.into].x,
                                   node_pose[m.from].y - node_pose[m.into].y),
                        m.opening ? "; opening" : "", held.c_str());

@@ -204,6 +204,8 @@ core::Tuning read(config::Reader& r) {
         s->number("max_rotation_error_deg", 1, 180, c.max_rotation_error_deg);
     c.retrace_min_s = s->number("retrace_min_s", 0, 3600, c.retrace_min_s);
     c.retrace_follow = s->boolean("retrace_follow", c.retrace_follow);
+    c.retrace_max_parallax_deg =
+        s->number("retrace_max_parallax_deg", 0, 90, c.retrace_max_parallax_deg);
     c.relocalize_candidates = static_cast<size_t>(
         s->integer("relocalize_candidates", 1, 500, static_cast<long>(c.relocalize_candidates)));
     if (c.min_length >= c.window_nodes)

@@ -1,5 +1,7 @@
 #include "loop_closure.h"
 
+#include "guidance.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -140,6 +142,7 @@ void LoopCloser::mergePair(PlaceGraph& g, uint32_t from, uint32_t into, const Ch
   g.merge(from, into, c.gamma, matches, rig);
   vocab_.mergeNodes(from, into);
   events_.push_back({from, into, c.gamma, c.matches, c.sector_share, c.half_share, expected_deg});
+  events_.back().parallax_deg = c.parallax_deg;
 }
 
 double LoopCloser::firstBearing(const PlaceGraph& g, uint32_t from, uint32_t to) {
@@ -437,6 +440,13 @@ bool LoopCloser::tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigMod
     // may drift by 30-40° (home), so it is asked only for a turn of over 90°.
     const double walked = g.pathRotation(n.id, id);  // yaw(id) − yaw(n)
     if (std::isnan(walked) || std::fabs(walked) < 90.0) continue;
+    // How far apart the two spots are, by the parallax of the landmarks between the two views
+    // (~0 on the same spot; closure.retrace_max_parallax_deg).
+    const Homing h = homingDirection(rig, g.node(id).features, n.features, scratch_);
+    c.parallax_deg = comparedView(h) ? h.parallax_deg : -1;
+    if (t_.closure.retrace_max_parallax_deg > 0 &&
+        (c.parallax_deg < 0 || c.parallax_deg > t_.closure.retrace_max_parallax_deg))
+      continue;
     best = n.id, best_check = c, best_walked = walked;
     best_pair_matches_ = scratch_;
   }

@@ -33,6 +33,7 @@ struct MergeEvent {
   // A follow pair held for the next node: the matches of `from` with the map node the next node
   // merged into (-1: not held).
   int held_next_matches = -1;
+  double parallax_deg = -1;  // a retrace pair: its views' median parallax (-1: not measured)
 };
 
 // Why the last new node did not follow the last merge (or confirm the pending opening): the
@@ -82,6 +83,7 @@ class LoopCloser {
     double gamma = 0;  // yaw(a) − yaw(b)
     int matches = 0;
     double sector_share = 1, half_share = 1;  // spread()
+    double parallax_deg = -1;                 // tryRetrace: the views' median parallax
   };
   // Feature check of a candidate pair: enough matches agreeing on a rotation. Leaves the
   // matches in scratch_.

@@ -412,6 +412,12 @@ struct Tuning {
     // out to the turn and back again (home homing 112: 40 s to and fro in the hall between two
     // nodes 0.5 m apart). false: only the one pair.
     bool retrace_follow = false;
+    // ... and only where the two views are of (about) the same spot: the median parallax of
+    // their landmarks (homingDirection) at most this. A retrace pair a metre apart (the room's
+    // door on the way in, a step inside it on the way out) merged, and the walk out's next edge,
+    // now leaving the node on the way in, led along its chord into the wall beside the door
+    // (home replays 114, 119). 0: any parallax.
+    double retrace_max_parallax_deg = 0;
     size_t relocalize_candidates = 12;  // vocabulary hits the lost filter looks at
   } closure;
 };

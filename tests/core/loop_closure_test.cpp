@@ -422,6 +422,50 @@ TEST(LoopCloser, ATurnBackCloseInTimeClosesOnOnePairTheWalkAgreesWith) {
   }
 }
 
+// The place seen from a step along the 0° axis: each landmark's bearing b moves by shift_deg ·
+// sin(b) (a landmark abeam moves most, one ahead or behind not at all), on the ring rig.
+FeatureSet ringStepped(const FeatureSet& p, const RigModel& rig, double shift_deg) {
+  FeatureSet fs(DescriptorKind::Orb, p.size());
+  for (size_t i = 0; i < p.size(); ++i) {
+    Feature f = p.feature(i);
+    const CameraBearing& c = rig.cameras[f.camera];
+    const double b = c.bearingDeg(f.x);
+    f.x += static_cast<float>(shift_deg * std::sin(b * M_PI / 180.0) / c.k_deg_per_px);
+    fs.push(f, p.orb(i));
+  }
+  return fs;
+}
+
+// A turn back whose view, turned round, is of the place passed 3 s before but from a step away
+// (its landmarks' bearings moved by up to 6°: the room's door on the way in, a step inside it on
+// the way out). Any parallax merges it as before; with closure.retrace_max_parallax_deg 2 only
+// the view from the same spot does. Each merge says the parallax it measured.
+TEST(LoopCloser, ATurnBackMergesOnlyOnTheSameSpotWhenAsked) {
+  for (const double shift : {0.0, 6.0})
+    for (const double max_parallax : {0.0, 2.0}) {
+      Tuning t;
+      t.closure.retrace_max_parallax_deg = max_parallax;
+      Walk w(t);
+      std::mt19937 rng(11);
+      const std::vector<FeatureSet> places = w.newPlaces(rng, 10, 1.0);  // nodes 0..9
+      const FeatureSet seen = ringRevisit(ringStepped(places[7], w.rig, shift), rng, 2);
+      const uint32_t id = w.add(seen, 10.0, 180.0);
+      const std::string what =
+          "shift " + std::to_string(shift) + ", max " + std::to_string(max_parallax);
+      if (shift > 0 && max_parallax > 0) {
+        EXPECT_EQ(w.merged, 0u) << what;
+        continue;
+      }
+      ASSERT_EQ(w.merged, 1u) << what;
+      EXPECT_EQ(w.events[0].from, id);
+      EXPECT_EQ(w.events[0].into, 7u);
+      if (shift > 0)
+        EXPECT_GT(w.events[0].parallax_deg, 3.0) << what;
+      else
+        EXPECT_NEAR(w.events[0].parallax_deg, 0.0, 0.5) << what;
+    }
+}
+
 // After a turn back, the walk goes on back along the places it passed (closure.retrace_follow):
 // each node sees the place before, turned round. With the key the walk is followed from the
 // retrace's pair and each node merges into the place it saw, so the plan from the last one leads
