@@ -138,6 +138,9 @@ filter:
                           # point-to-point 100 lost; atrium replay 101 lost); home homing's
                           # node accuracy rose (0.36 -> 0.61, 0.26 -> 0.80) yet none of the
                           # three arrived: the lag is not what fails them. Not adopted [0, 5]
+                          # 0.3 against the defaults, paired (sim compare), home 110-129: 40
+                          # of 60 either way, won 8, lost 8 (sign test p = 0.6 each way; every
+                          # end moved; homing 114, the kitchen door's lag, still lost). Not adopted
   verify_bin_deg: 0       # geometric check: only the matches that agree (within two bins this
                           # wide) on the rotation they imply count toward a node's likelihood
                           # (a look-alike place's matches scatter); 0: all count. Home, tuning
@@ -217,6 +220,8 @@ guide:
                           # atrium replays 201 won; home 5 against 8: homing 200, point-to-point
                           # 202 and 203 lost), node accuracy mean 0.896 against 0.916. Not
                           # adopted; 0: as before [0, 180]
+                          # 5 against the defaults, paired, home 110-129: stopped after 31 runs,
+                          # won 1, lost 5 (homings 116, 125, 126, replays 111, 116). Not adopted
   homing_weight: 0        # reactive heading (Şahin) toward the next via point's view, blended
                           # with departure − γ at this weight; 0: off (not yet an improvement
                           # in the worlds) [0, 100]
@@ -367,6 +372,9 @@ guide:
                           # lost). Not adopted (the rule asked for 31 of 36). True alone,
                           # mezzanine homings 101-108: 5 of 8, 4 against 4 on the seven with
                           # known defaults (101, 102 and 105 held at the library's tables)
+                          # True against the defaults, paired (sim compare), home 110-129:
+                          # 38 of 60 against 40, won none, lost 2 (homing 126, replay 123);
+                          # the end moved in 22 runs. Not adopted
   retreat_s: 6            # [0, 60]
   retreat_min_s: 0        # ... and not back on the spot sooner than this after the lead back
                           # began (in a small room the parallax to a node's view 1.3 m off
@@ -628,9 +636,15 @@ closure:                  # loop closure and relocalization (incremental bag of 
                           # 16 of 24 either way (homing 201 won, point-to-point 203 lost: held
                           # west of the bathroom's door, then the rotation 25-127° off), node
                           # accuracy median 0.937 against 0.920, no false merge. Not adopted
+                          # True against the defaults, paired, home 110-129: stopped after 33
+                          # runs, won 2 (homing 122, replay 114), lost 5 (homings 115, 116,
+                          # 126, 128, 129). Not adopted
   retrace_max_parallax_deg: 0  # ... and only where the two views are of (about) the same spot:
                           # their landmarks' median parallax at most this (a pair a metre apart
                           # merged, the room's door and a step inside it, and the walk out's
                           # next edge then led from the door along its chord into the wall
                           # beside it: home replays 114, 119); 0: any [0, 90]
+  retrace_link_far: false # ... and a pair over it is linked instead of merged (an edge each
+                          # way along the reactive heading between the two views): the plan
+                          # still skips the detour, from the node the walk left by
   relocalize_candidates: 12   # vocabulary hits a lost filter compares [1, 500]

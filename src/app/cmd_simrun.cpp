@@ -232,7 +232,10 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
                        m.parallax_deg,
                        std::hypot(node_pose[m.from].x - node_pose[m.into].x,
                                   node_pose[m.from].y - node_pose[m.into].y),
-                       m.opening ? "; opening" : "", held.c_str());
+                       m.opening  ? "; opening"
+                       : m.linked ? "; linked, not merged"
+                                  : "",
+                       held.c_str());
         }
       if (trace && r->record.created && nav.loopCloser()) {
         uint32_t held_from = 0, held_into = 0;

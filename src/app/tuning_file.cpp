@@ -206,6 +206,7 @@ core::Tuning read(config::Reader& r) {
     c.retrace_follow = s->boolean("retrace_follow", c.retrace_follow);
     c.retrace_max_parallax_deg =
         s->number("retrace_max_parallax_deg", 0, 90, c.retrace_max_parallax_deg);
+    c.retrace_link_far = s->boolean("retrace_link_far", c.retrace_link_far);
     c.relocalize_candidates = static_cast<size_t>(
         s->integer("relocalize_candidates", 1, 500, static_cast<long>(c.relocalize_candidates)));
     if (c.min_length >= c.window_nodes)

@@ -423,6 +423,9 @@ bool LoopCloser::tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigMod
   uint32_t best = kNoNode;
   Check best_check;
   double best_walked = 0;
+  uint32_t far = kNoNode;  // the best pair a step apart (closure.retrace_link_far)
+  Check far_check;
+  double far_bearing = 0, far_walked = 0;
   for (const Node& n : g.nodes()) {
     if (!n.active() || n.id == id || n.created_s > t_s - t_.closure.retrace_min_s ||
         n.created_s < t_s - t_.closure.exclude_s)
@@ -445,10 +448,27 @@ bool LoopCloser::tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigMod
     const Homing h = homingDirection(rig, g.node(id).features, n.features, scratch_);
     c.parallax_deg = comparedView(h) ? h.parallax_deg : -1;
     if (t_.closure.retrace_max_parallax_deg > 0 &&
-        (c.parallax_deg < 0 || c.parallax_deg > t_.closure.retrace_max_parallax_deg))
+        (c.parallax_deg < 0 || c.parallax_deg > t_.closure.retrace_max_parallax_deg)) {
+      // A step apart (closure.retrace_link_far): the way from the new node to the old one's
+      // spot is the reactive heading, in the new node's frame.
+      if (t_.closure.retrace_link_far && h.valid &&
+          h.consistency >= t_.guide.homing_min_consistency && c.matches > far_check.matches)
+        far = n.id, far_check = c, far_bearing = h.direction_deg, far_walked = walked;
       continue;
+    }
     best = n.id, best_check = c, best_walked = walked;
     best_pair_matches_ = scratch_;
+  }
+  if (best == kNoNode && far != kNoNode) {
+    // Linked, not merged: the walk goes on from the new node, and the plan may step across to
+    // the old one (far_check.gamma = yaw(id) − yaw(far)).
+    g.link(id, far, far_bearing, -far_check.gamma);
+    events_.push_back({id, far, far_check.gamma, far_check.matches, far_check.sector_share,
+                       far_check.half_share, far_walked});
+    events_.back().parallax_deg = far_check.parallax_deg;
+    events_.back().linked = true;
+    recent_.clear();
+    return true;
   }
   if (best == kNoNode) return false;
   mergePair(g, id, best, best_check, best_walked, best_pair_matches_, rig);

@@ -34,6 +34,7 @@ struct MergeEvent {
   // merged into (-1: not held).
   int held_next_matches = -1;
   double parallax_deg = -1;  // a retrace pair: its views' median parallax (-1: not measured)
+  bool linked = false;       // ... linked (closure.retrace_link_far), not merged
 };
 
 // Why the last new node did not follow the last merge (or confirm the pending opening): the

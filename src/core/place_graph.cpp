@@ -190,6 +190,15 @@ bool PlaceGraph::updateTrack(const FeatureSet& obs, double t_s, const Rotation& 
   return track_valid_;
 }
 
+void PlaceGraph::link(uint32_t a, uint32_t b, double bearing_deg, double frame_rot_deg) {
+  a = resolve(a), b = resolve(b);
+  if (a == b || a >= nodes_.size() || b >= nodes_.size() || edge(a, b)) return;
+  nodes_[a].edges.push_back({b, wrapDeg(bearing_deg), wrapDeg(frame_rot_deg)});
+  // The way back, in b's frame: the reverse of the way there, turned into b's frame.
+  nodes_[b].edges.push_back(
+      {a, wrapDeg(bearing_deg + 180.0 - frame_rot_deg), wrapDeg(-frame_rot_deg)});
+}
+
 void PlaceGraph::mark(const std::string& name) {
   if (!nodes_.empty()) nodes_[last()].mark = name;
 }

@@ -71,6 +71,9 @@ class PlaceGraph {
   // the per-camera capacity, their bearings turned into `into`'s frame through the rig model.
   void merge(uint32_t from, uint32_t into, double gamma_deg, const std::vector<Match>& matches,
              const RigModel& rig);
+  // An edge each way between two nodes the walk did not go between (a place seen again from a
+  // step away): bearing_deg is the way from a to b in a's frame, frame_rot_deg = yaw(b) − yaw(a).
+  void link(uint32_t a, uint32_t b, double bearing_deg, double frame_rot_deg);
   uint32_t findMark(const std::string& name) const;
   // Rebuilds the graph from saved nodes (ids 0..n-1, edges in range, merges into older nodes:
   // the map loader checks); a recording continues from the last node.

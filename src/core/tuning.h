@@ -418,6 +418,10 @@ struct Tuning {
     // now leaving the node on the way in, led along its chord into the wall beside the door
     // (home replays 114, 119). 0: any parallax.
     double retrace_max_parallax_deg = 0;
+    // ... and a pair over it is linked instead (an edge each way, along the reactive heading
+    // between the two views), so that the plan still skips the detour but leaves from the node
+    // the walk left by.
+    bool retrace_link_far = false;
     size_t relocalize_candidates = 12;  // vocabulary hits the lost filter looks at
   } closure;
 };

@@ -466,6 +466,38 @@ TEST(LoopCloser, ATurnBackMergesOnlyOnTheSameSpotWhenAsked) {
     }
 }
 
+// The same turn back seen from a step away, with closure.retrace_link_far: not merged but
+// linked, an edge each way (the second the reverse of the first, turned into the other node's
+// frame), so the plan from the turn still skips the detour, one hop longer than a merge.
+TEST(LoopCloser, ATurnBackFromAStepAwayIsLinkedWhenAsked) {
+  Tuning t;
+  t.closure.retrace_max_parallax_deg = 2;
+  t.closure.retrace_link_far = true;
+  Walk w(t);
+  std::mt19937 rng(11);
+  const std::vector<FeatureSet> places = w.newPlaces(rng, 10, 1.0);  // nodes 0..9
+  const uint32_t id = w.add(ringRevisit(ringStepped(places[7], w.rig, 6.0), rng, 2), 10.0, 180.0);
+  ASSERT_EQ(w.events.size(), 1u);
+  EXPECT_TRUE(w.events[0].linked);
+  EXPECT_GT(w.events[0].parallax_deg, 3.0);
+  EXPECT_EQ(w.g.merges(), 0u) << "nothing merged";
+  EXPECT_TRUE(w.g.node(id).active());
+  const Edge* there = w.g.edge(id, 7);
+  const Edge* back = w.g.edge(7, id);
+  ASSERT_TRUE(there && back);
+  // (The step's parallax pulls the measured rotation a few degrees.)
+  EXPECT_NEAR(std::fabs(there->frame_rotation_deg), 180.0, 6.0);
+  EXPECT_NEAR(wrapDeg(back->frame_rotation_deg + there->frame_rotation_deg), 0.0, 1e-9);
+  EXPECT_NEAR(wrapDeg(back->departure_bearing_deg -
+                      (there->departure_bearing_deg + 180.0 - there->frame_rotation_deg)),
+              0.0, 1e-9);
+  EXPECT_EQ(w.g.path(id, 0).size(), 9u) << "the new node, 7, 6, ..., 0";
+  // The walk goes on from the new node: the next one links to it, not to 7.
+  const uint32_t next = w.add(ringPlace(rng, 60), 11.0, 0.0);
+  EXPECT_TRUE(w.g.edge(id, next));
+  EXPECT_FALSE(w.g.edge(7, next));
+}
+
 // After a turn back, the walk goes on back along the places it passed (closure.retrace_follow):
 // each node sees the place before, turned round. With the key the walk is followed from the
 // retrace's pair and each node merges into the place it saw, so the plan from the last one leads
