@@ -643,8 +643,16 @@ closure:                  # loop closure and relocalization (incremental bag of 
                           # their landmarks' median parallax at most this (a pair a metre apart
                           # merged, the room's door and a step inside it, and the walk out's
                           # next edge then led from the door along its chord into the wall
-                          # beside it: home replays 114, 119); 0: any [0, 90]
+                          # beside it: home replays 114, 119); 0: any. Pairs 0.1-0.2 m apart
+                          # measured 0.7-1.4°, 1.0-1.2 m apart 2.3-2.8° (four home tuning
+                          # maps). 2 against the defaults, paired, home 110-129: 39 of 60
+                          # against 40, won 3 (replays 114, 119, 127), lost 4 (homing 110 walked
+                          # the bedroom's detour and ran out of time). Not adopted [0, 90]
   retrace_link_far: false # ... and a pair over it is linked instead of merged (an edge each
                           # way along the reactive heading between the two views): the plan
-                          # still skips the detour, from the node the walk left by
+                          # still skips the detour, from the node the walk left by. With
+                          # retrace_max_parallax_deg 2, home 110-129 paired: 39 of 60 against
+                          # 40, won 3 (replays 114, 119, 127), lost 4 (homing 127, point-to-
+                          # point 110, 119, 127); node accuracy median 0.907 against 0.888.
+                          # Not adopted
   relocalize_candidates: 12   # vocabulary hits a lost filter compares [1, 500]
