@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <set>
 #include <tuple>
 
 #include "args.h"
@@ -95,7 +96,7 @@ BatchComparison compareBatches(const std::vector<BatchRun>& base,
   BatchComparison c;
   std::map<std::string, const BatchRun*> by_key;
   for (const auto& b : base) by_key[runKey(b)] = &b;
-  std::map<std::string, bool> seen;
+  std::set<std::string> seen;
   // In world, scenario, seed order, so that the lists read in that order.
   std::vector<const BatchRun*> order;
   for (const auto& r : cand) order.push_back(&r);
@@ -110,7 +111,7 @@ BatchComparison compareBatches(const std::vector<BatchRun>& base,
       ++c.cand_only;
       continue;
     }
-    seen[k] = true;
+    seen.insert(k);
     const BatchRun& b = *it->second;
     tally(c.all, b, r);
     tally(c.worlds[r.world], b, r);

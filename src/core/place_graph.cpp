@@ -6,6 +6,13 @@
 
 namespace bodynav::core {
 
+namespace {
+// The mean of headings summed as unit vectors (sx, sy); the fallback when none was summed.
+double meanHeadingDeg(double sx, double sy, double fallback_deg) {
+  return sx == 0 && sy == 0 ? fallback_deg : std::atan2(sy, sx) * 180.0 / M_PI;
+}
+}  // namespace
+
 PlaceGraph::PlaceGraph(const Tuning& t, DescriptorKind kind)
     : t_(t), kind_(kind), max_nodes_(t.graph.max_nodes) {
   nodes_.reserve(max_nodes_);
@@ -89,16 +96,16 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
   // a walk that turns before the next node has its mean heading along the chord, across what it
   // went round — a door's jamb, a table.)
   const double lead = t_.graph.departure_lead_s;
-  if ((tracked || (rot.valid && rot.confidence > 0.2)) &&
-      (lead <= 0 || t_s - last_made_s_ <= lead)) {
-    const double g = tracked ? track_deg_ : rot.gamma_deg;
+  const bool heading_known = tracked || (rot.valid && rot.confidence > 0.2);
+  const double g = tracked ? track_deg_ : rot.gamma_deg;
+  if (heading_known && (lead <= 0 || t_s - last_made_s_ <= lead)) {
     dep_sx_ += std::cos(g * M_PI / 180.0);
     dep_sy_ += std::sin(g * M_PI / 180.0);
     last_gamma_deg_ = g;
     last_gamma_valid_ = true;
   }
-  if (lead > 0 && t_.graph.arrival_lead && (tracked || (rot.valid && rot.confidence > 0.2))) {
-    const Heading h{t_s, tracked ? track_deg_ : rot.gamma_deg};
+  if (heading_known && lead > 0 && t_.graph.arrival_lead) {
+    const Heading h{t_s, g};
     if (arrival_.size() < kArrivalFrames)
       arrival_.push_back(h);
     else
@@ -113,8 +120,7 @@ uint32_t PlaceGraph::addLinkedNode(const FeatureSet& obs, double t_s, bool known
                                    double frame_rot) {
   // Departure bearing of last → new: the mean heading walked since `last` (relative to its
   // frame: the direction of the way walked when the pace is even).
-  double dep = std::atan2(dep_sy_, dep_sx_) * 180.0 / M_PI;
-  if (dep_sx_ == 0 && dep_sy_ == 0) dep = last_gamma_valid_ ? last_gamma_deg_ : 0;
+  const double dep = meanHeadingDeg(dep_sx_, dep_sy_, last_gamma_valid_ ? last_gamma_deg_ : 0);
   const uint32_t prev = resolve(last_);
   const uint32_t id = addNode(obs, t_s);
   nodes_[prev].edges.push_back({id, wrapDeg(dep), frame_rot});
@@ -147,7 +153,7 @@ double PlaceGraph::arrivalHeading(double t_s, double fallback_deg) const {
       sx += std::cos(h.gamma_deg * M_PI / 180.0);
       sy += std::sin(h.gamma_deg * M_PI / 180.0);
     }
-  return sx == 0 && sy == 0 ? fallback_deg : std::atan2(sy, sx) * 180.0 / M_PI;
+  return meanHeadingDeg(sx, sy, fallback_deg);
 }
 
 uint32_t PlaceGraph::finish(double t_s) {
