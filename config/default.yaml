@@ -350,6 +350,15 @@ guide:
   arrive_spot_max_gap_s: 2.5  # ... only where the goal's nearest neighbour was made within this
                           # of it (in mezzanine's halls the nodes are 4-6 s apart, and 10 % of
                           # the views 2-3 m off pass the test) [0, 600]
+  arrive_near_s: 0        # ... or near the goal's spot for long: this many seconds of frames
+                          # whose view of the goal (matched afresh) is within
+                          # arrive_parallax_deg, the estimate within arrive_near_hops of the
+                          # goal, in a stay that a frame over the gate (or the estimate farther
+                          # off) ends; held still too: 0.6 m from a homing goal, pressed against
+                          # the hall's end wall, the estimate sat on the goal's neighbours for
+                          # a minute at 0.4-4.0° of the goal's median parallax (home homing
+                          # 138). Where arrive_spot_max_gap_s allows only. 0: off [0, 600]
+  arrive_near_hops: 2     # [1, 50]
   blocked_s: 2            # blocked: the view has not moved (against the view this long
                           # before: parallax at most blocked_parallax_deg, at least
                           # blocked_share of it matched again) while the belt said go: lead

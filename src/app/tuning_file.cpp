@@ -131,6 +131,9 @@ core::Tuning read(config::Reader& r) {
     t.guide.arrive_spot_share = s->number("arrive_spot_share", 0, 1, t.guide.arrive_spot_share);
     t.guide.arrive_spot_max_gap_s =
         s->number("arrive_spot_max_gap_s", 0, 600, t.guide.arrive_spot_max_gap_s);
+    t.guide.arrive_near_s = s->number("arrive_near_s", 0, 600, t.guide.arrive_near_s);
+    t.guide.arrive_near_hops =
+        static_cast<int>(s->integer("arrive_near_hops", 1, 50, t.guide.arrive_near_hops));
     t.guide.blocked_s = s->number("blocked_s", 0, 60, t.guide.blocked_s);
     t.guide.blocked_parallax_deg =
         s->number("blocked_parallax_deg", 0, 45, t.guide.blocked_parallax_deg);

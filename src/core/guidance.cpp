@@ -31,6 +31,8 @@ const char* arrivalRuleName(ArrivalRule r) {
       return "flip";
     case ArrivalRule::Spot:
       return "spot";
+    case ArrivalRule::Near:
+      return "near";
     case ArrivalRule::None:
       break;
   }
@@ -289,6 +291,7 @@ void Guide::setGoal(uint32_t goal) {
   goal_around_s_ = arrive_wait_s_ = 0;
   goal_gap_s_ = -1;
   spot_frames_ = 0;
+  near_s_ = 0;
   ring_s_ = ring_wait_s_ = 0;
   ring_from_ = kNoNode;
   off_ring_s_ = 0;
@@ -568,6 +571,11 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   if (spotArrival(obs, est) && ring_s_ >= ring_wait_s_) {
     out.cue.kind = CueKind::Arrived;
     out.arrived_by = ArrivalRule::Spot;
+    return out;
+  }
+  if (nearArrival(obs, est, dt_s) && ring_s_ >= ring_wait_s_) {
+    out.cue.kind = CueKind::Arrived;
+    out.arrived_by = ArrivalRule::Near;
     return out;
   }
   if (est.node == goal_) {
@@ -879,6 +887,36 @@ bool Guide::spotArrival(const FeatureSet& obs, const FilterEstimate& est) {
                   share >= t_.guide.arrive_spot_share && !view_still_;
   spot_frames_ = on ? spot_frames_ + 1 : 0;
   return spot_frames_ >= t_.guide.arrive_frames;
+}
+
+bool Guide::nearArrival(const FeatureSet& obs, const FilterEstimate& est, double dt_s) {
+  // Near the goal's spot for long (guide.arrive_near_s): the goal's own view (matched afresh)
+  // within the gate over a stay within arrive_near_hops of the goal, whatever node the estimate
+  // is on. Held against the hall's end wall 0.6 m from the goal, the estimate sat on its
+  // neighbours for a minute (the goal's view matched less than theirs), the goal's median
+  // parallax 0.4-4.0°, and no rule that wants the estimate on the goal said "arrived" (home
+  // homing 138). The stricter test does not hold there (the 80th percentile 10-35°, 6-10 % of
+  // the goal's features matched, facing the wall), and held still counts: held there is at it.
+  const double gap = t_.guide.arrive_spot_max_gap_s;
+  if (t_.guide.arrive_near_s <= 0 || t_.guide.arrive_parallax_deg <= 0 || goal_gap_s_ < 0 ||
+      goal_gap_s_ > gap) {
+    near_s_ = 0;
+    return false;
+  }
+  const auto path = g_.path(est.node, goal_);
+  if (path.empty() || path.size() > static_cast<size_t>(t_.guide.arrive_near_hops) + 1) {
+    near_s_ = 0;  // (farther off: the stay ends)
+    return false;
+  }
+  matchFeatures(obs, g_.node(goal_).features, static_cast<float>(t_.features.ratio), goal_matches_);
+  const Homing v = homingTo(obs, goal_, goal_matches_);
+  if (!comparedView(v)) return false;  // (too thin to tell: neither counts nor ends it)
+  if (v.parallax_deg > t_.guide.arrive_parallax_deg) {
+    near_s_ = 0;
+    return false;
+  }
+  near_s_ += dt_s;
+  return near_s_ >= t_.guide.arrive_near_s - 1e-9;
 }
 
 bool Guide::sparseArrival(const Homing& goal_view, double confidence) {

@@ -100,7 +100,7 @@ struct Cue {
 
 // The rules that say "arrived" (guide.arrive_*): frames at the spot, a dwell beside it, the
 // parallax passing its least, a sparse stay within two hops, the spot's bearing flipping.
-enum class ArrivalRule { None, Frames, Dwell, Pass, Sparse, Flip, Spot };
+enum class ArrivalRule { None, Frames, Dwell, Pass, Sparse, Flip, Spot, Near };
 const char* arrivalRuleName(ArrivalRule r);
 
 struct GuideStep {
@@ -229,6 +229,7 @@ class Guide {
   double arrive_wait_s_ = 0;  // ... before any rule may say "arrived" (guide.arrive_edge_share)
   double goal_gap_s_ = -1;    // the recording's time from the goal to its nearest neighbour
   int spot_frames_ = 0;       // frames in a row on the goal's spot (guide.arrive_spot_p80_deg)
+  double near_s_ = 0;         // time on the goal's spot in the stay near it (arrive_near_s)
   // Since the estimate was last two hops or more from the goal (on ring_from_), and the wait
   // that asks for before "arrived" (guide.arrive_ring_share).
   double ring_s_ = 0, ring_wait_s_ = 0;
@@ -270,6 +271,7 @@ class Guide {
   // guide.arrive_spot_p80_deg: counts a frame on the goal's spot by the stricter test into the
   // run, and says whether the run has now arrived.
   bool spotArrival(const FeatureSet& obs, const FilterEstimate& est);
+  bool nearArrival(const FeatureSet& obs, const FilterEstimate& est, double dt_s);
   // guide.arrive_sparse_s: counts a frame on the goal at its spot into this stay, and says
   // whether the stay has now arrived.
   bool sparseArrival(const Homing& goal_view, double confidence);

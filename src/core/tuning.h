@@ -244,6 +244,16 @@ struct Tuning {
     double arrive_spot_p80_deg = 0;
     double arrive_spot_share = 0.2;
     double arrive_spot_max_gap_s = 2.5;
+    // ... or near the goal's spot for long: arrive_near_s of frames whose view of the goal
+    // (its own view, matched afresh) is within arrive_parallax_deg, with the estimate within
+    // arrive_near_hops of the goal, in a stay that a frame over the gate, or the estimate
+    // farther off, ends (a frame whose view cannot be compared neither counts nor ends it).
+    // Held still too: 0.6 m from a homing goal, pressed against the hall's end wall, the
+    // estimate sat on the goal's neighbours for a minute (the goal's view matched less than
+    // theirs) at 0.4-4.0° of the goal's median parallax (home homing 138). Where
+    // arrive_spot_max_gap_s allows only. 0: off.
+    double arrive_near_s = 0;
+    int arrive_near_hops = 2;
     // Blocked: when the view has not moved (against the view blocked_s earlier: parallax, the
     // body's turning taken out, at most blocked_parallax_deg, and at least blocked_share of it
     // matched again) while the belt said go, the

@@ -2103,6 +2103,57 @@ TEST_F(ChainGraph, ArrivesOnTheGoalsSpotBeforeTheWaitWhenAsked) {
   EXPECT_EQ(walk(12, 5, 0, true, by), 0) << "the estimate on a neighbour";
 }
 
+// With guide.arrive_near_s, a stay within arrive_near_hops of the goal whose frames see the goal's
+// own view (matched afresh) within the gate for that long says "arrived", whatever node the
+// estimate is on: at the goal's spot, the estimate held on its neighbour (whose view matched
+// more than the goal's), it says it after arrive_near_s, and still when the person is held there
+// (the view not moving). Not with the estimate three hops off, nor where the goal's view is that
+// of a step away (over the gate) now and then or throughout, nor where the goal's nearest
+// neighbour was made farther than arrive_spot_max_gap_s from it.
+TEST_F(ChainGraph, ArrivesNearTheGoalsSpotForLongWhenAsked) {
+  tuning.guide.arrive_pass_factor = 0;  // the other rules apart
+  tuning.guide.arrive_dwell_s = 0;
+  tuning.guide.blocked_s = 0;  // (the views repeat: no look for a still view, unless asked)
+  // The frame (from 1) it said "arrived" on in 40, and by which rule; 0 if it did not. Every
+  // `away_every`-th frame (0: none; 1: all) sees the goal's view from a step away.
+  auto stay = [&](double near_s, uint32_t node, int away_every, double max_gap_s, ArrivalRule& by) {
+    tuning.guide.arrive_near_s = near_s;
+    tuning.guide.arrive_spot_max_gap_s = max_gap_s;
+    std::mt19937 rng(43);
+    Guide g(*graph, rig, tuning);
+    by = ArrivalRule::None;
+    if (approachGoal8(g, rng)) return -1;
+    int on_node = 0;
+    for (int i = 0; i < 40; ++i) {
+      FeatureSet goal = revisit(places[8], rng, 0.35);
+      if (away_every > 0 && (i + 1) % away_every == 0) goal = parallaxed(goal, rig, 12, &rng);
+      const GuideStep st = g.step(joined(revisit(places[node], rng, 0.8), goal), 0.1);
+      on_node += st.node == node;
+      if (st.cue.kind == CueKind::Arrived) {
+        by = st.arrived_by;
+        EXPECT_GE(on_node, i - 2) << "the estimate must stay on node " << node << " in this test";
+        return i + 1;
+      }
+    }
+    EXPECT_GE(on_node, 35) << "the estimate must stay on node " << node << " in this test";
+    return 0;
+  };
+  ArrivalRule by;
+  EXPECT_EQ(stay(0, 9, 0, 5, by), 0) << "off: the estimate on the neighbour";
+  const int near = stay(1.0, 9, 0, 5, by);
+  EXPECT_GE(near, 10) << "a second of frames at the spot";
+  EXPECT_LE(near, 12);
+  EXPECT_EQ(by, ArrivalRule::Near) << arrivalRuleName(by);
+  EXPECT_EQ(stay(1.0, 11, 0, 5, by), 0) << "three hops off";
+  EXPECT_EQ(stay(1.0, 9, 8, 5, by), 0) << "a view from a step away every 8th frame ends the stay";
+  EXPECT_EQ(stay(1.0, 9, 1, 5, by), 0) << "a step away throughout";
+  EXPECT_EQ(stay(1.0, 9, 0, 2, by), 0) << "the goal's neighbours were made 3 s from it";
+  tuning.guide.blocked_s = 1;  // a look every second finds the view still: held there
+  const int held = stay(3.0, 9, 0, 5, by);
+  EXPECT_GE(held, 30) << "held at the spot is at it";
+  EXPECT_LE(held, 32);
+}
+
 // A view of the goal too thin to compare with the goal's (under homing_min_matches matches) counts
 // toward the run at the spot by default; with guide.arrive_needs_view it does not: against a
 // wall 7.7 m from the goal the estimate sat on the goal on a few matches of 600 and the unit
