@@ -357,7 +357,10 @@ guide:
                           # off) ends; held still too: 0.6 m from a homing goal, pressed against
                           # the hall's end wall, the estimate sat on the goal's neighbours for
                           # a minute at 0.4-4.0° of the goal's median parallax (home homing
-                          # 138). Where arrive_spot_max_gap_s allows only. 0: off [0, 600]
+                          # 138). Where arrive_spot_max_gap_s allows only. 3 against the
+                          # defaults, paired, fresh home 150-169: 25 of 60 either way, won 0,
+                          # lost 0 (it said "arrived" in 2 runs, both home under the defaults
+                          # too). Not adopted. 0: off [0, 600]
   arrive_near_hops: 2     # [1, 50]
   blocked_s: 2            # blocked: the view has not moved (against the view this long
                           # before: parallax at most blocked_parallax_deg, at least
@@ -663,5 +666,8 @@ closure:                  # loop closure and relocalization (incremental bag of 
                           # retrace_max_parallax_deg 2, home 110-129 paired: 39 of 60 against
                           # 40, won 3 (replays 114, 119, 127), lost 4 (homing 127, point-to-
                           # point 110, 119, 127); node accuracy median 0.907 against 0.888.
-                          # Not adopted
+                          # On fresh seeds: home 130-149 won 5, lost 1; home 150-169 (the
+                          # set the rule was written for) 28 of 60 against 25, won 4 (homing
+                          # 150, point-to-point 152, replays 150, 152), lost 1 (point-to-point
+                          # 150), sign test p = 0.19. Not adopted (both sets: 9 won, 2 lost)
   relocalize_candidates: 12   # vocabulary hits a lost filter compares [1, 500]
