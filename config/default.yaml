@@ -360,7 +360,8 @@ guide:
                           # 138). Where arrive_spot_max_gap_s allows only. 3 against the
                           # defaults, paired, fresh home 150-169: 25 of 60 either way, won 0,
                           # lost 0 (it said "arrived" in 2 runs, both home under the defaults
-                          # too). Not adopted. 0: off [0, 600]
+                          # too); office-loop and atrium 200-203 22 of 24 either way. Not
+                          # adopted. 0: off [0, 600]
   arrive_near_hops: 2     # [1, 50]
   blocked_s: 2            # blocked: the view has not moved (against the view this long
                           # before: parallax at most blocked_parallax_deg, at least
@@ -505,7 +506,10 @@ guide:
                           # into the study opposite: home homing 112); 0: off. 1, home
                           # 110-113 (with the retreat keys above): 6 of 12 against 8 (homing
                           # 112 still lost: the turn at the door came late, and the person
-                          # walked on into the study). Not adopted [0, 10]
+                          # walked on into the study). Not adopted. 1 against the defaults,
+                          # paired, fresh home 150-169: 24 of 60 against 25, won 10, lost 11
+                          # (every end moved); node accuracy median 0.774 against 0.818. Not
+                          # adopted [0, 10]
   detour_after_s: 0       # detour: no step nearer the goal (the fewest hops from the estimate
                           # to it) for this long, the person is caught at an obstacle the way
                           # points through (a table in a hall, the wall beside a door): the cue
