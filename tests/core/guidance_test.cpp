@@ -453,6 +453,31 @@ class ChainGraph : public ::testing::Test {
       }
     return 0;
   }
+  // After approachGoal8 (seeded), `frames` frames of view(rng, i) with the estimate meant to stay
+  // on `node`: the frame (from 1) it said "arrived" on, with the rule in `by`; 0 if it never
+  // did, -1 if it did on the way. Before "arrived" the estimate must have been on `node` on all
+  // but `slack` of the frames; when it never says it, on at least `min_on` of them.
+  int stayAtGoal8(unsigned seed, int frames, uint32_t node,
+                  const std::function<FeatureSet(std::mt19937&, int)>& view, int slack, int min_on,
+                  ArrivalRule& by) {
+    std::mt19937 rng(seed);
+    Guide g(*graph, rig, tuning);
+    by = ArrivalRule::None;
+    if (approachGoal8(g, rng)) return -1;
+    int on_node = 0;
+    for (int i = 0; i < frames; ++i) {
+      const GuideStep st = g.step(view(rng, i), 0.1);
+      on_node += st.node == node;
+      if (st.cue.kind == CueKind::Arrived) {
+        by = st.arrived_by;
+        EXPECT_GE(on_node, i + 1 - slack)
+            << "the estimate must stay on node " << node << " in this test";
+        return i + 1;
+      }
+    }
+    EXPECT_GE(on_node, min_on) << "the estimate must stay on node " << node << " in this test";
+    return 0;
+  }
   // (ReanchorsTheTrackedRotationAfterAJump) The frames until γ settles after a wrong edge.
   // `view` (when set) makes the k-th frame's view at `to` (from 1), and `fallback_at` (when set)
   // gets the first of those frames whose γ is the node's measurement alone (0: none).
@@ -2073,26 +2098,13 @@ TEST_F(ChainGraph, ArrivesOnTheGoalsSpotBeforeTheWaitWhenAsked) {
                   ArrivalRule& by) {
     tuning.guide.arrive_spot_p80_deg = p80_deg;
     tuning.guide.arrive_spot_max_gap_s = max_gap_s;
-    std::mt19937 rng(41);
-    Guide g(*graph, rig, tuning);
-    by = ArrivalRule::None;
-    if (approachGoal8(g, rng)) return -1;
-    int on_node = 0;
-    const uint32_t node = beside ? 9u : 8u;
-    for (int i = 0; i < 20; ++i) {
-      FeatureSet view = revisit(places[8], rng, beside ? 0.35 : 0.7);
-      if (near_sweep_deg > 0) view = nearSwept(view, rig, near_sweep_deg);
-      if (beside) view = joined(revisit(places[9], rng, 0.8), view);
-      const GuideStep st = g.step(view, 0.1);
-      on_node += st.node == node;
-      if (st.cue.kind == CueKind::Arrived) {
-        by = st.arrived_by;
-        EXPECT_GE(on_node, i) << "the estimate must stay on node " << node << " in this test";
-        return i + 1;
-      }
-    }
-    EXPECT_GE(on_node, 18) << "the estimate must stay on node " << node << " in this test";
-    return 0;
+    auto view = [&](std::mt19937& rng, int) {
+      FeatureSet v = revisit(places[8], rng, beside ? 0.35 : 0.7);
+      if (near_sweep_deg > 0) v = nearSwept(v, rig, near_sweep_deg);
+      if (beside) v = joined(revisit(places[9], rng, 0.8), v);
+      return v;
+    };
+    return stayAtGoal8(41, 20, beside ? 9u : 8u, view, 1, 18, by);
   };
   ArrivalRule by;
   EXPECT_EQ(walk(0, 5, 0, false, by), 0) << "off: the edge wait holds it";
@@ -2119,24 +2131,12 @@ TEST_F(ChainGraph, ArrivesNearTheGoalsSpotForLongWhenAsked) {
   auto stay = [&](double near_s, uint32_t node, int away_every, double max_gap_s, ArrivalRule& by) {
     tuning.guide.arrive_near_s = near_s;
     tuning.guide.arrive_spot_max_gap_s = max_gap_s;
-    std::mt19937 rng(43);
-    Guide g(*graph, rig, tuning);
-    by = ArrivalRule::None;
-    if (approachGoal8(g, rng)) return -1;
-    int on_node = 0;
-    for (int i = 0; i < 40; ++i) {
+    auto view = [&](std::mt19937& rng, int i) {
       FeatureSet goal = revisit(places[8], rng, 0.35);
       if (away_every > 0 && (i + 1) % away_every == 0) goal = parallaxed(goal, rig, 12, &rng);
-      const GuideStep st = g.step(joined(revisit(places[node], rng, 0.8), goal), 0.1);
-      on_node += st.node == node;
-      if (st.cue.kind == CueKind::Arrived) {
-        by = st.arrived_by;
-        EXPECT_GE(on_node, i - 2) << "the estimate must stay on node " << node << " in this test";
-        return i + 1;
-      }
-    }
-    EXPECT_GE(on_node, 35) << "the estimate must stay on node " << node << " in this test";
-    return 0;
+      return joined(revisit(places[node], rng, 0.8), goal);
+    };
+    return stayAtGoal8(43, 40, node, view, 3, 35, by);
   };
   ArrivalRule by;
   EXPECT_EQ(stay(0, 9, 0, 5, by), 0) << "off: the estimate on the neighbour";
