@@ -141,6 +141,14 @@ filter:
                           # 0.3 against the defaults, paired (sim compare), home 110-129: 40
                           # of 60 either way, won 8, lost 8 (sign test p = 0.6 each way; every
                           # end moved; homing 114, the kitchen door's lag, still lost). Not adopted
+  transition_normalized: false  # the prediction as a Markov kernel: each node's weights sum
+                          # to one over the nodes within three hops. Unnormalized, a node with
+                          # more neighbours hands on more belief, and the end of a chain (a
+                          # homing's goal, a replay's) loses belief to the node beside it
+                          # whenever the views weigh alike: pressed into the hall's corner 0.6 m
+                          # from a homing goal for 40 s, every node matched by 30-55 features,
+                          # the estimate sat on the goal's neighbours (home homing 163, fresh).
+                          # false: unnormalized
   verify_bin_deg: 0       # geometric check: only the matches that agree (within two bins this
                           # wide) on the rotation they imply count toward a node's likelihood
                           # (a look-alike place's matches scatter); 0: all count. Home, tuning
