@@ -681,5 +681,10 @@ closure:                  # loop closure and relocalization (incremental bag of 
                           # On fresh seeds: home 130-149 won 5, lost 1; home 150-169 (the
                           # set the rule was written for) 28 of 60 against 25, won 4 (homing
                           # 150, point-to-point 152, replays 150, 152), lost 1 (point-to-point
-                          # 150), sign test p = 0.19. Not adopted (both sets: 9 won, 2 lost)
+                          # 150), sign test p = 0.19. Not adopted (both sets: 9 won, 2 lost).
+                          # To settle it, fresh home 170-189 under the same rule: 38 of 60
+                          # against 37, won 2 (homing 184, point-to-point 170), lost 1 (replay
+                          # 184), p = 0.5; node accuracy median 0.894 against 0.910, rotation
+                          # p95 median 16.7° against 18.4°. Not adopted (over the three fresh
+                          # sets, 180 runs: 11 won, 3 lost; a small gain, if any)
   relocalize_candidates: 12   # vocabulary hits a lost filter compares [1, 500]
