@@ -102,7 +102,12 @@ graph:
                           # adopted [0, 600]
 filter:
   neighbourhood_hops: 4   # the filter's local window [1, 50]
-  transition_sigma_hops: 1.0
+  transition_sigma_hops: 1.0  # the prediction: a Gaussian in hops from each node, its weights
+                          # not summed to one (normalized per node as a Markov kernel over the
+                          # nodes within three hops, to let a chain's end keep its belief, home
+                          # homing 163: paired against the defaults on fresh home 170-189, 26 of
+                          # 60 against 37, won 2, lost 13, node accuracy median 0.823 against
+                          # 0.910; taken out) [0.1, 20]
   epsilon: 1.0
   likelihood_exponent: 1.0  # each frame's likelihood to this power (frames 0.1 s apart are not
                             # independent views; 0.3 with transition_sigma_hops 0.6 raised node
@@ -141,14 +146,6 @@ filter:
                           # 0.3 against the defaults, paired (sim compare), home 110-129: 40
                           # of 60 either way, won 8, lost 8 (sign test p = 0.6 each way; every
                           # end moved; homing 114, the kitchen door's lag, still lost). Not adopted
-  transition_normalized: false  # the prediction as a Markov kernel: each node's weights sum
-                          # to one over the nodes within three hops. Unnormalized, a node with
-                          # more neighbours hands on more belief, and the end of a chain (a
-                          # homing's goal, a replay's) loses belief to the node beside it
-                          # whenever the views weigh alike: pressed into the hall's corner 0.6 m
-                          # from a homing goal for 40 s, every node matched by 30-55 features,
-                          # the estimate sat on the goal's neighbours (home homing 163, fresh).
-                          # false: unnormalized
   verify_bin_deg: 0       # geometric check: only the matches that agree (within two bins this
                           # wide) on the rotation they imply count toward a node's likelihood
                           # (a look-alike place's matches scatter); 0: all count. Home, tuning

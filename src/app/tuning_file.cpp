@@ -68,8 +68,6 @@ core::Tuning read(config::Reader& r) {
     t.filter.global_min_matches =
         static_cast<int>(s->integer("global_min_matches", 4, 2000, t.filter.global_min_matches));
     t.filter.advance_bias = s->number("advance_bias", 0, 5, t.filter.advance_bias);
-    t.filter.transition_normalized =
-        s->boolean("transition_normalized", t.filter.transition_normalized);
     t.filter.verify_bin_deg = s->number("verify_bin_deg", 0, 45, t.filter.verify_bin_deg);
     t.filter.verify_track_deg = s->number("verify_track_deg", 0, 180, t.filter.verify_track_deg);
     t.filter.global_verify_deg = s->number("global_verify_deg", 0, 180, t.filter.global_verify_deg);

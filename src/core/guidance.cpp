@@ -198,26 +198,12 @@ FilterEstimate NodeFilter::update(const FeatureSet& obs) {
       g_.neighbours(j, 3, near_);
       const double bias = advancing_ ? t_.filter.advance_bias : 0.0;
       const int dj = j < goal_hops_.size() ? goal_hops_[j] : -1;
-      auto weight = [&](uint32_t i, int h) {
+      for (const auto& [i, h] : near_) {
+        if (in_window_[i] != stamp_) continue;
         double w = -h * h / s2;
         if (bias > 0 && dj >= 0 && i < goal_hops_.size() && goal_hops_[i] >= 0)
           w += bias * (dj - goal_hops_[i]);
-        return std::exp(w);
-      };
-      // (filter.transition_normalized: the weights from j sum to one over the active nodes
-      // within reach, a Markov kernel; unnormalized, a node with more neighbours hands on more
-      // belief, and the end of a chain, a homing's or a replay's goal, loses it to the node
-      // beside it whenever the views weigh alike.)
-      double z = 1;
-      if (t_.filter.transition_normalized) {
-        z = 0;
-        for (const auto& [i, h] : near_)
-          if (g_.node(i).active()) z += weight(i, h);
-        if (z <= 0) z = 1;
-      }
-      for (const auto& [i, h] : near_) {
-        if (in_window_[i] != stamp_) continue;
-        prior_[i] += belief_[j] * weight(i, h) / z;
+        prior_[i] += belief_[j] * std::exp(w);
       }
     }
   }

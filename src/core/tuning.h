@@ -90,11 +90,6 @@ struct Tuning {
     // prior, on frames where the belt says go and the view is not held still (0: the
     // symmetric Gaussian in hops alone).
     double advance_bias = 0;
-    // The prediction as a Markov kernel: the weights from each node sum to one over the active
-    // nodes within reach (three hops). Unnormalized, a node with more neighbours within reach
-    // hands on more belief: the end of a chain (a homing's goal, a replay's) loses belief to
-    // the nodes beside it whenever the views weigh alike. false: unnormalized (as before).
-    bool transition_normalized = false;
     // A geometric check of each node's matches: the rotation each match implies (through the
     // rig's bearing model) is voted in bins this wide, and only the matches within two bins of
     // the peak count toward the likelihood. Matches to a place that only looks alike (the same

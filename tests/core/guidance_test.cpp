@@ -1468,50 +1468,6 @@ TEST_F(ChainGraph, TheBeliefLeansTowardTheGoalWhileThePersonWalksOn) {
   EXPECT_EQ(est[2], 4u);
 }
 
-// At the chain's end (node 0, a homing's goal) the view shares as much with node 0 as with
-// nodes 1 and 2 (pressed into a corner by the goal, every view near matched alike: home homing
-// 163). Unnormalized, node 1 (two neighbours within a hop) hands on more belief than node 0
-// (one), and the estimate sits beside the end; with filter.transition_normalized each node's
-// weights sum to one, node 0 keeps more of the belief and is the estimate more often. A clear
-// view of node 1 moves the estimate there either way.
-TEST_F(ChainGraph, TheEndOfTheChainKeepsItsBeliefWhenTheKernelIsNormalized) {
-  auto mixedView = [&](std::mt19937& rng) {
-    FeatureSet mixed(DescriptorKind::Orb, 600);
-    for (const size_t n : {0u, 1u, 2u}) {
-      const FeatureSet part = revisit(places[n], rng, 0.3);
-      for (size_t i = 0; i < part.size(); ++i) mixed.push(part.feature(i), part.descriptor(i));
-    }
-    return mixed;
-  };
-  std::vector<double> on0;
-  std::vector<int> frames0;
-  for (const bool normalized : {false, true}) {
-    Tuning t = tuning;
-    t.filter.transition_normalized = normalized;
-    std::mt19937 rng(21);
-    NodeFilter f(*graph, t);
-    f.reset(0);
-    FilterEstimate e;
-    for (int k = 0; k < 3; ++k) {
-      e = f.update(revisit(places[0], rng, 0.6));
-      ASSERT_EQ(e.node, 0u) << normalized << ": a clear view of node 0";
-    }
-    double sum = 0;
-    int n0 = 0;
-    for (int k = 0; k < 20; ++k) {
-      e = f.update(mixedView(rng));
-      sum += f.belief()[0];
-      n0 += e.node == 0;
-    }
-    on0.push_back(sum / 20);
-    frames0.push_back(n0);
-    for (int k = 0; k < 3; ++k) e = f.update(revisit(places[1], rng, 0.6));
-    EXPECT_EQ(e.node, 1u) << normalized << ": a clear view of node 1";
-  }
-  EXPECT_GT(on0[1], on0[0] + 0.03) << "normalized: node 0 keeps more of the belief";
-  EXPECT_GT(frames0[1], frames0[0]) << "normalized: the estimate is on the chain's end more often";
-}
-
 // The person is at node 5, turned 30° from its frame, and sees a little of it; most of the view
 // is the look of node 4 (the same texture elsewhere) with none of its layout: each of those
 // matches implies another rotation. Counting every match the estimate moves to node 4; with
