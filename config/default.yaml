@@ -191,7 +191,10 @@ filter:
                           # rotation was measured while recording: in home, 14 hops from the
                           # tracked node, the chain was 38° off; in atrium, 30 hops, 23°) [0, 90]
 guide:
-  smoothing_s: 0.8        # cue direction time constant [0, 10]
+  smoothing_s: 0.8        # cue direction time constant. 0.4 (a corner's turn shown sooner),
+                          # paired against 0.8 on fresh home 170-189: 30 of 60 against 37, won
+                          # 4, lost 11 (five point-to-points), rotation p95 median 10.9° against
+                          # 18.4°, node accuracy median 0.879 against 0.910. Not adopted [0, 10]
   hysteresis_deg: 12      # belt moves to another motor only past this [0, 90]
   arrive_confidence: 0.5  # filter confidence needed to say "arrived" [0, 1]
   gamma_gate_deg: 15      # a node's rotation is used when within this of the tracked one [1, 180]
