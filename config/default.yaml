@@ -215,7 +215,12 @@ guide:
                           # with it off, and replay 102 run out of it; atrium 6 of the 7 run
                           # against 7: replay 101 "arrived" 2.05 m out). Armed everywhere, not
                           # only after a jump: office-loop 6 of 9 (homing 100 led into a side
-                          # room). Not adopted [0, 64]
+                          # room). Not adopted. 5 against the defaults, paired, fresh home
+                          # 170-189: 36 of 60 against 37, won 1 (point-to-point 170), lost 2
+                          # (replays 170, 173), 27 end points moved; made for home homing 143
+                          # (the estimate jumped 3 hops, the carried rotation 58° off and the
+                          # node's own right within 5° on 21-98 votes, rejected for 3 s, which
+                          # walked the person into the kitchen's corner). Not adopted [0, 64]
   gamma_reanchor_share: 0.8  # [0.5, 1]
   gamma_fallback_mad_deg: 0  # after 30 frames on the tracked rotation alone the node's own
                           # measurement is taken; over 0, only once its disagreements with the
