@@ -374,7 +374,9 @@ guide:
                           # defaults, paired, fresh home 150-169: 25 of 60 either way, won 0,
                           # lost 0 (it said "arrived" in 2 runs, both home under the defaults
                           # too); office-loop and atrium 200-203 22 of 24 either way. Not
-                          # adopted. 0: off [0, 600]
+                          # adopted. 3 on fresh home 170-189: 37 of 60 either way, won 1
+                          # (homing 183, 0.52 m out), lost 1 (point-to-point 186 "arrived"
+                          # 2.25 m out, by this rule). Not adopted. 0: off [0, 600]
   arrive_near_hops: 2     # [1, 50]
   blocked_s: 2            # blocked: the view has not moved (against the view this long
                           # before: parallax at most blocked_parallax_deg, at least
