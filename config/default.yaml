@@ -103,11 +103,11 @@ graph:
 filter:
   neighbourhood_hops: 4   # the filter's local window [1, 50]
   transition_sigma_hops: 1.0  # the prediction: a Gaussian in hops from each node, its weights
-                          # not summed to one (normalized per node as a Markov kernel over the
-                          # nodes within three hops, to let a chain's end keep its belief, home
-                          # homing 163: paired against the defaults on fresh home 170-189, 26 of
-                          # 60 against 37, won 2, lost 13, node accuracy median 0.823 against
-                          # 0.910; taken out) [0.1, 20]
+                          # not normalized. Normalizing each node's weights to sum to one (a
+                          # Markov kernel over the nodes within three hops, so that a chain's
+                          # end keeps its belief: home homing 163) was tried and taken out:
+                          # paired against the defaults on fresh home 170-189, 26 of 60 against
+                          # 37, won 2, lost 13, node accuracy median 0.823 against 0.910 [0.1, 20]
   epsilon: 1.0
   likelihood_exponent: 1.0  # each frame's likelihood to this power (frames 0.1 s apart are not
                             # independent views; 0.3 with transition_sigma_hops 0.6 raised node
