@@ -274,6 +274,8 @@ Guide::Guide(const PlaceGraph& g, const RigModel& rig, const Tuning& t)
   vo_matches_.reserve(t.features.per_camera * 16);
   homing_matches_.reserve(t.features.per_camera * 16);
   ahead_matches_.reserve(t.features.per_camera * 16);
+  way_path_.reserve(t.graph.max_nodes);
+  near_path_.reserve(t.graph.max_nodes);
 }
 
 void Guide::setGoal(uint32_t goal) {
@@ -672,12 +674,13 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   }
   // Next via point: the node after this one on the shortest path to the goal, or after the node
   // the estimate just fell back from (guide.regress_hold_s).
-  auto path = g_.path(est.node, goal_);
+  std::vector<uint32_t>& path = way_path_;
+  g_.path(est.node, goal_, path);
   uint32_t way_node = est.node;
   double way_gamma = rot.gamma_deg;
   if (t_.guide.regress_hold_s > 0 &&
       holdWayOn(est.node, path.size(), rot.gamma_deg, d, way_node, way_gamma)) {
-    path = g_.path(way_node, goal_);
+    g_.path(way_node, goal_, path);
     out.held_way = true;
   }
   double dep = 0;
@@ -903,7 +906,8 @@ bool Guide::nearArrival(const FeatureSet& obs, const FilterEstimate& est, double
     near_s_ = 0;
     return false;
   }
-  const auto path = g_.path(est.node, goal_);
+  std::vector<uint32_t>& path = near_path_;
+  g_.path(est.node, goal_, path);
   if (path.empty() || path.size() > static_cast<size_t>(t_.guide.arrive_near_hops) + 1) {
     near_s_ = 0;  // (farther off: the stay ends)
     return false;
@@ -986,7 +990,8 @@ double Guide::recordedTime(uint32_t from, uint32_t to) const {
   // over kClosureGapS is an edge loop closure made between visits far apart in time; its own
   // walk is not known and counts nothing.
   constexpr double kClosureGapS = 20;
-  const auto path = g_.path(from, to);
+  thread_local std::vector<uint32_t> path;
+  g_.path(from, to, path);
   double s = 0;
   for (size_t i = 1; i < path.size(); ++i) {
     const double gap = createdGap(g_, path[i], path[i - 1]);

@@ -291,6 +291,8 @@ class Guide {
   // The reactive heading toward `node`'s view from obs's `matches` with it (none: too few).
   Homing homingTo(const FeatureSet& obs, uint32_t node, const std::vector<Match>& matches) const;
   std::vector<Match> vo_matches_, homing_matches_, ahead_matches_;
+  // The path to the goal from the estimate (or the way on held), and arrive_near_s's.
+  std::vector<uint32_t> way_path_, near_path_;
   double wall_m_[2] = {-1, -1};         // the walls beside the walk, left and right (-1: none)
   double wall_at_s_[2] = {-1e9, -1e9};  // ... when each was last measured
   // Blocked (guide.blocked_s): compares the view with the one blocked_s ago; while blocked at

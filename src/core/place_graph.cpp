@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 
 namespace bodynav::core {
 
@@ -335,7 +334,8 @@ const Edge* PlaceGraph::edge(uint32_t from, uint32_t to) const {
 }
 
 double PlaceGraph::pathRotation(uint32_t a, uint32_t b, size_t max_hops) const {
-  const std::vector<uint32_t> p = path(a, b);
+  thread_local std::vector<uint32_t> p;
+  path(a, b, p);
   if (p.empty() || p.size() - 1 > max_hops) return std::numeric_limits<double>::quiet_NaN();
   double r = 0;
   for (size_t i = 1; i < p.size(); ++i) {
@@ -348,24 +348,31 @@ double PlaceGraph::pathRotation(uint32_t a, uint32_t b, size_t max_hops) const {
 
 std::vector<uint32_t> PlaceGraph::path(uint32_t from, uint32_t to) const {
   std::vector<uint32_t> out;
-  if (from >= nodes_.size() || to >= nodes_.size()) return out;
+  path(from, to, out);
+  return out;
+}
+
+void PlaceGraph::path(uint32_t from, uint32_t to, std::vector<uint32_t>& out) const {
+  out.clear();
+  if (from >= nodes_.size() || to >= nodes_.size()) return;
   from = resolve(from);
   to = resolve(to);
-  std::vector<uint32_t> prev(nodes_.size(), kNoNode);
-  std::deque<uint32_t> q{from};
+  // Breadth first, the queue a vector read from its front (each node enters it once).
+  thread_local std::vector<uint32_t> prev, queue;
+  prev.assign(nodes_.size(), kNoNode);
+  queue.clear();
+  queue.push_back(from);
   prev[from] = from;
-  while (!q.empty()) {
-    const uint32_t v = q.front();
-    q.pop_front();
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const uint32_t v = queue[head];
     if (v == to) break;
     for (const auto& e : nodes_[v].edges)
-      if (prev[e.to] == kNoNode) prev[e.to] = v, q.push_back(e.to);
+      if (prev[e.to] == kNoNode) prev[e.to] = v, queue.push_back(e.to);
   }
-  if (prev[to] == kNoNode) return out;
+  if (prev[to] == kNoNode) return;
   for (uint32_t v = to; v != from; v = prev[v]) out.push_back(v);
   out.push_back(from);
   std::reverse(out.begin(), out.end());
-  return out;
 }
 
 void PlaceGraph::neighbours(uint32_t a, int limit,

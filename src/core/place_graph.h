@@ -80,6 +80,9 @@ class PlaceGraph {
   void restore(std::vector<Node> nodes);
   // Shortest path in hops (BFS); empty if unreachable.
   std::vector<uint32_t> path(uint32_t from, uint32_t to) const;
+  // ... into `out` (cleared). The search's own buffers are kept per thread, so once they and
+  // `out` have grown to the graph's size a search allocates nothing (the per-frame path).
+  void path(uint32_t from, uint32_t to, std::vector<uint32_t>& out) const;
   const Edge* edge(uint32_t from, uint32_t to) const;
   // yaw(b) − yaw(a), composed from the frame rotations along the shortest path; NaN when there
   // is no path, the path is longer than max_hops, or an edge on it has no measured rotation.

@@ -8,8 +8,12 @@
 #include <tuple>
 
 #include "core/guidance.h"
+#include "synthetic_views.h"
 
 using namespace bodynav::core;
+using bodynav::synthetic::flatRig;
+using bodynav::synthetic::place;
+using bodynav::synthetic::revisit;
 
 namespace {
 
@@ -17,42 +21,6 @@ std::vector<double> evenly(int m) {
   std::vector<double> az;
   for (int i = 0; i < m; ++i) az.push_back(wrapDeg(360.0 * i / m));
   return az;
-}
-
-// A place: 200 random descriptors spread over 4 cameras.
-FeatureSet place(std::mt19937& rng) {
-  FeatureSet f(DescriptorKind::Orb, 200);
-  for (int i = 0; i < 200; ++i) {
-    uint8_t d[32];
-    for (auto& b : d) b = static_cast<uint8_t>(rng());
-    Feature ft;
-    ft.x = static_cast<float>(rng() % 640);
-    ft.y = static_cast<float>(rng() % 480);
-    ft.camera = static_cast<uint8_t>(i % 4);
-    ft.response = static_cast<float>(rng() % 100);
-    f.push(ft, d);
-  }
-  return f;
-}
-
-// The same place seen again: most features back with a few flipped bits, some lost.
-FeatureSet revisit(const FeatureSet& p, std::mt19937& rng, double keep) {
-  FeatureSet f(DescriptorKind::Orb, p.size());
-  std::uniform_real_distribution<double> U(0, 1);
-  for (size_t i = 0; i < p.size(); ++i) {
-    if (U(rng) > keep) continue;
-    uint8_t d[32];
-    std::copy(p.orb(i), p.orb(i) + 32, d);
-    for (int k = 0; k < 6; ++k) d[rng() % 32] ^= static_cast<uint8_t>(1u << (rng() % 8));
-    f.push(p.feature(i), d);
-  }
-  return f;
-}
-
-RigModel flatRig() {
-  RigModel r;
-  for (double yaw : {0.0, 90.0, 180.0, -90.0}) r.cameras.push_back({yaw, -0.15, 320, 640, 480});
-  return r;
 }
 
 // The view after the body turned left by `deg`: each landmark's body bearing drops by `deg`,
@@ -1400,6 +1368,17 @@ TEST_F(ChainGraph, PlannerFindsShortestPaths) {
   for (size_t i = 1; i < p.size(); ++i) EXPECT_EQ(p[i], p[i - 1] - 1);
   EXPECT_EQ(graph->path(4, 4).size(), 1u);
   EXPECT_TRUE(graph->path(0, 99).empty());
+  // Into a vector the caller keeps (the per-frame path): the same path, the vector cleared first
+  // and not grown again once it held the longest.
+  std::vector<uint32_t> into{7, 7, 7};
+  graph->path(9, 2, into);
+  EXPECT_EQ(into, p);
+  const uint32_t* kept = into.data();
+  graph->path(4, 6, into);
+  EXPECT_EQ(into, (std::vector<uint32_t>{4, 5, 6}));
+  EXPECT_EQ(into.data(), kept) << "no new buffer for a shorter path";
+  graph->path(0, 99, into);
+  EXPECT_TRUE(into.empty());
   std::vector<std::pair<uint32_t, int>> near;
   graph->neighbours(0, 10, near);
   const auto at5 =
