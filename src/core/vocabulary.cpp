@@ -313,11 +313,14 @@ float Vocabulary::score(uint32_t node, const FeatureSet& fs) const {
 }
 
 size_t Vocabulary::memoryBytes() const {
+  // Capacities, not sizes: the reserves taken at init count from the start.
   size_t b = centres_.capacity() + tree_.capacity() * sizeof(TreeNode);
   for (const auto& t : tree_) b += (t.children.capacity() + t.words.capacity()) * 4;
-  for (const auto& p : postings_) b += p.capacity() * sizeof(p[0]) + sizeof(p);
-  for (const auto& p : node_words_) b += p.capacity() * sizeof(p[0]) + sizeof(p);
-  b += (norm_.size() + norm_at_nodes_.size() + acc_.size()) * 4;
+  b += (postings_.capacity() + node_words_.capacity()) * sizeof(postings_[0]);
+  for (const auto& p : postings_) b += p.capacity() * sizeof(p[0]);
+  for (const auto& p : node_words_) b += p.capacity() * sizeof(p[0]);
+  b += (norm_.capacity() + acc_.capacity()) * sizeof(float);
+  b += (norm_at_nodes_.capacity() + touched_.capacity() + qwords_.capacity()) * sizeof(uint32_t);
   return b;
 }
 

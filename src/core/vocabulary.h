@@ -62,6 +62,8 @@ class Vocabulary {
   bool full() const { return word_count_ >= o_.max_words; }
   size_t overflowed() const { return overflowed_; }
   size_t indexed() const { return indexed_; }  // descriptors indexed so far
+  // Bytes its buffers hold (capacities, the reserves taken at init included), without the
+  // allocator's own overhead per block (tests/bench/bench_memory measures the heap).
   size_t memoryBytes() const;
   DescriptorKind kind() const { return kind_; }
 
