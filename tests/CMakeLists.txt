@@ -75,6 +75,9 @@ if(BODYNAV_BUILD_BENCH)
   target_link_libraries(bench_features PRIVATE bodynav_core benchmark::benchmark opencv_core opencv_imgproc opencv_features2d)
   add_executable(bench_vocabulary bench/bench_vocabulary.cpp)
   target_link_libraries(bench_vocabulary PRIVATE bodynav_core benchmark::benchmark)
+  add_executable(bench_memory bench/bench_memory.cpp)
+  target_link_libraries(bench_memory PRIVATE bodynav_app benchmark::benchmark)
+  target_compile_definitions(bench_memory PRIVATE BODYNAV_SOURCE_DIR="${BODYNAV_SOURCE_DIR}")
 endif()
 
 # End to end on the simulated board: rig training, a recorded walk and a guided homing walk in a
