@@ -51,6 +51,12 @@ graph:
                           # none, lost 6; stopped there). The body turns into a corner before
                           # its spot (the walker heads for a point 0.7 m on), so the heading
                           # near a node is the next edge's, not this one's. Not adopted
+  departure_travel: false # an edge's departure is the mean direction the body stepped in (each
+                          # frame's step from its landmarks' parallax, rotation taken out), not
+                          # the mean heading it faced: the body turns before a corner and
+                          # walks at an angle through doors, and its heading is not the
+                          # edge's chord; the way back is then always the reverse, turned by
+                          # the frame rotation (back_turn_deg does not apply)
   track_correct_max_s: 0  # the rotation tracked while recording is corrected toward the last
                           # node's own measurement only within this long after the node was
                           # made (walking on, a wall beside the walk pulls that measurement by

@@ -42,6 +42,7 @@ core::Tuning read(config::Reader& r) {
         s->number("track_correct_max_s", 0, 600, t.graph.track_correct_max_s);
     t.graph.departure_lead_s = s->number("departure_lead_s", 0, 60, t.graph.departure_lead_s);
     t.graph.arrival_lead = s->boolean("arrival_lead", t.graph.arrival_lead);
+    t.graph.departure_travel = s->boolean("departure_travel", t.graph.departure_travel);
     t.graph.new_node_turn_deg = s->number("new_node_turn_deg", 0, 180, t.graph.new_node_turn_deg);
     t.graph.new_node_turn_min_s =
         s->number("new_node_turn_min_s", 0, 600, t.graph.new_node_turn_min_s);

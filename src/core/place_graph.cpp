@@ -52,6 +52,7 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
     r.created = true;
     r.node = addNode(obs, t_s);
     dep_sx_ = dep_sy_ = 0;
+    trav_sx_ = trav_sy_ = 0, trav_n_ = 0;
     clearArrival();
     track_deg_ = 0;
     track_valid_ = true;
@@ -102,6 +103,11 @@ RecordStep PlaceGraph::observe(const FeatureSet& obs, double t_s, const RigModel
     dep_sy_ += std::sin(g * M_PI / 180.0);
     last_gamma_deg_ = g;
     last_gamma_valid_ = true;
+    if (tracked && step_valid_) {
+      trav_sx_ += std::cos(step_deg_ * M_PI / 180.0);
+      trav_sy_ += std::sin(step_deg_ * M_PI / 180.0);
+      ++trav_n_;
+    }
   }
   if (heading_known && lead > 0 && t_.graph.arrival_lead) {
     const Heading h{t_s, g};
@@ -119,7 +125,12 @@ uint32_t PlaceGraph::addLinkedNode(const FeatureSet& obs, double t_s, bool known
                                    double frame_rot) {
   // Departure bearing of last → new: the mean heading walked since `last` (relative to its
   // frame: the direction of the way walked when the pace is even).
-  const double dep = meanHeadingDeg(dep_sx_, dep_sy_, last_gamma_valid_ ? last_gamma_deg_ : 0);
+  // (graph.departure_travel: the mean direction stepped in, with a few steps measured.)
+  constexpr int kMinSteps = 3;
+  const bool travel = t_.graph.departure_travel && trav_n_ >= kMinSteps;
+  const double dep =
+      travel ? meanHeadingDeg(trav_sx_, trav_sy_, 0)
+             : meanHeadingDeg(dep_sx_, dep_sy_, last_gamma_valid_ ? last_gamma_deg_ : 0);
   const uint32_t prev = resolve(last_);
   const uint32_t id = addNode(obs, t_s);
   nodes_[prev].edges.push_back({id, wrapDeg(dep), frame_rot});
@@ -132,10 +143,12 @@ uint32_t PlaceGraph::addLinkedNode(const FeatureSet& obs, double t_s, bool known
   // door is not the reverse of its first steps.)
   const double in =
       t_.graph.departure_lead_s > 0 && t_.graph.arrival_lead ? arrivalHeading(t_s, dep) : dep;
-  const bool turned = known && std::fabs(wrapDeg(frame_rot - in)) > t_.graph.back_turn_deg;
+  const bool turned =
+      known && (travel || std::fabs(wrapDeg(frame_rot - in)) > t_.graph.back_turn_deg);
   const double back = turned ? in + 180.0 - frame_rot : 180.0;
   nodes_[id].edges.push_back({prev, wrapDeg(back), std::isnan(frame_rot) ? frame_rot : -frame_rot});
   dep_sx_ = dep_sy_ = 0;
+  trav_sx_ = trav_sy_ = 0, trav_n_ = 0;
   clearArrival();
   last_gamma_valid_ = false;
   track_deg_ = 0;  // the new node's frame is this frame
@@ -178,8 +191,14 @@ bool PlaceGraph::updateTrack(const FeatureSet& obs, double t_s, const Rotation& 
     if (d.valid) {
       track_deg_ = wrapDeg(track_deg_ + d.gamma_deg);
       stepped = true;
+      if (t_.graph.departure_travel) {
+        const StepDirection sd = stepDirection(rig, obs, prev_obs_, track_matches_, d.gamma_deg);
+        step_valid_ = sd.valid;
+        step_deg_ = wrapDeg(track_deg_ + sd.direction_deg);  // in the last node's frame
+      }
     }
   }
+  if (!stepped) step_valid_ = false;
   if (!stepped) {
     track_valid_ = strong;  // lost the thread: only a confident measurement picks it up
     if (strong) track_deg_ = rot.gamma_deg;
@@ -303,6 +322,10 @@ void PlaceGraph::merge(uint32_t from, uint32_t into, double gamma_deg,
     const double x = dep_sx_ * c - dep_sy_ * s;
     dep_sy_ = dep_sx_ * s + dep_sy_ * c;
     dep_sx_ = x;
+    const double tx = trav_sx_ * c - trav_sy_ * s;
+    trav_sy_ = trav_sx_ * s + trav_sy_ * c;
+    trav_sx_ = tx;
+    step_deg_ = wrapDeg(step_deg_ + gamma_deg);
     for (Heading& h : arrival_) h.gamma_deg = wrapDeg(h.gamma_deg + gamma_deg);
   }
 }
@@ -314,6 +337,8 @@ void PlaceGraph::restore(std::vector<Node> nodes) {
       std::count_if(nodes_.begin(), nodes_.end(), [](const Node& n) { return !n.active(); }));
   last_ = nodes_.empty() ? kNoNode : static_cast<uint32_t>(nodes_.size() - 1);
   dep_sx_ = dep_sy_ = 0;
+  trav_sx_ = trav_sy_ = 0, trav_n_ = 0;
+  step_valid_ = false;
   clearArrival();
   last_gamma_valid_ = track_valid_ = false;
   prev_obs_.clear();

@@ -103,6 +103,12 @@ class PlaceGraph {
   // Rotations (relative to the last node) of the frames walked since it was made: their mean is
   // the departure bearing of the edge to the next node.
   double dep_sx_ = 0, dep_sy_ = 0;
+  // graph.departure_travel: the same sums over the directions stepped in (relative to the last
+  // node's frame) and how many; and the last frame's step (updateTrack).
+  double trav_sx_ = 0, trav_sy_ = 0;
+  int trav_n_ = 0;
+  bool step_valid_ = false;
+  double step_deg_ = 0;
   double last_gamma_deg_ = 0;
   bool last_gamma_valid_ = false;
   // With graph.arrival_lead: the same rotations of the last frames before the next node, with

@@ -482,6 +482,70 @@ SideFlow sideFlow(const RigModel& rig, const FeatureSet& now, const FeatureSet& 
   return f;
 }
 
+StepDirection stepDirection(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
+                            const std::vector<Match>& matches, double rotation_deg,
+                            double min_parallax_deg) {
+  StepDirection out;
+  if (!rig.valid()) return out;
+  constexpr double kMaxChangeDeg = 15;  // more than a step gives: a wrong match
+  constexpr int kMinMatches = 12;
+  constexpr double kD = M_PI / 180.0;
+  thread_local std::vector<double> sn, cs, ch;
+  sn.clear(), cs.clear(), ch.clear();
+  for (const auto& m : matches) {
+    const Feature& fn = now.feature(m.a);
+    const Feature& ft = then.feature(m.b);
+    if (fn.camera >= rig.cameras.size() || ft.camera >= rig.cameras.size()) continue;
+    const double b = rig.cameras[fn.camera].bearingDeg(fn.x);
+    // (then − now − rotation: a landmark left of the step's axis moves back, to larger
+    // bearings, a negative change.)
+    const double e = wrapDeg(rig.cameras[ft.camera].bearingDeg(ft.x) - b - rotation_deg);
+    if (std::fabs(e) > kMaxChangeDeg) continue;
+    sn.push_back(std::sin(b * kD)), cs.push_back(std::cos(b * kD)), ch.push_back(e);
+  }
+  // Least squares for (A, B) in change = −A·sin b + B·cos b over the matches with `use`.
+  double A = 0, B = 0;
+  auto fit = [&](double gate) {
+    double ss = 0, sc = 0, cc = 0, rs = 0, rc = 0;
+    int n = 0;
+    for (size_t i = 0; i < ch.size(); ++i) {
+      if (gate > 0 && std::fabs(ch[i] - (-A * sn[i] + B * cs[i])) > gate) continue;
+      ss += sn[i] * sn[i], sc += sn[i] * cs[i], cc += cs[i] * cs[i];
+      rs += ch[i] * sn[i], rc += ch[i] * cs[i];
+      ++n;
+    }
+    // Normal equations: [ss −sc; −sc cc]·[A B]' = [−rs rc]'.
+    const double det = ss * cc - sc * sc;
+    if (n < kMinMatches || std::fabs(det) < 1e-9) return 0;
+    A = (-rs * cc + sc * rc) / det;
+    B = (ss * rc - sc * rs) / det;
+    return n;
+  };
+  if (fit(0) == 0) return out;
+  // Refit without the matches far off the first fit (a mismatch, a landmark far nearer than the
+  // rest): the gate is 2.5 times their median distance from it, at least 0.5°.
+  thread_local std::vector<double> off;
+  off.clear();
+  for (size_t i = 0; i < ch.size(); ++i) off.push_back(std::fabs(ch[i] - (-A * sn[i] + B * cs[i])));
+  std::nth_element(off.begin(), off.begin() + static_cast<long>(off.size() / 2), off.end());
+  const int n = fit(std::max(0.5, 2.5 * off[off.size() / 2]));
+  if (n == 0) return out;
+  out.matches = n;
+  out.parallax_deg = std::hypot(A, B);
+  out.direction_deg = wrapDeg(std::atan2(B, A) / kD);
+  int moved = 0, agreeing = 0;
+  for (size_t i = 0; i < ch.size(); ++i) {
+    if (std::fabs(ch[i]) < kStepMovedDeg) continue;
+    ++moved;
+    // sin(b − φ) = sin b·cos φ − cos b·sin φ: left of the axis (> 0) the change is negative.
+    const double side = sn[i] * A - cs[i] * B;
+    agreeing += (side > 0) == (ch[i] < 0);
+  }
+  out.agree = moved ? static_cast<double>(agreeing) / moved : 0.0;
+  out.valid = out.parallax_deg >= min_parallax_deg && out.agree >= 0.7;
+  return out;
+}
+
 Rotation frameRotation(const RigModel& rig, const FeatureSet& now, const FeatureSet& prev,
                        float ratio, double axis_cone_deg, double max_abs_deg,
                        std::vector<Match>& scratch, bool search_axis, double bin_deg) {

@@ -48,6 +48,10 @@ struct Tuning {
     // With departure_lead_s, the way back is the reverse of the heading walked over the last
     // departure_lead_s before the next node (the way the walk came in), not of the departure.
     bool arrival_lead = false;
+    // An edge's departure is the mean direction the body stepped in (stepDirection, its frames
+    // with a measured step), not the mean heading it faced, and its way back the reverse of it
+    // turned by the frame rotation (back_turn_deg does not apply).
+    bool departure_travel = false;
     // The rotation tracked while recording (frame to frame) is corrected toward the last node's
     // own measurement (guide.gamma_gate_deg, guide.gamma_gain) only within this long after the
     // node was made, near its spot: walking on, a wall beside the walk pulls that measurement

@@ -320,6 +320,38 @@ TEST(SideFlow, TellsHowNearTheWallsBesideTheWalkAre) {
   EXPECT_NEAR(still.left, 0.0, 0.01);
 }
 
+// A room 5 × 4 m with a shelf 0.6 m beside the walk: 0.12 m steps in several directions of the
+// body (sliding along a wall, turned in a doorway, stepping back), turning 2° each; whatever the
+// landmarks' distances, the step direction comes back. Turning on the spot is no step; a turn
+// not taken out of the bearings is not taken for one either.
+TEST(StepDirection, FindsTheWayTheBodyStepped) {
+  const RigModel rig = linearRig();
+  std::vector<Point> pts;
+  for (int i = 0; i <= 50; ++i)
+    pts.push_back({-2.0 + 0.1 * i, 1.6}), pts.push_back({-2.0 + 0.1 * i, -2.4});
+  for (int i = 0; i <= 40; ++i)
+    pts.push_back({-2.0, -2.4 + 0.1 * i}), pts.push_back({3.0, -2.4 + 0.1 * i});
+  for (int i = 0; i <= 10; ++i) pts.push_back({-0.5 + 0.1 * i, -0.6});  // the shelf
+  const std::vector<Match> m = identityMatches(pts.size());
+  const double yaw0 = 20, turn = 2;
+  for (const double phi : {0.0, 35.0, -60.0, 90.0, 160.0}) {
+    const double world = (yaw0 + turn + phi) * M_PI / 180;
+    const FeatureSet then = observePlan(rig, pts, 0, 0, yaw0);
+    const FeatureSet now =
+        observePlan(rig, pts, 0.12 * std::cos(world), 0.12 * std::sin(world), yaw0 + turn);
+    const StepDirection sd = stepDirection(rig, now, then, m, turn);
+    ASSERT_TRUE(sd.valid) << "phi " << phi << ": parallax " << sd.parallax_deg << ", agree "
+                          << sd.agree;
+    EXPECT_NEAR(wrapDeg(sd.direction_deg - phi), 0.0, 4.0) << "phi " << phi;
+    EXPECT_GE(sd.agree, 0.9) << "phi " << phi;
+  }
+  const FeatureSet here = observePlan(rig, pts, 0, 0, yaw0);
+  const FeatureSet turned = observePlan(rig, pts, 0, 0, yaw0 + 3);
+  EXPECT_FALSE(stepDirection(rig, turned, here, m, 3).valid) << "turning on the spot";
+  EXPECT_LT(stepDirection(rig, turned, here, m, 0).agree, 0.7)
+      << "a turn left in the bearings moves every side alike";
+}
+
 // Half a metre past a node's spot and a quarter of a metre beside it, in a corridor 2 m wide
 // with a poster on the left wall just behind: its landmarks shift by 13-26°, they outnumber the
 // rest, and the vote takes their commonest shift (16° off). The step's sign test finds the
