@@ -56,7 +56,18 @@ graph:
                           # the mean heading it faced: the body turns before a corner and
                           # walks at an angle through doors, and its heading is not the
                           # edge's chord; the way back is then always the reverse, turned by
-                          # the frame rotation (back_turn_deg does not apply)
+                          # the frame rotation (back_turn_deg does not apply). Open loop, the
+                          # edges' departure error against the true chord (the same walks and
+                          # nodes): home maps of seeds 171 and 191, median 6 -> 4-5°, p90 15-16
+                          # -> 11°, max 24-33 -> 14-16°; but office-loop 171 and 175 (long
+                          # corridors, walked facing the way), median 1 -> 5-6°, p90 3-4 ->
+                          # 15-19°, max 21-33 -> 61-68°. Bearings alone bound a step's
+                          # direction only by which side each landmark moved to; the one step
+                          # length over every landmark's distance that the fit assumes is far
+                          # off beside two parallel walls. Without the constant term (the
+                          # rotation's error): home 4-5°, office-loop 6-7°; by the sides alone
+                          # (the arc most landmarks agree on): office-loop 4° median, p90
+                          # 15-17°. Not screened closed loop
   track_correct_max_s: 0  # the rotation tracked while recording is corrected toward the last
                           # node's own measurement only within this long after the node was
                           # made (walking on, a wall beside the walk pulls that measurement by

@@ -503,22 +503,40 @@ StepDirection stepDirection(const RigModel& rig, const FeatureSet& now, const Fe
     if (std::fabs(e) > kMaxChangeDeg) continue;
     sn.push_back(std::sin(b * kD)), cs.push_back(std::cos(b * kD)), ch.push_back(e);
   }
-  // Least squares for (A, B) in change = −A·sin b + B·cos b over the matches with `use`.
-  double A = 0, B = 0;
+  // Least squares for (C, A, B) in change = C − A·sin b + B·cos b over the matches near the last
+  // fit (gate > 0): C takes up what is left of the rotation (the tracked one is a few tenths of
+  // a degree off, and a constant change spread unevenly round the circle would turn the step).
+  double C = 0, A = 0, B = 0;
   auto fit = [&](double gate) {
-    double ss = 0, sc = 0, cc = 0, rs = 0, rc = 0;
+    // Normal equations M·[C A B]' = v, M symmetric, for the regressors (1, −sin b, cos b).
+    double M[3][3] = {}, v[3] = {};
     int n = 0;
     for (size_t i = 0; i < ch.size(); ++i) {
-      if (gate > 0 && std::fabs(ch[i] - (-A * sn[i] + B * cs[i])) > gate) continue;
-      ss += sn[i] * sn[i], sc += sn[i] * cs[i], cc += cs[i] * cs[i];
-      rs += ch[i] * sn[i], rc += ch[i] * cs[i];
+      if (gate > 0 && std::fabs(ch[i] - (C - A * sn[i] + B * cs[i])) > gate) continue;
+      const double x[3] = {1.0, -sn[i], cs[i]};
+      for (int r = 0; r < 3; ++r) {
+        v[r] += x[r] * ch[i];
+        for (int c = 0; c < 3; ++c) M[r][c] += x[r] * x[c];
+      }
       ++n;
     }
-    // Normal equations: [ss −sc; −sc cc]·[A B]' = [−rs rc]'.
-    const double det = ss * cc - sc * sc;
-    if (n < kMinMatches || std::fabs(det) < 1e-9) return 0;
-    A = (-rs * cc + sc * rc) / det;
-    B = (ss * rc - sc * rs) / det;
+    if (n < kMinMatches) return 0;
+    // (Cramer's rule: a 3 × 3 system.)
+    auto det3 = [](const double(&q)[3][3]) {
+      return q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) -
+             q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
+             q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0]);
+    };
+    const double d = det3(M);
+    if (std::fabs(d) < 1e-9) return 0;
+    double sol[3];
+    for (int k = 0; k < 3; ++k) {
+      double q[3][3];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) q[r][c] = c == k ? v[r] : M[r][c];
+      sol[k] = det3(q) / d;
+    }
+    C = sol[0], A = sol[1], B = sol[2];
     return n;
   };
   if (fit(0) == 0) return out;
@@ -526,7 +544,8 @@ StepDirection stepDirection(const RigModel& rig, const FeatureSet& now, const Fe
   // rest): the gate is 2.5 times their median distance from it, at least 0.5°.
   thread_local std::vector<double> off;
   off.clear();
-  for (size_t i = 0; i < ch.size(); ++i) off.push_back(std::fabs(ch[i] - (-A * sn[i] + B * cs[i])));
+  for (size_t i = 0; i < ch.size(); ++i)
+    off.push_back(std::fabs(ch[i] - (C - A * sn[i] + B * cs[i])));
   std::nth_element(off.begin(), off.begin() + static_cast<long>(off.size() / 2), off.end());
   const int n = fit(std::max(0.5, 2.5 * off[off.size() / 2]));
   if (n == 0) return out;
@@ -535,11 +554,11 @@ StepDirection stepDirection(const RigModel& rig, const FeatureSet& now, const Fe
   out.direction_deg = wrapDeg(std::atan2(B, A) / kD);
   int moved = 0, agreeing = 0;
   for (size_t i = 0; i < ch.size(); ++i) {
-    if (std::fabs(ch[i]) < kStepMovedDeg) continue;
+    if (std::fabs(ch[i] - C) < kStepMovedDeg) continue;
     ++moved;
     // sin(b − φ) = sin b·cos φ − cos b·sin φ: left of the axis (> 0) the change is negative.
     const double side = sn[i] * A - cs[i] * B;
-    agreeing += (side > 0) == (ch[i] < 0);
+    agreeing += (side > 0) == (ch[i] - C < 0);
   }
   out.agree = moved ? static_cast<double>(agreeing) / moved : 0.0;
   out.valid = out.parallax_deg >= min_parallax_deg && out.agree >= 0.7;

@@ -114,13 +114,13 @@ SideFlow sideFlow(const RigModel& rig, const FeatureSet& now, const FeatureSet& 
 // The direction of the step between two frames (`now` a step after `then`; matches a = now,
 // b = then), in now's body frame (0 ahead, counter-clockwise positive): with the rotation taken
 // out, a step toward φ moves a landmark at bearing b away from φ by k·sin(b − φ), k the step over
-// its distance. One k fits all (least squares: the change is −A·sin b + B·cos b, φ = atan2(B, A)),
-// refitted without the matches far off the first fit. `parallax_deg` is the fitted k in degrees
-// and `agree` the share of the moved landmarks (over kStepMovedDeg) on the side of φ that their
-// change says; valid with at least 12 fitted matches, a parallax of at least min_parallax_deg (a
-// step, not a pause) and agree at least 0.7. The body's heading and the way it walks differ
-// wherever it turns ahead of a corner or steps aside: the mean step direction over an edge is
-// its chord (graph.departure_travel).
+// its distance. One k fits all (least squares: the change is C − A·sin b + B·cos b, φ =
+// atan2(B, A), C what is left of the rotation), refitted without the matches far off the first fit.
+// `parallax_deg` is the fitted k in degrees and `agree` the share of the moved landmarks (over
+// kStepMovedDeg) on the side of φ that their change says; valid with at least 12 fitted matches, a
+// parallax of at least min_parallax_deg (a step, not a pause) and agree at least 0.7. The body's
+// heading and the way it walks differ wherever it turns ahead of a corner or steps aside: the mean
+// step direction over an edge is its chord (graph.departure_travel).
 constexpr double kStepMovedDeg = 0.3;
 struct StepDirection {
   double direction_deg = 0;
