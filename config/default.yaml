@@ -710,5 +710,10 @@ closure:                  # loop closure and relocalization (incremental bag of 
                           # against 37, won 2 (homing 184, point-to-point 170), lost 1 (replay
                           # 184), p = 0.5; node accuracy median 0.894 against 0.910, rotation
                           # p95 median 16.7° against 18.4°. Not adopted (over the three fresh
-                          # sets, 180 runs: 11 won, 3 lost; a small gain, if any)
+                          # sets, 180 runs: 11 won, 3 lost; a small gain, if any). A fourth
+                          # fresh set, home 190-209, with the rule written first (it won at
+                          # least as often as it lost there, and over the four sets the
+                          # one-sided sign test p <= 0.01): 29 of 60 against 28, won 3 (point-
+                          # to-point 192, 197, 205), lost 2 (point-to-point 190, replay 197);
+                          # over the four sets 14 won, 5 lost, p = 0.032. Not adopted
   relocalize_candidates: 12   # vocabulary hits a lost filter compares [1, 500]
