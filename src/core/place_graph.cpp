@@ -198,8 +198,8 @@ bool PlaceGraph::updateTrack(const FeatureSet& obs, double t_s, const Rotation& 
       }
     }
   }
-  if (!stepped) step_valid_ = false;
   if (!stepped) {
+    step_valid_ = false;
     track_valid_ = strong;  // lost the thread: only a confident measurement picks it up
     if (strong) track_deg_ = rot.gamma_deg;
   } else if (strong && std::fabs(wrapDeg(rot.gamma_deg - track_deg_)) <= t_.guide.gamma_gate_deg &&
