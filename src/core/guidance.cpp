@@ -1360,16 +1360,12 @@ Homing homingCone(const RigModel& rig, const FeatureSet& now, const FeatureSet& 
   par.clear();
   double total = 0;
   const double scale = std::max(parallax_scale_deg, 1e-3);
-  for (const auto& m : matches) {
-    const Feature& fn = now.feature(m.a);
-    const Feature& ft = target.feature(m.b);
-    if (fn.camera >= rig.cameras.size() || ft.camera >= rig.cameras.size()) continue;
-    const double a = rig.cameras[fn.camera].bearingDeg(fn.x);
-    const double p = wrapDeg(rig.cameras[ft.camera].bearingDeg(ft.x) - a - rot.gamma_deg);
-    if (std::fabs(p) > inlier_deg) continue;
+  forEachMatchBearing(rig, now, target, matches, [&](double a, double a_target) {
+    const double p = wrapDeg(a_target - a - rot.gamma_deg);
+    if (std::fabs(p) > inlier_deg) return;
     par.push_back(std::fabs(p));
     const double w = std::min(1.0, std::fabs(p) / scale);
-    if (w <= 0) continue;
+    if (w <= 0) return;
     // p > 0 (v counter-clockwise of u): the sector runs clockwise from u by 180 − p; p < 0:
     // counter-clockwise from u by 180 − |p|.
     const double from = p > 0 ? a - (180.0 - p) : a;
@@ -1385,7 +1381,7 @@ Homing homingCone(const RigModel& rig, const FeatureSet& now, const FeatureSet& 
       diff[0] += w, diff[b1 - kBins] -= w;
     }
     total += w;
-  }
+  });
   const size_t n = par.size();
   h.landmarks = static_cast<int>(n);
   h.gamma_deg = rot.gamma_deg;

@@ -295,14 +295,11 @@ Rotation relativeRotation(const RigModel& rig, const FeatureSet& now, const Feat
   g.clear();
   // Per-match rotations; `cone` < 90 keeps only the matches along the walk's axis.
   auto collect = [&](double cone) {
-    for (const auto& m : matches) {
-      const Feature& fn = now.feature(m.a);
-      const Feature& ft = then.feature(m.b);
-      const double bn = rig.cameras[fn.camera].bearingDeg(fn.x);
+    forEachMatchBearing(rig, now, then, matches, [&](double bn, double bt) {
       const double a = std::fabs(wrapDeg(bn));
-      if (cone < 90.0 && std::min(a, 180.0 - a) > cone) continue;
-      g.push_back(wrapDeg(rig.cameras[ft.camera].bearingDeg(ft.x) - bn));
-    }
+      if (cone < 90.0 && std::min(a, 180.0 - a) > cone) return;
+      g.push_back(wrapDeg(bt - bn));
+    });
   };
   if (axis_cone_deg < 90.0) {
     collect(axis_cone_deg);
@@ -345,15 +342,11 @@ Rotation translationFreeRotation(const RigModel& rig, const FeatureSet& now, con
   // Bearing in `then` and residual against the seed, per match (reused scratch).
   thread_local std::vector<double> bt, res;
   bt.clear(), res.clear();
-  for (const auto& m : matches) {
-    const Feature& fn = now.feature(m.a);
-    const Feature& ft = then.feature(m.b);
-    if (fn.camera >= rig.cameras.size() || ft.camera >= rig.cameras.size()) continue;
-    const double b = rig.cameras[ft.camera].bearingDeg(ft.x);
-    const double r = wrapDeg(b - rig.cameras[fn.camera].bearingDeg(fn.x) - seed.gamma_deg);
-    if (std::fabs(r) > kMismatchDeg) continue;
+  forEachMatchBearing(rig, now, then, matches, [&](double bn, double b) {
+    const double r = wrapDeg(b - bn - seed.gamma_deg);
+    if (std::fabs(r) > kMismatchDeg) return;
     bt.push_back(b), res.push_back(r);
-  }
+  });
   if (bt.size() < 4) return seed;
   const int dirs = std::clamp(static_cast<int>(std::lround(360.0 / step_deg)), 4, 360);
   // Counts per direction and rotation, then the rotation nearest the seed's among those within
@@ -403,13 +396,9 @@ int matchesAgreeingWith(const RigModel& rig, const FeatureSet& now, const Featur
                         const std::vector<Match>& matches, double expected_deg, double tol_deg) {
   if (!rig.valid()) return 0;
   int n = 0;
-  for (const auto& m : matches) {
-    const Feature& fn = now.feature(m.a);
-    const Feature& ft = then.feature(m.b);
-    const double g =
-        rig.cameras[ft.camera].bearingDeg(ft.x) - rig.cameras[fn.camera].bearingDeg(fn.x);
-    n += std::fabs(wrapDeg(g - expected_deg)) <= tol_deg;
-  }
+  forEachMatchBearing(rig, now, then, matches, [&](double bn, double bt) {
+    n += std::fabs(wrapDeg(bt - bn - expected_deg)) <= tol_deg;
+  });
   return n;
 }
 
@@ -423,14 +412,11 @@ Rotation walkAxisRotation(const RigModel& rig, const FeatureSet& now, const Feat
   // cannot tell from a turn). Each end's median residual against the body axis's vote.
   thread_local std::vector<double> bn, res, end_a, end_b;
   bn.clear(), res.clear();
-  for (const auto& m : matches) {
-    const Feature& fn = now.feature(m.a);
-    const Feature& ft = then.feature(m.b);
-    const double b = rig.cameras[fn.camera].bearingDeg(fn.x);
-    const double e = wrapDeg(rig.cameras[ft.camera].bearingDeg(ft.x) - b - d.gamma_deg);
-    if (std::fabs(e) > 10.0) continue;  // a wrong match, or far more parallax than a step gives
+  forEachMatchBearing(rig, now, then, matches, [&](double b, double b_then) {
+    const double e = wrapDeg(b_then - b - d.gamma_deg);
+    if (std::fabs(e) > 10.0) return;  // a wrong match, or far more parallax than a step gives
     bn.push_back(b), res.push_back(e);
-  }
+  });
   constexpr double kStepDeg = 15, kClearlyDeg = 0.3;
   constexpr size_t kMinEnd = 6;
   double body_gap = -1, best_gap = 1e9, best_shift = 0;
@@ -458,23 +444,19 @@ SideFlow sideFlow(const RigModel& rig, const FeatureSet& now, const FeatureSet& 
   constexpr double kMinSideDeg = 20, kMaxChangeDeg = 45;
   thread_local std::vector<double> left, right;
   left.clear(), right.clear();
-  for (const auto& m : matches) {
-    const Feature& fn = now.feature(m.a);
-    const Feature& ft = then.feature(m.b);
-    if (fn.camera >= rig.cameras.size() || ft.camera >= rig.cameras.size()) continue;
-    const double b = rig.cameras[fn.camera].bearingDeg(fn.x);
-    if (std::fabs(b) < kMinSideDeg || std::fabs(b) > 180.0 - kMinSideDeg) continue;
+  forEachMatchBearing(rig, now, then, matches, [&](double b, double b_then) {
+    if (std::fabs(b) < kMinSideDeg || std::fabs(b) > 180.0 - kMinSideDeg) return;
     // (then − now − rotation: a step ahead turns a landmark on the left back, to larger
     // bearings, a negative change; on the right a positive one.)
-    const double e = wrapDeg(rig.cameras[ft.camera].bearingDeg(ft.x) - b - rotation_deg);
-    if (std::fabs(e) > kMaxChangeDeg) continue;  // a wrong match
+    const double e = wrapDeg(b_then - b - rotation_deg);
+    if (std::fabs(e) > kMaxChangeDeg) return;  // a wrong match
     // Where it lay a step ago, in today's frame; on a wall at distance d beside the walk,
     // cot(then) − cot(now) is exactly step / d (left; the other sign on the right).
     const double t = b + e;
-    if (t * b <= 0 || std::fabs(t) < 5 || std::fabs(t) > 175) continue;
+    if (t * b <= 0 || std::fabs(t) < 5 || std::fabs(t) > 175) return;
     const double q = 1 / std::tan(t * M_PI / 180) - 1 / std::tan(b * M_PI / 180);
     (b > 0 ? left : right).push_back(b > 0 ? q : -q);
-  }
+  });
   SideFlow f;
   f.left_n = static_cast<int>(left.size()), f.right_n = static_cast<int>(right.size());
   if (f.left_n >= SideFlow::kMinLandmarks) f.left = median(left);
@@ -492,17 +474,13 @@ StepDirection stepDirection(const RigModel& rig, const FeatureSet& now, const Fe
   constexpr double kD = M_PI / 180.0;
   thread_local std::vector<double> sn, cs, ch;
   sn.clear(), cs.clear(), ch.clear();
-  for (const auto& m : matches) {
-    const Feature& fn = now.feature(m.a);
-    const Feature& ft = then.feature(m.b);
-    if (fn.camera >= rig.cameras.size() || ft.camera >= rig.cameras.size()) continue;
-    const double b = rig.cameras[fn.camera].bearingDeg(fn.x);
+  forEachMatchBearing(rig, now, then, matches, [&](double b, double b_then) {
     // (then − now − rotation: a landmark left of the step's axis moves back, to larger
     // bearings, a negative change.)
-    const double e = wrapDeg(rig.cameras[ft.camera].bearingDeg(ft.x) - b - rotation_deg);
-    if (std::fabs(e) > kMaxChangeDeg) continue;
+    const double e = wrapDeg(b_then - b - rotation_deg);
+    if (std::fabs(e) > kMaxChangeDeg) return;
     sn.push_back(std::sin(b * kD)), cs.push_back(std::cos(b * kD)), ch.push_back(e);
-  }
+  });
   // Least squares for (C, A, B) in change = C − A·sin b + B·cos b over the matches near the last
   // fit (gate > 0): C takes up what is left of the rotation (the tracked one is a few tenths of
   // a degree off, and a constant change spread unevenly round the circle would turn the step).

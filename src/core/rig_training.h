@@ -45,6 +45,22 @@ class RigTrainer {
   std::vector<double> t_;
 };
 
+// Calls fn(bearing_now, bearing_then) for each match (a = now, b = then) whose features' cameras
+// the rig has: the bearings (deg, body frame, not wrapped) the two views see the landmark at.
+// Every per-match estimate below starts from these.
+template <class Fn>
+void forEachMatchBearing(const RigModel& rig, const FeatureSet& now, const FeatureSet& then,
+                         const std::vector<Match>& matches, Fn&& fn) {
+  const size_t cams = rig.cameras.size();
+  for (const auto& m : matches) {
+    const Feature& fn_now = now.feature(m.a);
+    const Feature& fn_then = then.feature(m.b);
+    if (fn_now.camera >= cams || fn_then.camera >= cams) continue;
+    fn(rig.cameras[fn_now.camera].bearingDeg(fn_now.x),
+       rig.cameras[fn_then.camera].bearingDeg(fn_then.x));
+  }
+}
+
 struct Rotation {
   double gamma_deg = 0;   // yaw_now − yaw_then, counter-clockwise positive
   double confidence = 0;  // share of matches in the vote's peak
