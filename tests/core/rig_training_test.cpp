@@ -403,3 +403,38 @@ TEST(TranslationFreeRotation, UndoesTheParallaxThatBiasesTheVote) {
             vote_b.gamma_deg)
       << "without the spread's limit the case must move the vote";
 }
+
+// A rig that knows fewer cameras than the features name (a rig file from another board): every
+// per-match estimate leaves those matches out instead of reading past the rig's cameras.
+TEST(ForEachMatchBearing, LeavesOutTheCamerasTheRigLacks) {
+  const RigModel rig = linearRig();
+  std::vector<Point> pts;
+  for (int i = 0; i < 72; ++i)
+    pts.push_back({6.0 * std::cos(i * 5.0 * M_PI / 180), 6.0 * std::sin(i * 5.0 * M_PI / 180)});
+  const std::vector<Match> m = identityMatches(pts.size());
+  const FeatureSet then = observePlan(rig, pts, 0, 0, 0);
+  const FeatureSet now = observePlan(rig, pts, 0, 0, 7);  // turned 7° left on the spot
+  RigModel fewer = rig;
+  fewer.cameras.pop_back();
+  int kept = 0;
+  for (const auto& mm : m)
+    kept += now.feature(mm.a).camera < fewer.cameras.size() &&
+            then.feature(mm.b).camera < fewer.cameras.size();
+  ASSERT_GT(kept, 20);
+  ASSERT_LT(kept, static_cast<int>(m.size()));
+  int seen = 0;
+  forEachMatchBearing(fewer, now, then, m, [&](double bn, double bt) {
+    ++seen;
+    EXPECT_NEAR(wrapDeg(bt - bn), 7.0, 1e-3);  // (float pixel columns)
+  });
+  EXPECT_EQ(seen, kept);
+  EXPECT_EQ(matchesAgreeingWith(fewer, now, then, m, 7.0, 0.5), kept);
+  EXPECT_EQ(matchesAgreeingWith(rig, now, then, m, 7.0, 0.5), static_cast<int>(m.size()));
+  const Rotation r = relativeRotation(fewer, now, then, m);
+  ASSERT_TRUE(r.valid);
+  EXPECT_NEAR(r.gamma_deg, 7.0, 0.5);
+  EXPECT_EQ(r.votes, kept);
+  const Rotation w = walkAxisRotation(fewer, now, then, m, 35.0);
+  ASSERT_TRUE(w.valid);
+  EXPECT_NEAR(w.gamma_deg, 7.0, 0.5);
+}
