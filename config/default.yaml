@@ -530,6 +530,11 @@ guide:
                           # homings 1), office-loop 100-105 16 of 18, atrium 13 of 18 (four
                           # losses: in the open hall the spot is metres off when the estimate
                           # takes the node, where the heading is poor) [10, 90]
+  turn_spot_way_in: false # ... and the lead goes along the way in (the edge back to the node the
+                          # estimate came from, reversed, less the rotation), not by the
+                          # reactive heading, for up to that edge's recorded time: in a hall
+                          # the estimate takes a turn node 5-9 m before its spot, where its
+                          # way on points into a wall or a table and the heading is poor
   regress_hold_s: 0       # the way on held: an estimate that falls back a hop from the node
                           # nearest the goal it was on lately, within this long (s) of its last
                           # frame there, keeps that node's way on (past a doorway the estimate

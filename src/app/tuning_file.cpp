@@ -160,6 +160,7 @@ core::Tuning read(config::Reader& r) {
     t.guide.turn_spot_max_s = s->number("turn_spot_max_s", 0.5, 60, t.guide.turn_spot_max_s);
     t.guide.turn_spot_cone_deg =
         s->number("turn_spot_cone_deg", 10, 90, t.guide.turn_spot_cone_deg);
+    t.guide.turn_spot_way_in = s->boolean("turn_spot_way_in", t.guide.turn_spot_way_in);
     t.guide.regress_hold_s = s->number("regress_hold_s", 0, 10, t.guide.regress_hold_s);
     t.guide.detour_after_s = s->number("detour_after_s", 0, 600, t.guide.detour_after_s);
     t.guide.detour_deg = s->number("detour_deg", 10, 135, t.guide.detour_deg);

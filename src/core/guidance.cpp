@@ -1214,9 +1214,13 @@ bool Guide::turnSpot(const FeatureSet& obs, uint32_t node, uint32_t next, double
   if (!back) return false;
   const double in = wrapDeg(back->departure_bearing_deg + 180.0);  // in the node's frame
   if (std::fabs(wrapDeg(on->departure_bearing_deg - in)) < t_.guide.turn_spot_deg) return false;
+  // (With turn_spot_way_in, as long as the way in took to walk while recording.)
+  const bool way_in = t_.guide.turn_spot_way_in;
+  const double max_s = way_in ? std::max(t_.guide.turn_spot_max_s, recordedTime(back->to, node))
+                              : t_.guide.turn_spot_max_s;
   // (Back on the same turn node within a few seconds, as the estimate moves to and fro, the
   // approach goes on where it was, and a spot passed stays passed.)
-  if (node != turn_node_ || clock_s_ - turn_seen_s_ > 2 * t_.guide.turn_spot_max_s) {
+  if (node != turn_node_ || clock_s_ - turn_seen_s_ > 2 * max_s) {
     turn_node_ = node;
     turn_passed_ = false;
     turn_s_ = 0;
@@ -1225,12 +1229,19 @@ bool Guide::turnSpot(const FeatureSet& obs, uint32_t node, uint32_t next, double
   turn_seen_s_ = clock_s_;
   if (turn_passed_) return false;
   turn_s_ += dt_s;
-  if (turn_s_ > t_.guide.turn_spot_max_s) {
+  if (turn_s_ > max_s) {
     turn_passed_ = true;
     return false;
   }
   const Homing to = homingTo(obs, node, filter_.mapMatches());
-  if (!to.valid || to.consistency < t_.guide.homing_min_consistency) return false;
+  if (!to.valid || to.consistency < t_.guide.homing_min_consistency) {
+    if (!way_in) return false;
+    // (Along the way in, a frame without a heading to the spot neither passes it nor stops
+    // the lead.)
+    raw = wrapDeg(in - gamma);
+    out.turn_spot = true;
+    return true;
+  }
   // Passed: the spot lies behind along the way in (on the spot itself the heading is noise,
   // and two frames in a row end it soon).
   const double off_in = std::fabs(wrapDeg(to.direction_deg - wrapDeg(in - gamma)));
@@ -1240,7 +1251,7 @@ bool Guide::turnSpot(const FeatureSet& obs, uint32_t node, uint32_t next, double
   }
   turn_behind_ = 0;
   if (off_in > t_.guide.turn_spot_cone_deg) return false;
-  raw = to.direction_deg;
+  raw = way_in ? wrapDeg(in - gamma) : to.direction_deg;
   out.turn_spot = true;
   return true;
 }

@@ -331,6 +331,12 @@ struct Tuning {
     // ... and leads only while the heading to the spot is within this of the way in (a spot
     // further aside is an estimate that lags a walk beside the way, not a turn taken early).
     double turn_spot_cone_deg = 90;
+    // ... and, true, the lead goes along the way in (the reverse of the edge back to the node the
+    // estimate came from, less the rotation), not by the reactive heading, for up to that edge's
+    // recorded time instead of turn_spot_max_s. In a hall the estimate takes a turn node 5-9 m
+    // before its spot (its view matches better than the last node's at that range), where the
+    // reactive heading is poor and the node's way on points into a wall or a table.
+    bool turn_spot_way_in = false;
     // The way on held: when the estimate falls back a hop from the node nearest the goal that it
     // was on lately (within this many seconds of its last frame there), the cue keeps that
     // node's way on (the rotation against its frame carried on frame to frame). Past a doorway

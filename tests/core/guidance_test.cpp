@@ -716,14 +716,20 @@ TEST_F(ChainGraph, LeadsToATurnNodesSpotBeforeTurning) {
   EXPECT_NEAR(std::fabs(in->departure_bearing_deg), 180.0, 5.0) << "the way in is straight";
   auto behind = [&] { return parallaxed(revisit(places[3], rng, 0.8), rig, -12, &rng); };
   auto past = [&] { return parallaxed(revisit(places[3], rng, 0.8), rig, 12, &rng); };
+  // A guide led from node 0 to the goal 6 along nodes 0-2, the way on alone.
+  auto walkedToTheTurn = [&] {
+    tuning.guide.blocked_s = 0;
+    tuning.guide.ahead_gain = 0;
+    auto g = std::make_unique<Guide>(turning, rig, tuning);
+    g->start(0, 6);
+    for (uint32_t n : {0u, 1u, 2u})
+      for (int k = 0; k < 4; ++k) g->step(revisit(places[n], rng, 0.8), 0.1);
+    return g;
+  };
   for (const double gate : {45.0, 0.0}) {
     tuning.guide.turn_spot_deg = gate;
-    tuning.guide.blocked_s = 0;
-    tuning.guide.ahead_gain = 0;  // the way on alone
-    Guide g(turning, rig, tuning);
-    g.start(0, 6);
-    for (uint32_t n : {0u, 1u, 2u})
-      for (int k = 0; k < 4; ++k) g.step(revisit(places[n], rng, 0.8), 0.1);
+    const auto guide = walkedToTheTurn();
+    Guide& g = *guide;
     int toward = 0;
     for (int k = 0; k < 10; ++k) {
       const GuideStep s = g.step(behind(), 0.1);
@@ -749,6 +755,37 @@ TEST_F(ChainGraph, LeadsToATurnNodesSpotBeforeTurning) {
     EXPECT_NEAR(s.raw_direction_deg, on->departure_bearing_deg, 25.0) << "gate " << gate;
     for (int k = 0; k < 5; ++k) EXPECT_FALSE(g.step(behind(), 0.1).turn_spot) << "passed";
   }
+  // The same turn seen from a step before the spot and a step to its left: the reactive heading
+  // leads ahead-right, toward the spot; with guide.turn_spot_way_in the cue leads along the way
+  // in (straight on) instead, and takes the turn once the spot is behind.
+  auto aside = [&] {
+    return parallaxed(parallaxed(revisit(places[3], rng, 0.8), rig, -12, &rng), rig, -8, nullptr,
+                      90);
+  };
+  double heading_mean = 0, way_in_mean = 0;
+  for (const bool way_in : {false, true}) {
+    tuning.guide.turn_spot_deg = 45;
+    tuning.guide.turn_spot_way_in = way_in;
+    const auto guide = walkedToTheTurn();
+    Guide& g = *guide;
+    int toward = 0;
+    double sum = 0;
+    for (int k = 0; k < 5; ++k) {
+      const GuideStep s = g.step(aside(), 0.1);
+      ASSERT_EQ(s.node, 3u) << "frame " << k;
+      if (s.turn_spot) ++toward, sum += s.raw_direction_deg;
+    }
+    ASSERT_GE(toward, 4) << "way in " << way_in;
+    (way_in ? way_in_mean : heading_mean) = sum / toward;
+    GuideStep s;
+    for (int k = 0; k < 4; ++k) s = g.step(past(), 0.1);
+    EXPECT_FALSE(s.turn_spot) << "the spot passed, way in " << way_in;
+    EXPECT_NEAR(s.raw_direction_deg, on->departure_bearing_deg, 25.0) << "way in " << way_in;
+  }
+  EXPECT_LT(heading_mean, -15.0) << "the reactive heading: ahead-right, toward the spot";
+  // (Within 15°: the parallax of the step aside moves the measured rotation too.)
+  EXPECT_NEAR(way_in_mean, 0.0, 15.0) << "along the way in";
+  EXPECT_GT(way_in_mean - heading_mean, 25.0);
 }
 
 // Past a turn node the estimate falls back to the node before it now and then: with
