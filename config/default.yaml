@@ -535,6 +535,18 @@ guide:
                           # reactive heading, for up to that edge's recorded time: in a hall
                           # the estimate takes a turn node 5-9 m before its spot, where its
                           # way on points into a wall or a table and the heading is poor
+                          # (mezzanine: the gallery's north wall east of the corridor, the
+                          # library's tables). True with turn_spot_deg 45, against the
+                          # defaults on fresh seeds 210-211: mezzanine homings and replays 3
+                          # of 4 either way, won 0, lost 0, but two runs twice as long (808 s
+                          # against 376, 776 against 344; homing 210 held at the first room's
+                          # wall beside the corridor's mouth; traced on tuning seed 102, the
+                          # lead ended at the spot and the rotation was then 15-22° off),
+                          # node accuracy median 0.969 -> 0.836; office-loop and atrium (210)
+                          # 5 of 6 against 6 (office-loop point-to-point "arrived" 2.12 m
+                          # out). Tuning seeds: mezzanine homing 101 round the library's
+                          # tables by the taught way (455 s against 391), 102 969 s against
+                          # 354. Not adopted
   regress_hold_s: 0       # the way on held: an estimate that falls back a hop from the node
                           # nearest the goal it was on lately, within this long (s) of its last
                           # frame there, keeps that node's way on (past a doorway the estimate
