@@ -856,11 +856,13 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         " \"arrived\": %s, \"arrived_by\": \"%s\", \"taught_route_m\": %.2f, \"taught_time_s\": "
         "%.2f, \"time_limit_s\": "
         "%.2f,"
-        " \"closest_to_goal_m\": %.3f, \"marked_places\": %zu, \"wall_time_s\": %.1f}\n",
+        " \"closest_to_goal_m\": %.3f, \"against_walls_s\": %.1f, \"stopped_by_walls_s\": %.1f,"
+        " \"marked_places\": %zu, \"wall_time_s\": %.1f}\n",
         rep.node_accuracy, graph.activeCount(), frames_n, deadline_misses, ms_frame.pct(0.5),
         ms_frame.pct(0.95), rig.antisymmetry_error_deg, rig.circular_error_deg,
         arrived ? "true" : "false", core::arrivalRuleName(arrived_by), taught_len, taught_time,
-        time_limit, closest_m, marked.size(), rep.wall_s);
+        time_limit, closest_m, person.againstWallsS(), person.stoppedByWallsS(), marked.size(),
+        rep.wall_s);
     rep.json += b;
   }
   const std::string rp = (fs::path(spec.out) / "report.json").string();

@@ -59,12 +59,13 @@ void Person::step(double t_s, double dt) {
     };
     double mx = dx, my = dy;
     if (!free(mx, my)) {
+      against_walls_s_ += dt;
       if (free(dx, 0))
         my = 0;
       else if (free(0, dy))
         mx = 0;
       else
-        mx = my = 0;
+        mx = my = 0, stopped_by_walls_s_ += dt;
     }
     pose_.x_m += mx;
     pose_.y_m += my;

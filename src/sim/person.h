@@ -36,6 +36,10 @@ class Person {
   const BodyPose& pose() const { return pose_; }
   double yawRate() const { return yaw_rate_; }
   double walked() const { return walked_m_; }
+  // Time spent walking into a wall (or furniture): a wall took part of the step (sliding along
+  // it) or all of it (stopped there). Where guidance went wrong, how long the person was held.
+  double againstWallsS() const { return against_walls_s_; }
+  double stoppedByWallsS() const { return stopped_by_walls_s_; }
 
  private:
   const World& w_;
@@ -53,6 +57,7 @@ class Person {
   double noise_deg_ = 0;
   double yaw_rate_ = 0;
   double walked_m_ = 0;
+  double against_walls_s_ = 0, stopped_by_walls_s_ = 0;
   double target_yaw_ = 0;
   bool has_target_ = false;
 };

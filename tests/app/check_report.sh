@@ -18,6 +18,9 @@ if r["final_distance_m"] > 2.0: problems.append("ended more than 2 m from the go
 if r["duration_s"] > 3 * r["taught_length_m"] / 1.0: problems.append("took more than 3x the taught time")
 if not r.get("closest_to_goal_m", 1e9) <= r["final_distance_m"] + 1e-3:
     problems.append(f"closest to the goal {r.get('closest_to_goal_m')} m, yet it ended {r['final_distance_m']} m out")
+held, stopped = r.get("against_walls_s", -1), r.get("stopped_by_walls_s", -1)
+if not 0 <= stopped <= held <= r["duration_s"] + 0.1:
+    problems.append(f"time against walls {held} s, stopped by them {stopped} s, of {r['duration_s']} s")
 if r["nodes"] < 4: problems.append(f"only {r['nodes']} nodes over {r['taught_length_m']} m")
 if r["node_accuracy"] < 0.9: problems.append(f"node accuracy {r['node_accuracy']:.2f} < 0.9")
 if r["rotation_error_deg"]["count"] == 0: problems.append("no rotation checkpoints")

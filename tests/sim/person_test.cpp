@@ -39,6 +39,9 @@ TEST(Person, StopsABodyRadiusShortOfAWall) {
   EXPECT_GT(who.pose().y_m, 0.2 - 1e-6);
   EXPECT_LT(who.pose().y_m, 0.35) << "walked up to it";
   EXPECT_NEAR(who.pose().x_m, 2.0, 1e-6) << "straight into it: nowhere to slide";
+  // 0.8 m to walk at 1 m/s, then held there for the rest of the 5 s.
+  EXPECT_NEAR(who.stoppedByWallsS(), 4.2, 0.15);
+  EXPECT_DOUBLE_EQ(who.againstWallsS(), who.stoppedByWallsS());
 }
 
 TEST(Person, SlidesAlongAWallMetAtAnAngle) {
@@ -48,6 +51,19 @@ TEST(Person, SlidesAlongAWallMetAtAnAngle) {
   EXPECT_GT(who.pose().y_m, 0.2 - 1e-6);
   EXPECT_GT(who.pose().x_m, 3.0) << "slid on along the wall";
   EXPECT_LT(who.pose().x_m, 5.0 - 0.2 + 1e-6) << "and stopped at the one across";
+  // Against the wall from about 1.1 s (0.8 m across to it at 45°), sliding the rest of the 4 s
+  // (at cos 45°, not yet at the wall across).
+  EXPECT_NEAR(who.againstWallsS(), 2.9, 0.2) << "slid";
+  EXPECT_EQ(who.stoppedByWallsS(), 0.0);
+}
+
+TEST(Person, CountsNoTimeAgainstWallsInTheOpen) {
+  const World w = corridor();
+  Person who(w, {10, 3, M_PI / 2, 0}, steady(), 4);  // away from both walls
+  walk(who, 0, 3);
+  EXPECT_GT(who.pose().y_m, 5.5);
+  EXPECT_EQ(who.againstWallsS(), 0.0);
+  EXPECT_EQ(who.stoppedByWallsS(), 0.0);
 }
 
 TEST(Person, CannotWalkAlongAWallsOwnLine) {
