@@ -39,15 +39,25 @@ void tally(BatchComparison::Side& s, const BatchRun& b, const BatchRun& c) {
   s.cand_accuracy.push_back(c.node_accuracy);
   s.base_rot_p95.push_back(b.rotation_p95_deg);
   s.cand_rot_p95.push_back(c.rotation_p95_deg);
+  if (!std::isnan(b.held_share) && !std::isnan(c.held_share)) {
+    s.base_held.push_back(b.held_share);
+    s.cand_held.push_back(c.held_share);
+  }
 }
 
 void appendSide(std::string& out, const std::string& name, const BatchComparison::Side& s) {
   char b[256];
-  std::snprintf(b, sizeof b, "%-14s %6d %6d %6d %5d %5d   %5.3f -> %5.3f   %6.1f -> %6.1f\n",
+  std::snprintf(b, sizeof b, "%-14s %6d %6d %6d %5d %5d   %5.3f -> %5.3f   %6.1f -> %6.1f",
                 name.c_str(), s.paired, s.base_ok, s.cand_ok, s.won, s.lost,
                 median(s.base_accuracy), median(s.cand_accuracy), median(s.base_rot_p95),
                 median(s.cand_rot_p95));
   out += b;
+  if (s.base_held.empty()) {
+    out += "       -\n";  // (summaries from before the report counted it)
+  } else {
+    std::snprintf(b, sizeof b, "   %4.2f -> %4.2f\n", median(s.base_held), median(s.cand_held));
+    out += b;
+  }
 }
 
 }  // namespace
@@ -72,6 +82,10 @@ Result<std::vector<BatchRun>> loadBatchRuns(const std::string& dir) {
       b.node_accuracy = r.number("node_accuracy", 0, 1);
       auto rot = r.child("rotation_error_deg");
       b.rotation_p95_deg = rot.number("p95", 0, 360, std::numeric_limits<double>::quiet_NaN());
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      const double held = r.number("against_walls_s", 0, 1e9, nan);
+      const double dur = r.number("duration_s", 0, 1e9, nan);
+      b.held_share = dur > 0 && !std::isnan(held) ? std::min(1.0, held / dur) : nan;
       runs.push_back(std::move(b));
     }
     return runs;
@@ -131,7 +145,8 @@ BatchComparison compareBatches(const std::vector<BatchRun>& base,
 
 std::string formatComparison(const BatchComparison& c) {
   std::string out =
-      "world          paired   base   cand   won  lost   node accuracy      rotation p95\n";
+      "world          paired   base   cand   won  lost   node accuracy      rotation p95   "
+      "held share\n";
   for (const auto& [w, s] : c.worlds) appendSide(out, w, s);
   if (c.worlds.size() > 1) appendSide(out, "all", c.all);
   char b[512];

@@ -22,6 +22,9 @@ struct BatchRun {
   double final_distance_m = 0;
   double node_accuracy = 0;
   double rotation_p95_deg = 0;
+  // Share of the guided walk spent against walls (report.json's against_walls_s over
+  // duration_s); NaN in a summary written before the report had it.
+  double held_share = 0;
 };
 
 // The runs of DIR/summary.json (written by `bodynav sim batch`).
@@ -34,6 +37,7 @@ struct BatchComparison {
   struct Side {
     int paired = 0, base_ok = 0, cand_ok = 0, won = 0, lost = 0;
     std::vector<double> base_accuracy, cand_accuracy, base_rot_p95, cand_rot_p95;
+    std::vector<double> base_held, cand_held;  // held shares, where both runs have one
   };
   std::map<std::string, Side> worlds;  // per world
   Side all;

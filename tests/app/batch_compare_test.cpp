@@ -32,6 +32,7 @@ BatchRun run(const char* world, const char* scenario, int seed, bool ok, double 
   r.success = ok, r.arrived = arrived, r.final_distance_m = dist;
   r.node_accuracy = ok ? 0.9 : 0.5;
   r.rotation_p95_deg = ok ? 10 : 30;
+  r.held_share = ok ? 0.2 : 0.6;
   return r;
 }
 }  // namespace
@@ -69,6 +70,13 @@ TEST(BatchCompare, PairsRunsAndCountsTheOnesThatChanged) {
   EXPECT_GT(c.p_better, 0.05) << "6 won against 4 lost is no evidence";
   const std::string text = formatComparison(c);
   EXPECT_NE(text.find("won 6, lost 4"), std::string::npos) << text;
+  // Home: the base held 0.2 on its 6 runs home and 0.6 on the rest, the candidate on 9 and 3.
+  EXPECT_NE(text.find("0.40 -> 0.20\n"), std::string::npos) << text;
+  std::vector<BatchRun> old_base = base;
+  for (auto& r : old_base) r.held_share = std::nan("");
+  EXPECT_NE(formatComparison(compareBatches(old_base, cand)).find("10.0 ->   30.0       -\n"),
+            std::string::npos)
+      << "a summary without it";
   EXPECT_NE(text.find("lost: atrium replay 1, home homing 3, home homing 4, home homing 5\n"),
             std::string::npos)
       << text;
@@ -87,10 +95,11 @@ TEST(BatchCompare, ReadsABatchSummaryAndNamesWhatIsWrong) {
     f << "{\"wall_time_s\": 1.0, \"runs\": [\n"
          "{\"world\": \"home\", \"scenario\": \"homing\", \"seed\": 110, \"success\": true, "
          "\"final_distance_m\": 0.288, \"rotation_error_deg\": {\"median\": 2.7, \"p95\": 18.7}, "
-         "\"node_accuracy\": 0.76, \"arrived\": true},\n"
+         "\"node_accuracy\": 0.76, \"arrived\": true, \"duration_s\": 60.0, "
+         "\"against_walls_s\": 15.0},\n"
          "{\"world\": \"home\", \"scenario\": \"replay\", \"seed\": 110, \"success\": false, "
          "\"final_distance_m\": 5.0, \"rotation_error_deg\": {\"median\": 2.7, \"p95\": 8.5}, "
-         "\"node_accuracy\": 0.5, \"arrived\": false}]}\n";
+         "\"node_accuracy\": 0.5, \"arrived\": false, \"duration_s\": 60.0}]}\n";
   }
   auto runs = loadBatchRuns(dir.string());
   ASSERT_TRUE(runs.ok()) << runs.message();
@@ -98,6 +107,8 @@ TEST(BatchCompare, ReadsABatchSummaryAndNamesWhatIsWrong) {
   EXPECT_EQ((*runs)[0].seed, 110);
   EXPECT_TRUE((*runs)[0].success);
   EXPECT_DOUBLE_EQ((*runs)[0].rotation_p95_deg, 18.7);
+  EXPECT_DOUBLE_EQ((*runs)[0].held_share, 0.25);
+  EXPECT_TRUE(std::isnan((*runs)[1].held_share)) << "a run without the time held";
   EXPECT_EQ((*runs)[1].scenario, "replay");
   EXPECT_FALSE((*runs)[1].arrived);
   {
