@@ -80,9 +80,9 @@ Result<std::vector<BatchRun>> loadBatchRuns(const std::string& dir) {
       b.arrived = r.boolean("arrived", false);
       b.final_distance_m = r.number("final_distance_m", 0, 1e6);
       b.node_accuracy = r.number("node_accuracy", 0, 1);
-      auto rot = r.child("rotation_error_deg");
-      b.rotation_p95_deg = rot.number("p95", 0, 360, std::numeric_limits<double>::quiet_NaN());
       const double nan = std::numeric_limits<double>::quiet_NaN();
+      auto rot = r.child("rotation_error_deg");
+      b.rotation_p95_deg = rot.number("p95", 0, 360, nan);
       const double held = r.number("against_walls_s", 0, 1e9, nan);
       const double dur = r.number("duration_s", 0, 1e9, nan);
       b.held_share = dur > 0 && !std::isnan(held) ? std::min(1.0, held / dur) : nan;

@@ -1233,25 +1233,26 @@ bool Guide::turnSpot(const FeatureSet& obs, uint32_t node, uint32_t next, double
     turn_passed_ = true;
     return false;
   }
+  const double in_body = wrapDeg(in - gamma);  // the way in, in the body frame
   const Homing to = homingTo(obs, node, filter_.mapMatches());
   if (!to.valid || to.consistency < t_.guide.homing_min_consistency) {
     if (!way_in) return false;
     // (Along the way in, a frame without a heading to the spot neither passes it nor stops
     // the lead.)
-    raw = wrapDeg(in - gamma);
+    raw = in_body;
     out.turn_spot = true;
     return true;
   }
   // Passed: the spot lies behind along the way in (on the spot itself the heading is noise,
   // and two frames in a row end it soon).
-  const double off_in = std::fabs(wrapDeg(to.direction_deg - wrapDeg(in - gamma)));
+  const double off_in = std::fabs(wrapDeg(to.direction_deg - in_body));
   if (off_in > 90.0) {
     if (++turn_behind_ >= 2) turn_passed_ = true;
     return false;
   }
   turn_behind_ = 0;
   if (off_in > t_.guide.turn_spot_cone_deg) return false;
-  raw = way_in ? wrapDeg(in - gamma) : to.direction_deg;
+  raw = way_in ? in_body : to.direction_deg;
   out.turn_spot = true;
   return true;
 }
