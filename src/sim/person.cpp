@@ -60,12 +60,25 @@ void Person::step(double t_s, double dt) {
     double mx = dx, my = dy;
     if (!free(mx, my)) {
       against_walls_s_ += dt;
-      if (free(dx, 0))
+      if (free(dx, 0)) {
         my = 0;
-      else if (free(0, dy))
+      } else if (free(0, dy)) {
         mx = 0;
-      else
-        mx = my = 0, stopped_by_walls_s_ += dt;
+      } else {
+        // Neither axis is free (a wall's end met at an angle: a door jamb, a table's corner; a
+        // slanted wall): the step less its part into what is touched, along the normal from its
+        // nearest point. (Stopped by both axes, a person pressed against a jamb with the way
+        // through the door 40° off stood there for a minute: home homing 102.) Straight into
+        // it, or into a corner of two walls, there is nothing left and the person stays.
+        Vec2 q;
+        const double c = nearestWallPoint(w_, a, 0.3, q);
+        const double nx = c > 1e-9 ? (a.x - q.x) / c : 0.0, ny = c > 1e-9 ? (a.y - q.y) / c : 0.0;
+        const double into = std::min(0.0, dx * nx + dy * ny);
+        mx = dx - into * nx;
+        my = dy - into * ny;
+        if (!free(mx, my)) mx = my = 0;
+        if (mx == 0 && my == 0) stopped_by_walls_s_ += dt;
+      }
     }
     pose_.x_m += mx;
     pose_.y_m += my;

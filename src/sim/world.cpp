@@ -297,14 +297,22 @@ bool segmentHitsWall(const World& w, Vec2 a, Vec2 b, double min_height_m) {
 }
 
 double wallClearance(const World& w, Vec2 p, double min_height_m) {
+  Vec2 q;
+  return nearestWallPoint(w, p, min_height_m, q);
+}
+
+double nearestWallPoint(const World& w, Vec2 p, double min_height_m, Vec2& nearest) {
   double best = std::numeric_limits<double>::infinity();
+  nearest = p;
   for (const auto& s : w.walls) {
     if (s.height_m < min_height_m) continue;
     const double ex = s.b.x - s.a.x, ey = s.b.y - s.a.y;
     const double len2 = ex * ex + ey * ey;
     double t = len2 > 0 ? ((p.x - s.a.x) * ex + (p.y - s.a.y) * ey) / len2 : 0.0;
     t = std::clamp(t, 0.0, 1.0);
-    best = std::min(best, std::hypot(s.a.x + t * ex - p.x, s.a.y + t * ey - p.y));
+    const Vec2 q{s.a.x + t * ex, s.a.y + t * ey};
+    const double d = std::hypot(q.x - p.x, q.y - p.y);
+    if (d < best) best = d, nearest = q;
   }
   return best;
 }

@@ -98,5 +98,7 @@ std::vector<std::string> worldSearchPath();
 bool segmentHitsWall(const World& w, Vec2 a, Vec2 b, double min_height_m = 0.0);
 // Distance from p to the nearest wall at least min_height_m tall (infinity when none).
 double wallClearance(const World& w, Vec2 p, double min_height_m = 0.0);
+// The same distance, and the nearest wall's point nearest to p (p itself when there is none).
+double nearestWallPoint(const World& w, Vec2 p, double min_height_m, Vec2& nearest);
 
 }  // namespace bodynav::sim

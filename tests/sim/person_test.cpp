@@ -1,9 +1,10 @@
-// The simulated person at walls: stopped a body radius short of them, sliding along them, never
-// walking along a wall's own line.
+// The simulated person at walls: stopped a body radius short of them, sliding along them and round
+// their ends, held in a corner, never walking along a wall's own line.
 #include "sim/person.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace bodynav::sim {
@@ -64,6 +65,36 @@ TEST(Person, CountsNoTimeAgainstWallsInTheOpen) {
   EXPECT_GT(who.pose().y_m, 5.5);
   EXPECT_EQ(who.againstWallsS(), 0.0);
   EXPECT_EQ(who.stoppedByWallsS(), 0.0);
+}
+
+TEST(Person, SlidesRoundAWallsEndMetAtAnAngle) {
+  World w;
+  w.walls.push_back({{0, 0}, {5, 0}});  // a wall whose west end, at the origin, is a door jamb
+  // From the north-west, toward the jamb's end at 20° west of straight down (the way through
+  // the door beside it): x and y each alone bring the body nearer the end, and it stood there.
+  Person who(w, {-0.5, 1, -70 * M_PI / 180, 0}, steady(), 5);
+  Felt f;
+  f.go = true;
+  who.feel(0, f);
+  double nearest = 1e9;
+  for (double t = 0; t < 4; t += 0.1) {
+    who.step(t, 0.1);
+    nearest = std::min(nearest, wallClearance(w, {who.pose().x_m, who.pose().y_m}));
+  }
+  EXPECT_LT(who.pose().y_m, -1.0) << "slid round the end and walked on through";
+  EXPECT_GT(nearest, 0.2 - 1e-6) << "never nearer the wall than the body's radius";
+  EXPECT_GT(who.againstWallsS(), 0.0);
+  EXPECT_EQ(who.stoppedByWallsS(), 0.0);
+}
+
+TEST(Person, StaysInACornerOfTwoWalls) {
+  const World w = corridor();
+  Person who(w, {4, 1, -M_PI / 4, 0}, steady(), 6);  // into the corner of y = 0 and x = 5
+  walk(who, 0, 4);
+  // (Within a step of 0.1 m of the body's radius off both.)
+  EXPECT_NEAR(who.pose().x_m, 4.8, 0.05);
+  EXPECT_NEAR(who.pose().y_m, 0.2, 0.05);
+  EXPECT_GT(who.stoppedByWallsS(), 2.0) << "held in the corner";
 }
 
 TEST(Person, CannotWalkAlongAWallsOwnLine) {
