@@ -733,4 +733,20 @@ closure:                  # loop closure and relocalization (incremental bag of 
                           # one-sided sign test p <= 0.01): 29 of 60 against 28, won 3 (point-
                           # to-point 192, 197, 205), lost 2 (point-to-point 190, replay 197);
                           # over the four sets 14 won, 5 lost, p = 0.032. Not adopted
+  cross_link_parallax_deg: 0  # a walk that crosses where it was between retrace_min_s and
+                          # exclude_s ago, at any angle: a new node whose view is of (about)
+                          # the same spot as an older one three hops off or more is linked to it
+                          # (an edge each way along the reactive heading), where the pair passes
+                          # the feature check, matches more than the new node does with the one
+                          # before it, agrees with the walk's rotation within
+                          # cross_link_rotation_deg, its landmarks' median parallax is at most
+                          # this and their 80th percentile at most cross_link_p80_deg, and both
+                          # nodes were made within cross_link_max_gap_s of a neighbour (a small
+                          # space: in halls, views metres apart match with little parallax).
+                          # Home: the walk back from the bedroom made its own nodes 0.4-1 m
+                          # beside the hall's, and the plan home led out to the bedroom's door
+                          # and back. 0: off [0, 90]
+  cross_link_p80_deg: 10  # [0, 90]
+  cross_link_rotation_deg: 15  # [0, 180]
+  cross_link_max_gap_s: 1.5  # [0, 60]
   relocalize_candidates: 12   # vocabulary hits a lost filter compares [1, 500]

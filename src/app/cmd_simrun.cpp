@@ -232,9 +232,10 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
                        m.parallax_deg,
                        std::hypot(node_pose[m.from].x - node_pose[m.into].x,
                                   node_pose[m.from].y - node_pose[m.into].y),
-                       m.opening  ? "; opening"
-                       : m.linked ? "; linked, not merged"
-                                  : "",
+                       m.opening   ? "; opening"
+                       : m.crossed ? "; linked where the walk crossed its way"
+                       : m.linked  ? "; linked, not merged"
+                                   : "",
                        held.c_str());
         }
       if (trace && r->record.created && nav.loopCloser()) {
@@ -771,7 +772,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           "%.1f) src %d meas %.1f/%d vo %.1f dir %.0f kind %d goal %.1f m par %.1f lat %.1f av %d "
           "mv %.1f rt %d share %.2f bp "
           "%.1f/%.1f p80 %.1f np %.1f/%.1f nd %.1f %.2f fl %d %.2f %.0f %d rb %.0f %.0f ma %.1f wl "
-          "%.2f %.2f ws %.1f gm %.2f\n",
+          "%.2f %.2f ws %.1f gm %.2f aw %.1f %.1f\n",
           t, p.x_m, p.y_m, yaw_deg, gs.node, nearest, gs.confidence, gs.next, gs.gamma_deg,
           gs.node != core::kNoNode ? core::wrapDeg(yaw_deg - node_pose[gs.node].yaw_deg) : 0.0,
           gs.gamma_source, gs.meas_gamma_deg, gs.meas_votes, gs.turned_deg,
@@ -791,7 +792,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           gs.node_heading_deg, gs.node_consistency, gs.flip_landmarks, gs.flip_consistency,
           gs.flip_bearing_deg, gs.flip_counted ? 1 : 0, gs.retreat_bearing_deg,
           gs.retreat_swing_deg, gs.meas_other_gamma_deg, gs.wall_left_m, gs.wall_right_m,
-          gs.wall_steer_deg, gs.goal_mass);
+          gs.wall_steer_deg, gs.goal_mass, person.againstWallsS(), person.stoppedByWallsS());
     if (trace && nav.guide())
       for (const auto& sc : nav.guide()->filter().lastScores())
         std::fprintf(

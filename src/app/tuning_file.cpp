@@ -212,6 +212,12 @@ core::Tuning read(config::Reader& r) {
     c.retrace_max_parallax_deg =
         s->number("retrace_max_parallax_deg", 0, 90, c.retrace_max_parallax_deg);
     c.retrace_link_far = s->boolean("retrace_link_far", c.retrace_link_far);
+    c.cross_link_parallax_deg =
+        s->number("cross_link_parallax_deg", 0, 90, c.cross_link_parallax_deg);
+    c.cross_link_p80_deg = s->number("cross_link_p80_deg", 0, 90, c.cross_link_p80_deg);
+    c.cross_link_rotation_deg =
+        s->number("cross_link_rotation_deg", 0, 180, c.cross_link_rotation_deg);
+    c.cross_link_max_gap_s = s->number("cross_link_max_gap_s", 0, 60, c.cross_link_max_gap_s);
     c.relocalize_candidates = static_cast<size_t>(
         s->integer("relocalize_candidates", 1, 500, static_cast<long>(c.relocalize_candidates)));
     if (c.min_length >= c.window_nodes)

@@ -482,6 +482,74 @@ bool LoopCloser::tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigMod
   return true;
 }
 
+// A place the walk was at a few seconds ago and crosses now, at any angle (closure.cross_link_*):
+// the walk back along a hall past the way out, a room's door passed again on the way to the
+// next. Linked, not merged: the two views are a step or so apart and each keeps its own way on;
+// the link only lets the plan (and the filter's transitions) step across. One pair must pass
+// everything at once: the feature check, a view matched all round and more than with the node
+// before, the walk's own rotation, and the parallax of a spot within a step, in a small space
+// (nodes made close together). Open loop on recordings (home tuning maps 100-109 and 210-229;
+// office-loop, atrium and mezzanine maps of seeds 1-3 and 200-211), the pairs this passes were
+// 0.2-2.1 m apart, and none of the pairs 2.7-32 m apart that passed the rest: along a hall the
+// matched landmarks are the far ones, whose parallax is small metres off.
+bool LoopCloser::tryCross(PlaceGraph& g, uint32_t id, double t_s, const RigModel& rig) {
+  const auto& c = t_.closure;
+  if (c.cross_link_parallax_deg <= 0 || c.retrace_min_s <= 0 || !g.node(id).active()) return false;
+  // How soon a node was made after or before a neighbour (a gap over kClosureGapS is a link).
+  constexpr double kClosureGapS = 20;
+  auto nearestGap = [&](uint32_t v) {
+    double gap = std::numeric_limits<double>::infinity();
+    for (const Edge& e : g.node(v).edges) {
+      const double d = std::fabs(g.node(v).created_s - g.node(e.to).created_s);
+      if (d <= kClosureGapS) gap = std::min(gap, d);
+    }
+    return gap;
+  };
+  if (nearestGap(id) > c.cross_link_max_gap_s) return false;
+  g.neighbours(id, 2, near_);
+  size_t need = 0;  // the matches with the node before (measured once a candidate passed the rest)
+  uint32_t best = kNoNode;
+  Check best_check;
+  double best_bearing = 0, best_walked = 0;
+  for (const Node& n : g.nodes()) {
+    if (!n.active() || n.id == id || n.created_s > t_s - c.retrace_min_s ||
+        n.created_s < t_s - c.exclude_s || nearestGap(n.id) > c.cross_link_max_gap_s)
+      continue;
+    if (std::any_of(near_.begin(), near_.end(), [&](const auto& p) { return p.first == n.id; }))
+      continue;
+    Check k;
+    if (!verify(g, id, n.id, rig, k) || k.sector_share > c.max_sector_share ||
+        k.half_share > c.max_half_share || k.matches <= best_check.matches)
+      continue;
+    const double walked = g.pathRotation(n.id, id);  // yaw(id) − yaw(n)
+    if (std::isnan(walked) || std::fabs(wrapDeg(k.gamma - walked)) > c.cross_link_rotation_deg)
+      continue;
+    const Homing h = homingDirection(rig, g.node(id).features, n.features, scratch_);
+    if (!comparedView(h) || !h.valid || h.consistency < t_.guide.homing_min_consistency ||
+        h.parallax_deg > c.cross_link_parallax_deg || h.parallax_p80_deg > c.cross_link_p80_deg)
+      continue;
+    if (need == 0) {
+      need = 1;
+      for (const Edge& e : g.node(id).edges) {
+        matchFeatures(g.node(id).features, g.node(e.to).features,
+                      static_cast<float>(t_.features.ratio), neighbour_matches_);
+        need = std::max(need, neighbour_matches_.size());
+      }
+    }
+    if (static_cast<size_t>(k.matches) < need) continue;
+    k.parallax_deg = h.parallax_deg;
+    best = n.id, best_check = k, best_bearing = h.direction_deg, best_walked = walked;
+  }
+  if (best == kNoNode) return false;
+  g.link(id, best, best_bearing, -best_check.gamma);
+  events_.push_back({id, best, best_check.gamma, best_check.matches, best_check.sector_share,
+                     best_check.half_share, best_walked});
+  events_.back().parallax_deg = best_check.parallax_deg;
+  events_.back().linked = true;
+  events_.back().crossed = true;
+  return true;
+}
+
 const std::vector<MergeEvent>& LoopCloser::onNewNode(PlaceGraph& g, uint32_t id, double t_s,
                                                      const RigModel& rig) {
   events_.clear();
@@ -513,7 +581,7 @@ const std::vector<MergeEvent>& LoopCloser::onNewNode(PlaceGraph& g, uint32_t id,
   }
   recent_.push_back({id, std::move(hits)});
   while (recent_.size() > t_.closure.window_nodes) recent_.pop_front();
-  if (!tryAlign(g, t_s, rig)) tryRetrace(g, id, t_s, rig);
+  if (!tryAlign(g, t_s, rig) && !tryRetrace(g, id, t_s, rig)) tryCross(g, id, t_s, rig);
   return events_;
 }
 

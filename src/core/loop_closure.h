@@ -35,6 +35,7 @@ struct MergeEvent {
   int held_next_matches = -1;
   double parallax_deg = -1;  // a retrace pair: its views' median parallax (-1: not measured)
   bool linked = false;       // ... linked (closure.retrace_link_far), not merged
+  bool crossed = false;      // linked where the walk crossed its way (closure.cross_link_*)
 };
 
 // Why the last new node did not follow the last merge (or confirm the pending opening): the
@@ -96,6 +97,7 @@ class LoopCloser {
   bool tryFollow(PlaceGraph& g, uint32_t id, const RigModel& rig);
   bool tryAlign(PlaceGraph& g, double t_s, const RigModel& rig);
   bool tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigModel& rig);
+  bool tryCross(PlaceGraph& g, uint32_t id, double t_s, const RigModel& rig);
   // Merges `from` into `into` in the graph and the vocabulary, and records the event.
   void mergePair(PlaceGraph& g, uint32_t from, uint32_t into, const Check& c, double expected_deg,
                  const std::vector<Match>& matches, const RigModel& rig);

@@ -498,6 +498,46 @@ TEST(LoopCloser, ATurnBackFromAStepAwayIsLinkedWhenAsked) {
   EXPECT_FALSE(w.g.edge(7, next));
 }
 
+// The walk crosses its way: ten places straight on, a second apart (a small space: the view
+// changes within a step), then a turn of 90° onto a place passed 6 s before, seen from a step
+// beside it (landmarks moved by up to 1.5°). Neither a loop (one pair) nor a turn back (90°), so
+// nothing closes it without closure.cross_link_parallax_deg; with it the two nodes are linked,
+// and the plan from the new one goes by the place passed, not back along the walk. Not where the
+// walk's rotation disagrees with the view's, nor from a few steps away (up to 5°: its landmarks'
+// median parallax over the key's 3°, their 80th percentile under 10°), nor where the nodes were
+// made 3 s apart (a hall, where views metres apart match with little parallax).
+TEST(LoopCloser, TheWalkCrossingItsWayIsLinkedWhenAsked) {
+  // 0: key off; 1: on; 2: on, the walk did not turn; 3: on, the view from a few steps away;
+  // 4: on, nodes 3 s apart
+  for (const int variant : {0, 1, 2, 3, 4}) {
+    Tuning t;
+    if (variant > 0) t.closure.cross_link_parallax_deg = 3;
+    Walk w(t);
+    std::mt19937 rng(11);
+    const double dt = variant == 4 ? 3.0 : 1.0;
+    const std::vector<FeatureSet> places = w.newPlaces(rng, 10, dt);  // nodes 0..9
+    const FeatureSet seen = ringRevisit(ringStepped(places[3], w.rig, variant == 3 ? 5.0 : 1.5),
+                                        rng, 1);  // turned 90° to the left
+    const uint32_t id = w.add(seen, 10.0 * dt, variant == 2 ? 0.0 : 90.0);
+    const std::string what = "variant " + std::to_string(variant);
+    EXPECT_EQ(w.g.merges(), 0u) << what;
+    if (variant != 1) {
+      EXPECT_TRUE(w.events.empty()) << what;
+      EXPECT_EQ(w.g.path(id, 0).size(), 11u) << what << ": back along the walk, 9, 8, ..., 0";
+      continue;
+    }
+    ASSERT_EQ(w.events.size(), 1u);
+    EXPECT_TRUE(w.events[0].linked && w.events[0].crossed);
+    EXPECT_EQ(w.events[0].into, 3u);
+    EXPECT_NEAR(w.events[0].gamma_deg, 90.0, 3.0);
+    EXPECT_LT(w.events[0].parallax_deg, 1.5);
+    const Edge* there = w.g.edge(id, 3);
+    ASSERT_TRUE(there && w.g.edge(3, id));
+    EXPECT_NEAR(there->frame_rotation_deg, -90.0, 3.0);
+    EXPECT_EQ(w.g.path(id, 0).size(), 5u) << "the new node, 3, 2, 1, 0";
+  }
+}
+
 // After a turn back, the walk goes on back along the places it passed (closure.retrace_follow):
 // each node sees the place before, turned round. With the key the walk is followed from the
 // retrace's pair and each node merges into the place it saw, so the plan from the last one leads
