@@ -737,16 +737,18 @@ closure:                  # loop closure and relocalization (incremental bag of 
                           # exclude_s ago, at any angle: a new node whose view is of (about)
                           # the same spot as an older one three hops off or more is linked to it
                           # (an edge each way along the reactive heading), where the pair passes
-                          # the feature check, matches more than the new node does with the one
-                          # before it, agrees with the walk's rotation within
-                          # cross_link_rotation_deg, its landmarks' median parallax is at most
-                          # this and their 80th percentile at most cross_link_p80_deg, and both
-                          # nodes were made within cross_link_max_gap_s of a neighbour (a small
-                          # space: in halls, views metres apart match with little parallax).
-                          # Home: the walk back from the bedroom made its own nodes 0.4-1 m
-                          # beside the hall's, and the plan home led out to the bedroom's door
-                          # and back. 0: off [0, 90]
+                          # the feature check with a rotation confidence of at least
+                          # cross_link_min_confidence, matches more than the new node does with
+                          # the one before it, the walk between turned by cross_link_min_turn_deg
+                          # or more and agrees with the pair's rotation within
+                          # cross_link_rotation_deg, and its landmarks' median parallax is at
+                          # most this and their 80th percentile at most cross_link_p80_deg (in
+                          # halls, views metres apart match with little parallax). Home: the
+                          # walk back from the bedroom made its own nodes 0.4-1 m beside the
+                          # hall's, and the plan home led out to the bedroom's door and back.
+                          # 0: off [0, 90]
   cross_link_p80_deg: 10  # [0, 90]
   cross_link_rotation_deg: 15  # [0, 180]
-  cross_link_max_gap_s: 1.5  # [0, 60]
+  cross_link_min_turn_deg: 60  # [0, 180]
+  cross_link_min_confidence: 0.5  # [0, 1]
   relocalize_candidates: 12   # vocabulary hits a lost filter compares [1, 500]

@@ -217,7 +217,10 @@ core::Tuning read(config::Reader& r) {
     c.cross_link_p80_deg = s->number("cross_link_p80_deg", 0, 90, c.cross_link_p80_deg);
     c.cross_link_rotation_deg =
         s->number("cross_link_rotation_deg", 0, 180, c.cross_link_rotation_deg);
-    c.cross_link_max_gap_s = s->number("cross_link_max_gap_s", 0, 60, c.cross_link_max_gap_s);
+    c.cross_link_min_turn_deg =
+        s->number("cross_link_min_turn_deg", 0, 180, c.cross_link_min_turn_deg);
+    c.cross_link_min_confidence =
+        s->number("cross_link_min_confidence", 0, 1, c.cross_link_min_confidence);
     c.relocalize_candidates = static_cast<size_t>(
         s->integer("relocalize_candidates", 1, 500, static_cast<long>(c.relocalize_candidates)));
     if (c.min_length >= c.window_nodes)

@@ -132,6 +132,7 @@ bool LoopCloser::verify(const PlaceGraph& g, uint32_t a, uint32_t b, const RigMo
   const Rotation rot = relativeRotation(rig, na.features, nb.features, scratch_);
   if (!rot.valid || rot.confidence < t_.closure.verify_min_confidence) return false;
   out.gamma = rot.gamma_deg;
+  out.confidence = rot.confidence;
   spread(rig, na.features, scratch_, out.sector_share, out.half_share);
   return true;
 }
@@ -486,26 +487,17 @@ bool LoopCloser::tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigMod
 // the walk back along a hall past the way out, a room's door passed again on the way to the
 // next. Linked, not merged: the two views are a step or so apart and each keeps its own way on;
 // the link only lets the plan (and the filter's transitions) step across. One pair must pass
-// everything at once: the feature check, a view matched all round and more than with the node
-// before, the walk's own rotation, and the parallax of a spot within a step, in a small space
-// (nodes made close together). Open loop on recordings (home tuning maps 100-109 and 210-229;
+// everything at once: the feature check (a sure rotation), a view matched all round and more
+// than with the node before, a walk that turned between and whose rotation agrees, and the
+// parallax of a spot within a step. Open loop on recordings (home maps 100-109 and 210-229;
 // office-loop, atrium and mezzanine maps of seeds 1-3 and 200-211), the pairs this passes were
-// 0.2-2.1 m apart, and none of the pairs 2.7-32 m apart that passed the rest: along a hall the
-// matched landmarks are the far ones, whose parallax is small metres off.
+// 0.2-2.1 m apart (26 pairs, 14 of 30 home maps), and none of the 11 pairs 4.8-30 m apart in the
+// atrium and mezzanine that passed the parallax: along a hall the matched landmarks are the far
+// ones, whose parallax is small metres off; those pairs' walks turned by under 10° (a straight
+// walk) or their rotations' confidence was 0.36-0.48.
 bool LoopCloser::tryCross(PlaceGraph& g, uint32_t id, double t_s, const RigModel& rig) {
   const auto& c = t_.closure;
   if (c.cross_link_parallax_deg <= 0 || c.retrace_min_s <= 0 || !g.node(id).active()) return false;
-  // How soon a node was made after or before a neighbour (a gap over kClosureGapS is a link).
-  constexpr double kClosureGapS = 20;
-  auto nearestGap = [&](uint32_t v) {
-    double gap = std::numeric_limits<double>::infinity();
-    for (const Edge& e : g.node(v).edges) {
-      const double d = std::fabs(g.node(v).created_s - g.node(e.to).created_s);
-      if (d <= kClosureGapS) gap = std::min(gap, d);
-    }
-    return gap;
-  };
-  if (nearestGap(id) > c.cross_link_max_gap_s) return false;
   g.neighbours(id, 2, near_);
   size_t need = 0;  // the matches with the node before (measured once a candidate passed the rest)
   uint32_t best = kNoNode;
@@ -513,16 +505,18 @@ bool LoopCloser::tryCross(PlaceGraph& g, uint32_t id, double t_s, const RigModel
   double best_bearing = 0, best_walked = 0;
   for (const Node& n : g.nodes()) {
     if (!n.active() || n.id == id || n.created_s > t_s - c.retrace_min_s ||
-        n.created_s < t_s - c.exclude_s || nearestGap(n.id) > c.cross_link_max_gap_s)
+        n.created_s < t_s - c.exclude_s)
       continue;
     if (std::any_of(near_.begin(), near_.end(), [&](const auto& p) { return p.first == n.id; }))
       continue;
     Check k;
-    if (!verify(g, id, n.id, rig, k) || k.sector_share > c.max_sector_share ||
-        k.half_share > c.max_half_share || k.matches <= best_check.matches)
+    if (!verify(g, id, n.id, rig, k) || k.confidence < c.cross_link_min_confidence ||
+        k.sector_share > c.max_sector_share || k.half_share > c.max_half_share ||
+        k.matches <= best_check.matches)
       continue;
     const double walked = g.pathRotation(n.id, id);  // yaw(id) − yaw(n)
-    if (std::isnan(walked) || std::fabs(wrapDeg(k.gamma - walked)) > c.cross_link_rotation_deg)
+    if (std::isnan(walked) || std::fabs(walked) < c.cross_link_min_turn_deg ||
+        std::fabs(wrapDeg(k.gamma - walked)) > c.cross_link_rotation_deg)
       continue;
     const Homing h = homingDirection(rig, g.node(id).features, n.features, scratch_);
     if (!comparedView(h) || !h.valid || h.consistency < t_.guide.homing_min_consistency ||

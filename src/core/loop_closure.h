@@ -82,7 +82,8 @@ class LoopCloser {
 
  private:
   struct Check {
-    double gamma = 0;  // yaw(a) − yaw(b)
+    double gamma = 0;       // yaw(a) − yaw(b)
+    double confidence = 0;  // the rotation's (its vote's peak share)
     int matches = 0;
     double sector_share = 1, half_share = 1;  // spread()
     double parallax_deg = -1;                 // tryRetrace: the views' median parallax

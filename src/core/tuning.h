@@ -448,17 +448,17 @@ struct Tuning {
     // Walking out along home's hall to the bedroom and back past the same spot, the walk back
     // made its own nodes 0.4-1 m beside the ones walking out, and the plan home from them led out
     // to the bedroom's door and back (home homing 102: 60 s to and fro in the hall). The pair
-    // must pass the feature check, match more than the new node does with the node before it,
-    // agree with the walk's rotation within cross_link_rotation_deg, have its landmarks' median
-    // parallax at most cross_link_parallax_deg and their 80th percentile at most
-    // cross_link_p80_deg, and both nodes must have been made within cross_link_max_gap_s of a
-    // neighbour: only in a small space does the parallax tell a spot from a few metres off (in
-    // the atrium's and mezzanine's halls, views 5-30 m apart along the walk matched with a
-    // median parallax under 2°, their nodes 1-7 s apart). 0: off.
+    // must pass the feature check with a rotation confidence of at least
+    // cross_link_min_confidence, match more than the new node does with the node before it, have
+    // a walk between that turned by cross_link_min_turn_deg or more (along a hall, views 10-30 m
+    // apart on the same straight walk matched with a median parallax under 2°), agree with the
+    // walk's rotation within cross_link_rotation_deg, and have its landmarks' median parallax at
+    // most cross_link_parallax_deg and their 80th percentile at most cross_link_p80_deg. 0: off.
     double cross_link_parallax_deg = 0;
     double cross_link_p80_deg = 10;
     double cross_link_rotation_deg = 15;
-    double cross_link_max_gap_s = 1.5;
+    double cross_link_min_turn_deg = 60;
+    double cross_link_min_confidence = 0.5;
     size_t relocalize_candidates = 12;  // vocabulary hits the lost filter looks at
   } closure;
 };

@@ -498,27 +498,27 @@ TEST(LoopCloser, ATurnBackFromAStepAwayIsLinkedWhenAsked) {
   EXPECT_FALSE(w.g.edge(7, next));
 }
 
-// The walk crosses its way: ten places straight on, a second apart (a small space: the view
-// changes within a step), then a turn of 90° onto a place passed 6 s before, seen from a step
-// beside it (landmarks moved by up to 1.5°). Neither a loop (one pair) nor a turn back (90°), so
-// nothing closes it without closure.cross_link_parallax_deg; with it the two nodes are linked,
-// and the plan from the new one goes by the place passed, not back along the walk. Not where the
-// walk's rotation disagrees with the view's, nor from a few steps away (up to 5°: its landmarks'
-// median parallax over the key's 3°, their 80th percentile under 10°), nor where the nodes were
-// made 3 s apart (a hall, where views metres apart match with little parallax).
+// The walk crosses its way: ten places straight on, a second apart, then a turn of 90° onto a
+// place passed 6 s before, seen from a step beside it (landmarks moved by up to 1.5°). Neither a
+// loop (one pair) nor a turn back (90°), so nothing closes it without
+// closure.cross_link_parallax_deg; with it the two nodes are linked, and the plan from the new one
+// goes by the place passed, not back along the walk. Not where the walk's rotation disagrees with
+// the view's, nor from a few steps away (up to 5°: its landmarks' median parallax over the key's
+// 3°, their 80th percentile under 10°), nor on a walk that did not turn between (straight on along
+// a hall, views metres apart match with little parallax: the view of place 3 seen unturned, the
+// walk turned by 0°).
 TEST(LoopCloser, TheWalkCrossingItsWayIsLinkedWhenAsked) {
-  // 0: key off; 1: on; 2: on, the walk did not turn; 3: on, the view from a few steps away;
-  // 4: on, nodes 3 s apart
+  // 0: key off; 1: on; 2: on, the walk did not turn (the view turned); 3: on, the view from a
+  // few steps away; 4: on, neither the walk nor the view turned
   for (const int variant : {0, 1, 2, 3, 4}) {
     Tuning t;
     if (variant > 0) t.closure.cross_link_parallax_deg = 3;
     Walk w(t);
     std::mt19937 rng(11);
-    const double dt = variant == 4 ? 3.0 : 1.0;
-    const std::vector<FeatureSet> places = w.newPlaces(rng, 10, dt);  // nodes 0..9
+    const std::vector<FeatureSet> places = w.newPlaces(rng, 10, 1.0);  // nodes 0..9
     const FeatureSet seen = ringRevisit(ringStepped(places[3], w.rig, variant == 3 ? 5.0 : 1.5),
-                                        rng, 1);  // turned 90° to the left
-    const uint32_t id = w.add(seen, 10.0 * dt, variant == 2 ? 0.0 : 90.0);
+                                        rng, variant == 4 ? 0 : 1);  // turned 90° to the left
+    const uint32_t id = w.add(seen, 10.0, variant == 2 || variant == 4 ? 0.0 : 90.0);
     const std::string what = "variant " + std::to_string(variant);
     EXPECT_EQ(w.g.merges(), 0u) << what;
     if (variant != 1) {
