@@ -746,7 +746,14 @@ closure:                  # loop closure and relocalization (incremental bag of 
                           # halls, views metres apart match with little parallax). Home: the
                           # walk back from the bedroom made its own nodes 0.4-1 m beside the
                           # hall's, and the plan home led out to the bedroom's door and back.
-                          # 0: off [0, 90]
+                          # 0: off. 3, under a rule written first: on the recordings alone
+                          # (no guided walk) of atrium, seeds 1-3 and 230-232, and mezzanine
+                          # 1-3 and 230, it made one link, in atrium 231, between views 13.6 m
+                          # apart (median parallax 0.2°, the pair's rotation 45° off and the
+                          # walk's as far off); the rule refused any link over 2.5 m apart. Home
+                          # homings 100-109 (tuning seeds): 107 won (home in 45 s against 88:
+                          # the hall's link), 102 ended 1.0 m out against 6.3, none lost, five
+                          # unchanged (no link). Not adopted [0, 90]
   cross_link_p80_deg: 10  # [0, 90]
   cross_link_rotation_deg: 15  # [0, 180]
   cross_link_min_turn_deg: 60  # [0, 180]
