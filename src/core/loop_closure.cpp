@@ -395,6 +395,24 @@ void LoopCloser::commitPending(PlaceGraph& g, const RigModel& rig) {
   pending_misses_ = 0;
 }
 
+bool LoopCloser::recentOtherPlace(const Node& n, uint32_t id, double t_s) const {
+  if (!n.active() || n.id == id || n.created_s > t_s - t_.closure.retrace_min_s ||
+      n.created_s < t_s - t_.closure.exclude_s)
+    return false;
+  return std::none_of(near_.begin(), near_.end(), [&](const auto& p) { return p.first == n.id; });
+}
+
+size_t LoopCloser::mostNeighbourMatches(const PlaceGraph& g, uint32_t id) {
+  size_t most = 0;
+  for (const Edge& e : g.node(id).edges) {
+    if (!g.node(e.to).active()) continue;
+    matchFeatures(g.node(id).features, g.node(e.to).features, static_cast<float>(t_.features.ratio),
+                  neighbour_matches_);
+    most = std::max(most, neighbour_matches_.size());
+  }
+  return most;
+}
+
 // A place the walk left a few seconds ago and came back to facing the other way: the nodes made
 // between retrace_min_s and exclude_s ago and at least three hops back along the walk are checked
 // one by one. One pair suffices because it must pass everything at once: the feature check, a
@@ -411,16 +429,6 @@ bool LoopCloser::tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigMod
   // hall, views 5-14 m apart share 40-55 matches of distant walls at the walk's own rotation.
   // Measured only once a candidate has passed the other checks (most new nodes have none).
   size_t need = 0;
-  auto neededMatches = [&] {
-    size_t n = std::max<size_t>(t_.closure.verify_min_matches * 3 / 2, 1);
-    for (const Edge& e : g.node(id).edges) {
-      if (!g.node(e.to).active()) continue;
-      matchFeatures(g.node(id).features, g.node(e.to).features,
-                    static_cast<float>(t_.features.ratio), neighbour_matches_);
-      n = std::max(n, neighbour_matches_.size());
-    }
-    return n;
-  };
   uint32_t best = kNoNode;
   Check best_check;
   double best_walked = 0;
@@ -428,17 +436,15 @@ bool LoopCloser::tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigMod
   Check far_check;
   double far_bearing = 0, far_walked = 0;
   for (const Node& n : g.nodes()) {
-    if (!n.active() || n.id == id || n.created_s > t_s - t_.closure.retrace_min_s ||
-        n.created_s < t_s - t_.closure.exclude_s)
-      continue;
-    if (std::any_of(near_.begin(), near_.end(), [&](const auto& p) { return p.first == n.id; }))
-      continue;
+    if (!recentOtherPlace(n, id, t_s)) continue;
     Check c;
     if (!verify(g, id, n.id, rig, c) || c.sector_share > t_.closure.max_sector_share ||
         c.half_share > t_.closure.max_half_share || std::fabs(c.gamma) < 150.0 ||
         c.matches <= best_check.matches)
       continue;
-    if (need == 0) need = neededMatches();
+    if (need == 0)
+      need =
+          std::max<size_t>({t_.closure.verify_min_matches * 3 / 2, 1, mostNeighbourMatches(g, id)});
     if (static_cast<size_t>(c.matches) < need) continue;
     // The walk must have turned back too; its tracked rotation, integrated round a small room,
     // may drift by 30-40° (home), so it is asked only for a turn of over 90°.
@@ -504,11 +510,7 @@ bool LoopCloser::tryCross(PlaceGraph& g, uint32_t id, double t_s, const RigModel
   Check best_check;
   double best_bearing = 0, best_walked = 0;
   for (const Node& n : g.nodes()) {
-    if (!n.active() || n.id == id || n.created_s > t_s - c.retrace_min_s ||
-        n.created_s < t_s - c.exclude_s)
-      continue;
-    if (std::any_of(near_.begin(), near_.end(), [&](const auto& p) { return p.first == n.id; }))
-      continue;
+    if (!recentOtherPlace(n, id, t_s)) continue;
     Check k;
     if (!verify(g, id, n.id, rig, k) || k.confidence < c.cross_link_min_confidence ||
         k.sector_share > c.max_sector_share || k.half_share > c.max_half_share ||
@@ -519,17 +521,10 @@ bool LoopCloser::tryCross(PlaceGraph& g, uint32_t id, double t_s, const RigModel
         std::fabs(wrapDeg(k.gamma - walked)) > c.cross_link_rotation_deg)
       continue;
     const Homing h = homingDirection(rig, g.node(id).features, n.features, scratch_);
-    if (!comparedView(h) || !h.valid || h.consistency < t_.guide.homing_min_consistency ||
+    if (!h.valid || h.consistency < t_.guide.homing_min_consistency ||
         h.parallax_deg > c.cross_link_parallax_deg || h.parallax_p80_deg > c.cross_link_p80_deg)
       continue;
-    if (need == 0) {
-      need = 1;
-      for (const Edge& e : g.node(id).edges) {
-        matchFeatures(g.node(id).features, g.node(e.to).features,
-                      static_cast<float>(t_.features.ratio), neighbour_matches_);
-        need = std::max(need, neighbour_matches_.size());
-      }
-    }
+    if (need == 0) need = std::max<size_t>(1, mostNeighbourMatches(g, id));
     if (static_cast<size_t>(k.matches) < need) continue;
     k.parallax_deg = h.parallax_deg;
     best = n.id, best_check = k, best_bearing = h.direction_deg, best_walked = walked;

@@ -99,6 +99,11 @@ class LoopCloser {
   bool tryAlign(PlaceGraph& g, double t_s, const RigModel& rig);
   bool tryRetrace(PlaceGraph& g, uint32_t id, double t_s, const RigModel& rig);
   bool tryCross(PlaceGraph& g, uint32_t id, double t_s, const RigModel& rig);
+  // tryRetrace's and tryCross's candidates: active, made between retrace_min_s and exclude_s
+  // before t_s, and not within 2 hops of `id` (near_, filled by the caller).
+  bool recentOtherPlace(const Node& n, uint32_t id, double t_s) const;
+  // The most matches `id` has with any of its neighbours (0: none).
+  size_t mostNeighbourMatches(const PlaceGraph& g, uint32_t id);
   // Merges `from` into `into` in the graph and the vocabulary, and records the event.
   void mergePair(PlaceGraph& g, uint32_t from, uint32_t into, const Check& c, double expected_deg,
                  const std::vector<Match>& matches, const RigModel& rig);
