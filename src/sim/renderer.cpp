@@ -68,7 +68,60 @@ struct Renderer::Impl {
   int light_w = 0, light_h = 0;
   double light_x0 = 0, light_y0 = 0;
   std::vector<int> wall_shade_dir;  // per wall orientation factor (8.8)
+  // The walls each column's ray can meet from the last pose rendered (CSR: column c's walls are
+  // col_walls[col_start[c] .. col_start[c + 1]), in index order), rebuilt when the pose moves.
+  std::vector<uint32_t> col_start = std::vector<uint32_t>(kColumns + 1, 0);
+  std::vector<uint32_t> col_walls;
+  std::vector<int32_t> span_from, span_len;  // per wall: first column and count (scratch)
+  double walls_x = NAN, walls_y = NAN;
+  bool cull = true;  // false: every wall in every column (the reference the tests compare with)
+  void bucketWalls(const World& world, double ox, double oy);
 };
+
+void Renderer::Impl::bucketWalls(const World& world, double ox, double oy) {
+  // A segment seen from a point off its line subtends the shorter arc between its ends' bearings,
+  // and only the rays within that arc can meet it. Each wall goes to the columns of its arc and
+  // two more on each side (the rays' directions are floats; one column is 0.044°); a wall whose
+  // arc is near 180° (the point on or next to its line) goes to every column. castColumn's exact
+  // test is unchanged and sees the walls in the same order, so the image is the same, bit for
+  // bit, as testing every wall in every column (Renderer.WallCullingLeavesTheImageAsItWas).
+  // bench_render, 4 x 640x480 per frame, median of 5 runs interleaved with the build before:
+  // mezzanine (334 walls) 16.4 -> 11.1 ms, office-loop (239) 15.3 -> 11.6, home (94) 12.9 -> 12.3.
+  walls_x = ox, walls_y = oy;
+  const size_t n = world.walls.size();
+  span_from.resize(n), span_len.resize(n);
+  std::fill(col_start.begin(), col_start.end(), 0);
+  constexpr double kPerRad = kColumns / kTwoPi;
+  constexpr int kMargin = 2;
+  for (size_t i = 0; i < n; ++i) {
+    const Wall& w = world.walls[i];
+    const double ax = w.a.x - ox, ay = w.a.y - oy, bx = w.b.x - ox, by = w.b.y - oy;
+    const double ta = std::atan2(ay, ax), tb = std::atan2(by, bx);
+    double d = tb - ta;
+    d -= kTwoPi * std::floor((d + M_PI) / kTwoPi);  // (-pi, pi]
+    int from = 0, len = kColumns;
+    if (cull && std::hypot(ax, ay) > 1e-6 && std::hypot(bx, by) > 1e-6 &&
+        std::fabs(d) < M_PI - 0.01) {
+      const double lo = d >= 0 ? ta : tb;
+      // Column c's ray is at (c + 0.5) / kPerRad.
+      from = static_cast<int>(std::floor(lo * kPerRad - 0.5)) - kMargin;
+      len =
+          std::min(kColumns, static_cast<int>(std::ceil(std::fabs(d) * kPerRad)) + 2 + 2 * kMargin);
+      from = ((from % kColumns) + kColumns) % kColumns;
+    }
+    span_from[i] = from, span_len[i] = len;
+    for (int k = 0; k < len; ++k) ++col_start[static_cast<size_t>((from + k) & (kColumns - 1)) + 1];
+  }
+  for (int c = 0; c < kColumns; ++c)
+    col_start[static_cast<size_t>(c) + 1] += col_start[static_cast<size_t>(c)];
+  col_walls.resize(col_start[kColumns]);
+  thread_local std::vector<uint32_t> fill;
+  fill.assign(col_start.begin(), col_start.end() - 1);
+  for (size_t i = 0; i < n; ++i)
+    for (int k = 0; k < span_len[i]; ++k)
+      col_walls[fill[static_cast<size_t>((span_from[i] + k) & (kColumns - 1))]++] =
+          static_cast<uint32_t>(i);
+}
 
 Renderer::Renderer(const World& world, std::vector<Texture> textures)
     : world_(world), textures_(std::move(textures)), impl_(std::make_unique<Impl>()) {
@@ -159,6 +212,11 @@ int Renderer::addCamera(const CameraModel& cam) {
   return static_cast<int>(impl_->cams.size()) - 1;
 }
 
+void Renderer::setWallCulling(bool on) {
+  impl_->cull = on;
+  impl_->walls_x = impl_->walls_y = NAN;
+}
+
 const CameraModel& Renderer::camera(int id) const {
   return impl_->cams[static_cast<size_t>(id)].model;
 }
@@ -195,6 +253,7 @@ void Renderer::render(int id, const BodyPose& pose, uint8_t* out, int stride, fl
     m.cur = 1;
   }
   const int gain256 = static_cast<int>(std::clamp(gain, 0.0f, 8.0f) * 256.0f);
+  if (ox != m.walls_x || oy != m.walls_y) m.bucketWalls(world_, ox, oy);
 
   const Texture& ftex = textures_[static_cast<size_t>(world_.floor_texture)];
   const Texture& ctex = textures_[static_cast<size_t>(world_.ceiling_texture)];
@@ -214,7 +273,10 @@ void Renderer::render(int id, const BodyPose& pose, uint8_t* out, int stride, fl
     const double dx = m.cs[static_cast<size_t>(c)], dy = m.sn[static_cast<size_t>(c)];
     double su[kMaxHits];
     int wi[kMaxHits];
-    for (size_t i = 0; i < world_.walls.size(); ++i) {
+    const uint32_t* wl = m.col_walls.data() + m.col_start[static_cast<size_t>(c)];
+    const uint32_t* wl_end = m.col_walls.data() + m.col_start[static_cast<size_t>(c) + 1];
+    for (; wl != wl_end; ++wl) {
+      const size_t i = *wl;
       const Wall& w = world_.walls[i];
       const double ex = w.b.x - w.a.x, ey = w.b.y - w.a.y;
       const double den = dx * ey - dy * ex;

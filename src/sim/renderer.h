@@ -64,6 +64,9 @@ class Renderer {
   // Renders camera `id` at `pose` into out (width × height, row stride in bytes). `gain` scales the
   // exposure (1 = nominal). Noise and blur are the caller's (see sensor.h).
   void render(int id, const BodyPose& pose, uint8_t* out, int stride, float gain = 1.0f);
+  // Each column's ray is tested only against the walls whose arc, seen from the pose, holds it
+  // (on by default); off, against every wall. The image is the same either way.
+  void setWallCulling(bool on);
 
   // The nearest wall (of any height) along a horizontal ray, for tests and the plan drawing.
   WallHit castRay(double x_m, double y_m, double angle_rad) const;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sim/texture.h"
+#include "sim/walker.h"
 
 using namespace bodynav::sim;
 
@@ -133,4 +134,48 @@ TEST(Renderer, CastRayFindsNearestWall) {
   EXPECT_NEAR(hit.distance_m, 4.9, 1e-9);
   EXPECT_EQ(hit.wall, 7);  // the pillar's west face
   EXPECT_NEAR(r.castRay(0, 0, M_PI).distance_m, 10.0, 1e-9);
+}
+
+// The per-pose wall buckets leave every image as it is when every wall is tested in every
+// column: along the shipped worlds' routes, and from the hard poses (a hand's breadth from a
+// wall's end, on a wall's line beyond its end, on a wall itself).
+TEST(Renderer, WallCullingLeavesTheImageAsItWas) {
+  for (const char* name : {"mezzanine", "home"}) {
+    World w = loadWorld(findWorld(name).value()).value();
+    Renderer r(w, buildTextures(w, nullptr).value());
+    for (double yaw : {0.0, 90.0, 180.0, -90.0}) {
+      CameraModel cam;
+      cam.width = 160, cam.height = 120, cam.yaw_deg = yaw, cam.roll_deg = 1.5;
+      cam.pitch_deg = -2;
+      r.addCamera(cam);
+    }
+    std::vector<BodyPose> poses;
+    Walker walker(w.routes.front(), WalkerParams{}, 3);
+    for (int i = 0; i < 400 && !walker.state().done; ++i) {
+      const BodyPose p = walker.step(0.25).pose;
+      if (i % 8 == 0) poses.push_back(p);
+    }
+    for (size_t i = 0; i < w.walls.size(); i += 11) {
+      const Wall& s = w.walls[i];
+      const double ex = s.b.x - s.a.x, ey = s.b.y - s.a.y, len = std::hypot(ex, ey);
+      if (len < 1e-3) continue;
+      const double ux = ex / len, uy = ey / len;
+      poses.push_back({s.a.x - 0.05 * uy - 0.05 * ux, s.a.y + 0.05 * ux - 0.05 * uy, 0.3, 0});
+      poses.push_back({s.b.x + 0.5 * ux, s.b.y + 0.5 * uy, 1.1, 0});   // on its line
+      poses.push_back({s.a.x + 0.5 * ex, s.a.y + 0.5 * ey, -2.0, 0});  // on the wall
+    }
+    std::vector<uint8_t> on(160 * 120), off(160 * 120);
+    size_t differing = 0, compared = 0;
+    for (const BodyPose& p : poses)
+      for (int c = 0; c < 4; ++c) {
+        r.setWallCulling(true);
+        r.render(c, p, on.data(), 160);
+        r.setWallCulling(false);
+        r.render(c, p, off.data(), 160);
+        differing += on != off ? 1 : 0;
+        ++compared;
+      }
+    EXPECT_GT(compared, 150u) << name;
+    EXPECT_EQ(differing, 0u) << name << ": images that differ, of " << compared;
+  }
 }
