@@ -273,6 +273,12 @@ guide:
   homing_cone_min_parallax_deg: 0  # correct: the least median parallax it corrects at [0, 45];
                           # 4 (the pairwise heading near the goal): home 200-203 5 of 12
                           # against 7
+  homing_joint_span_deg: 0 # cone, correct: over 0, the cone under the rotation its landmarks
+                          # agree on best within this of the tracked one (not under the tracked
+                          # one itself); open loop, seed 100, from the true rotation 3° off:
+                          # mezzanine 8-11° median error against the cone's 13-30° and the
+                          # pairwise rule's 24-28°; home near walls 12-21° against 12-34° and
+                          # 18-40° [0, 45]
   homing_cone_scale_deg: 2  # cone: a landmark's full vote from this parallax on [0.1, 45]
   homing_max_arc_deg: 40  # cone: the widest run of agreed headings it takes [1, 360]
   homing_agree_deg: 0     # cone: over 0, only where the pairwise heading agrees within this

@@ -39,7 +39,7 @@ bodynav_test(sim_tests sim/world_test.cpp sim/renderer_test.cpp sim/walker_test.
 bodynav_test(app_tests app/sim_walk_test.cpp app/tuning_test.cpp app/service_test.cpp
   app/batch_compare_test.cpp)
 bodynav_test(core_algo_tests core/rig_training_test.cpp core/guidance_test.cpp core/shift_test.cpp
-  core/loop_closure_test.cpp)
+  core/loop_closure_test.cpp core/resection_test.cpp)
 bodynav_test(map_tests core/map_file_test.cpp app/map_store_test.cpp)
 
 # Command-line errors: one clear line and a non-zero exit.

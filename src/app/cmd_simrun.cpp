@@ -18,6 +18,7 @@
 #include "args.h"
 #include "bodynav/hal/board.h"
 #include "commands.h"
+#include "core/resection.h"
 #include "navigator.h"
 #include "sim/person.h"
 #include "sim/plan.h"
@@ -468,7 +469,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     // matched with the node's as the guide matches it, and each heading estimator's direction
     // is compared with the true body-frame bearing to the spot. Bins by distance, and by
     // whether the spot is narrow (within 1 m of a wall: doors, corridors) or open.
-    constexpr int kEst = 4;  // heading estimators, named below
+    constexpr int kEst = 8;  // heading estimators, named below
     struct Bin {
       Stats err[kEst];
       size_t tries = 0, valid[kEst] = {0}, within45[kEst] = {0};
@@ -478,12 +479,37 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     Stats gamma_err;
     std::mt19937_64 rng(seed * 6007 + 29);
     std::uniform_real_distribution<double> U(0, 1);
-    std::vector<core::Match> matches;
+    std::vector<core::Match> matches, edge_matches;
+    std::vector<core::EdgeLandmark> edge_lm[2];  // [the map's edge, the true one]
     size_t probes = 0;
     for (uint32_t i = 0; i < node_pose.size() && i < graph.size(); ++i) {
       if (!graph.node(i).active()) continue;
       const sim::Vec2 spot{node_pose[i].x, node_pose[i].y};
       const bool narrow = sim::wallClearance(world, spot) < 1.0;
+      // Resection: the landmarks the node's view shares with a neighbour's (the next node the
+      // walk made, else the first with a known frame rotation), triangulated along the edge as
+      // the map has it and as it truly lies.
+      edge_lm[0].clear(), edge_lm[1].clear();
+      {
+        const core::Edge* e = nullptr;
+        for (const core::Edge& x : graph.node(i).edges)
+          if (std::isfinite(x.frame_rotation_deg) && x.to < node_pose.size() &&
+              (e == nullptr || x.to == i + 1))
+            e = &x;
+        if (e != nullptr) {
+          const auto& a = node_pose[i];
+          const auto& b = node_pose[e->to];
+          core::matchFeatures(graph.node(i).features, graph.node(e->to).features,
+                              static_cast<float>(tuning.features.ratio), edge_matches);
+          core::triangulateEdge(rig, graph.node(i).features, graph.node(e->to).features,
+                                edge_matches, e->departure_bearing_deg, e->frame_rotation_deg, 2.0,
+                                20.0, edge_lm[0]);
+          core::triangulateEdge(
+              rig, graph.node(i).features, graph.node(e->to).features, edge_matches,
+              core::wrapDeg(std::atan2(b.y - a.y, b.x - a.x) * 180 / M_PI - a.yaw_deg),
+              core::wrapDeg(b.yaw_deg - a.yaw_deg), 2.0, 20.0, edge_lm[1]);
+        }
+      }
       for (size_t k = 0; k < spec.starts; ++k) {
         sim::Vec2 p{};
         double d = 0;
@@ -518,39 +544,64 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
               core::homingCone(rig, *obs.value(), then, matches, 45.0, scale,
                                true_gamma + (k % 2 ? 3.0 : -3.0))};
           par = hs[0].parallax_deg;
+          // Resection, from the views' own rotation (as the guide would start from its tracked
+          // one): the way to the node's spot, the origin of its frame.
+          const core::Rotation own = core::relativeRotation(rig, *obs.value(), then, matches);
+          core::Homing rs[2];
+          for (int e = 0; e < 2 && own.valid; ++e) {
+            const core::Resection q =
+                core::resect(rig, *obs.value(), matches, edge_lm[e], own.gamma_deg);
+            rs[e].valid = q.valid;
+            rs[e].direction_deg = q.directionTo(0, 0);
+            rs[e].consistency = 1.0;
+            rs[e].arc_deg = 0;
+          }
+          // The cone under the rotation its landmarks agree on best, searched within 10° of the
+          // views' own, and of the true one 3° off.
+          const core::Homing js[2] = {
+              own.valid ? core::homingConeJoint(rig, *obs.value(), then, matches, own.gamma_deg,
+                                                10.0, 0.25, 45.0, scale)
+                        : core::Homing{},
+              core::homingConeJoint(rig, *obs.value(), then, matches,
+                                    true_gamma + (k % 2 ? 3.0 : -3.0), 10.0, 0.25, 45.0, scale)};
           const bool pairwise_ok =
               hs[0].valid && hs[0].consistency >= tuning.guide.homing_min_consistency;
           for (int m = 0; m < kEst; ++m) {
-            valid[m] = hs[m].valid && hs[m].consistency >= tuning.guide.homing_min_consistency &&
-                       (m == 0 || hs[m].arc_deg <= tuning.guide.homing_max_arc_deg);
-            if (m > 0 && tuning.guide.homing_agree_deg > 0)
+            const core::Homing& h = m < 4 ? hs[m] : m < 6 ? rs[m - 4] : js[m - 6];
+            got[m] = h.direction_deg, cons[m] = h.consistency, arc[m] = h.arc_deg;
+            valid[m] = h.valid && h.consistency >= tuning.guide.homing_min_consistency &&
+                       (m == 0 || h.arc_deg <= tuning.guide.homing_max_arc_deg);
+            if (((m > 0 && m < 4) || m >= 6) && tuning.guide.homing_agree_deg > 0)
               valid[m] = valid[m] && pairwise_ok &&
                          std::fabs(core::wrapDeg(hs[m].direction_deg - hs[0].direction_deg)) <=
                              tuning.guide.homing_agree_deg;
-            got[m] = hs[m].direction_deg, cons[m] = hs[m].consistency, arc[m] = hs[m].arc_deg;
             if (!valid[m]) continue;
             const double e = std::fabs(core::wrapDeg(got[m] - truth));
             ++b.valid[m];
             b.err[m].add(e);
             if (e <= 45) ++b.within45[m];
           }
-          const core::Rotation rot = core::relativeRotation(rig, *obs.value(), then, matches);
-          if (rot.valid) gamma_err.add(std::fabs(core::wrapDeg(rot.gamma_deg - true_gamma)));
+          if (own.valid) gamma_err.add(std::fabs(core::wrapDeg(own.gamma_deg - true_gamma)));
         }
         if (trace)
           std::fprintf(
               stderr,
               "  probe node %u at %.2f,%.2f yaw %.0f: %.2f m off, %s, %zu matches, true "
               "%.0f, pairwise %.0f (%.2f %s), cone %.0f (%.2f %s), true-gamma cone %.0f "
-              "(%.2f %s), 3-deg-off cone %.0f (%.2f %s); arcs %.0f %.0f %.0f; parallax %.1f\n",
+              "(%.2f %s), 3-deg-off cone %.0f (%.2f %s), resection %.0f (%s), true-edge %.0f "
+              "(%s); arcs %.0f %.0f %.0f; parallax %.1f; edge landmarks %zu %zu\n",
               i, p.x, p.y, yaw * 180 / M_PI, d, narrow ? "narrow" : "open", matches.size(), truth,
               got[0], cons[0], valid[0] ? "ok" : "no", got[1], cons[1], valid[1] ? "ok" : "no",
               got[2], cons[2], valid[2] ? "ok" : "no", got[3], cons[3], valid[3] ? "ok" : "no",
-              arc[1], arc[2], arc[3], par);
+              got[4], valid[4] ? "ok" : "no", got[5], valid[5] ? "ok" : "no", arc[1], arc[2],
+              arc[3], par, edge_lm[0].size(), edge_lm[1].size());
       }
     }
     std::string js;
-    const char* names[kEst] = {"pairwise", "cone", "cone_true_gamma", "cone_gamma_3_off"};
+    const char* names[kEst] = {"pairwise",        "cone",
+                               "cone_true_gamma", "cone_gamma_3_off",
+                               "resection",       "resection_true_edge",
+                               "cone_joint",      "cone_joint_from_3_off"};
     const char* where[2] = {"open", "narrow"};
     const char* dist[kDist] = {"0-1", "1-2", "2-3"};
     for (int m = 0; m < kEst; ++m) {

@@ -102,6 +102,8 @@ core::Tuning read(config::Reader& r) {
     }
     t.guide.homing_cone_min_parallax_deg =
         s->number("homing_cone_min_parallax_deg", 0, 45, t.guide.homing_cone_min_parallax_deg);
+    t.guide.homing_joint_span_deg =
+        s->number("homing_joint_span_deg", 0, 45, t.guide.homing_joint_span_deg);
     t.guide.homing_cone_scale_deg =
         s->number("homing_cone_scale_deg", 0.1, 45, t.guide.homing_cone_scale_deg);
     t.guide.homing_max_arc_deg =

@@ -1275,8 +1275,20 @@ Homing Guide::homingTo(const FeatureSet& obs, uint32_t node,
       if (std::isfinite(r)) seed = wrapDeg(track_gamma_deg_ - r);
     }
   }
-  const Homing c = homingCone(rig_, obs, g_.node(node).features, matches, 45.0,
-                              t_.guide.homing_cone_scale_deg, seed);
+  Homing c;
+  if (t_.guide.homing_joint_span_deg > 0) {
+    if (std::isnan(seed)) {
+      const Rotation own = relativeRotation(rig_, obs, g_.node(node).features, matches);
+      if (own.valid) seed = own.gamma_deg;
+    }
+    if (!std::isnan(seed))
+      c = homingConeJoint(rig_, obs, g_.node(node).features, matches, seed,
+                          t_.guide.homing_joint_span_deg, 0.25, 45.0,
+                          t_.guide.homing_cone_scale_deg);
+  } else {
+    c = homingCone(rig_, obs, g_.node(node).features, matches, 45.0, t_.guide.homing_cone_scale_deg,
+                   seed);
+  }
   const bool agree = t_.guide.homing_agree_deg <= 0 ||
                      (h.valid && std::fabs(wrapDeg(h.direction_deg - c.direction_deg)) <=
                                      t_.guide.homing_agree_deg);
@@ -1418,6 +1430,22 @@ Homing homingCone(const RigModel& rig, const FeatureSet& now, const FeatureSet& 
   h.consistency = std::max(0.0, 2.0 * best / total - 1.0);
   h.valid = true;
   return h;
+}
+
+Homing homingConeJoint(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
+                       const std::vector<Match>& matches, double gamma0_deg, double span_deg,
+                       double step_deg, double inlier_deg, double parallax_scale_deg) {
+  Homing best;
+  double best_score = -1;
+  const int steps = static_cast<int>(std::floor(span_deg / std::max(step_deg, 1e-3)));
+  for (int i = -steps; i <= steps; ++i) {
+    const double g = gamma0_deg + i * step_deg;
+    const Homing h = homingCone(rig, now, target, matches, inlier_deg, parallax_scale_deg, g);
+    if (!h.valid) continue;
+    const double score = h.consistency - 1e-4 * std::fabs(g - gamma0_deg);
+    if (score > best_score) best_score = score, best = h;
+  }
+  return best;
 }
 
 void directionToMotors(double dir, const std::vector<double>& az, double strength,

@@ -191,6 +191,15 @@ Homing homingDirection(const RigModel& rig, const FeatureSet& now, const Feature
 Homing homingCone(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
                   const std::vector<Match>& matches, double inlier_deg = 45.0,
                   double parallax_scale_deg = 2.0, double gamma_deg = NAN);
+// The cone under the rotation that its landmarks agree on best: homingCone at every rotation
+// within span_deg of gamma0_deg in steps of step_deg, the one of the greatest consistency taken
+// (the nearest to gamma0_deg among equals). Under the true rotation every landmark's sector
+// holds the way; a rotation off by e turns each far landmark's sector to the same side, and
+// landmarks all round then hold no common way. (Open loop, mezzanine: the cone is 4-5 deg off
+// the way under the true rotation and 13-30 deg under one 3 deg off.)
+Homing homingConeJoint(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
+                       const std::vector<Match>& matches, double gamma0_deg, double span_deg,
+                       double step_deg, double inlier_deg = 45.0, double parallax_scale_deg = 2.0);
 // The views were compared: a heading, or (on the spot exactly, where no bearing changed and
 // there is no heading) enough landmarks for the parallax.
 inline bool comparedView(const Homing& h) {

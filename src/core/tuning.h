@@ -177,6 +177,12 @@ struct Tuning {
     // within 45° in 60-97 % of views against the pairwise rule's 78-89 %; 1-3 m off, 83-93 %
     // against 54-92 %).
     double homing_cone_min_parallax_deg = 0;
+    // Cone and Correct: over 0, the cone is taken under the rotation its landmarks agree on best
+    // within this of the tracked one (homingConeJoint, in quarter degrees), not under the tracked
+    // one itself. Open loop (`--scenario heading`, seed 100, from the true rotation 3° off):
+    // mezzanine 8-11° median error against the cone's 13-30° and the pairwise rule's 24-28°;
+    // home, near walls, 12-21° against 12-34° and 18-40°.
+    double homing_joint_span_deg = 0;
     // At the goal node: head by the reactive heading toward the goal's own view, and say
     // "arrived" only once the median parallax against it (bearing change beyond the rotation)
     // is at most this; 0: off (arrived on the filter's belief alone).

@@ -14,6 +14,7 @@ using namespace bodynav::core;
 using bodynav::synthetic::flatRig;
 using bodynav::synthetic::place;
 using bodynav::synthetic::revisit;
+using bodynav::synthetic::viewFrom;
 
 namespace {
 
@@ -115,29 +116,6 @@ TEST(BeltMapping, SixteenMotors) {
   EXPECT_NEAR(sum, 1.0f, 1e-6);
 }
 
-// Landmarks around the target (0, 0) seen from a pose: features on the flat rig's cameras.
-FeatureSet viewFrom(const std::vector<std::pair<double, double>>& lm, double px, double py,
-                    double yaw_deg) {
-  FeatureSet f(DescriptorKind::Orb, lm.size());
-  const RigModel rig = flatRig();
-  for (const auto& [lx, ly] : lm) {
-    const double b = wrapDeg(std::atan2(ly - py, lx - px) * 180 / M_PI - yaw_deg);
-    size_t cam = 0;
-    for (size_t c = 1; c < rig.cameras.size(); ++c)
-      if (std::fabs(wrapDeg(b - rig.cameras[c].theta_deg)) <
-          std::fabs(wrapDeg(b - rig.cameras[cam].theta_deg)))
-        cam = c;
-    Feature ft;
-    ft.camera = static_cast<uint8_t>(cam);
-    ft.x = static_cast<float>(rig.cameras[cam].cx_px + wrapDeg(b - rig.cameras[cam].theta_deg) /
-                                                           rig.cameras[cam].k_deg_per_px);
-    ft.y = 240;
-    uint8_t d[32] = {0};
-    f.push(ft, d);
-  }
-  return f;
-}
-
 TEST(ReactiveHeading, PointsTowardWhereTheTargetViewWasTaken) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> R(3, 8), A(-M_PI, M_PI);
@@ -169,18 +147,31 @@ TEST(ReactiveHeading, PointsTowardWhereTheTargetViewWasTaken) {
   EXPECT_LT(here.parallax_deg, 0.5);
 }
 
-TEST(ReactiveHeading, ConeLeadsTowardTheTargetWhateverTheLandmarksDistances) {
-  // A corridor 2 m wide: walls 1 m either side, landmarks along them out to 30 m both ways, so
-  // near and far landmarks mix (the pairwise rule's weak case). From several places and
-  // headings, under the true rotation, the cone leads within a few degrees of the target.
+// A corridor 2 m wide: walls 1 m either side, landmarks along them out to 30 m both ways (near
+// and far landmarks mixed), the target view at (0, 0) facing along it, and views to home from.
+struct Corridor {
   std::vector<std::pair<double, double>> lm;
-  for (double x = -30; x <= 30; x += 0.75) lm.push_back({x, 1.0}), lm.push_back({x + 0.3, -1.0});
-  const RigModel rig = flatRig();
-  const FeatureSet target = viewFrom(lm, 0, 0, 0);
+  RigModel rig = flatRig();
+  FeatureSet target;
   std::vector<Match> matches;
-  for (uint32_t i = 0; i < lm.size(); ++i) matches.push_back({i, i, 0});
-  for (const auto& [px, py, yaw] : std::vector<std::tuple<double, double, double>>{
-           {-2, 0.5, 30}, {1.5, -0.6, -120}, {2.5, 0.2, 90}, {-1, -0.4, 180}, {0.6, 0.6, 0}}) {
+  std::vector<std::tuple<double, double, double>> poses = {
+      {-2, 0.5, 30}, {1.5, -0.6, -120}, {2.5, 0.2, 90}, {-1, -0.4, 180}, {0.6, 0.6, 0}};
+  Corridor() {
+    for (double x = -30; x <= 30; x += 0.75) lm.push_back({x, 1.0}), lm.push_back({x + 0.3, -1.0});
+    target = viewFrom(lm, 0, 0, 0);
+    for (uint32_t i = 0; i < lm.size(); ++i) matches.push_back({i, i, 0});
+  }
+};
+
+TEST(ReactiveHeading, ConeLeadsTowardTheTargetWhateverTheLandmarksDistances) {
+  // Near and far landmarks mix (the pairwise rule's weak case). From several places and
+  // headings, under the true rotation, the cone leads within a few degrees of the target.
+  const Corridor c;
+  const std::vector<std::pair<double, double>>& lm = c.lm;
+  const RigModel& rig = c.rig;
+  const FeatureSet& target = c.target;
+  const std::vector<Match>& matches = c.matches;
+  for (const auto& [px, py, yaw] : c.poses) {
     const FeatureSet now = viewFrom(lm, px, py, yaw);
     const double want = wrapDeg(std::atan2(-py, -px) * 180 / M_PI - yaw);
     const Homing h = homingCone(rig, now, target, matches, 45.0, 2.0, yaw);
@@ -206,6 +197,36 @@ TEST(ReactiveHeading, ConeLeadsTowardTheTargetWhateverTheLandmarksDistances) {
   const Homing here = homingCone(rig, viewFrom(lm, 0, 0, 50), target, matches, 45.0, 2.0, 50);
   EXPECT_FALSE(here.valid);
   EXPECT_LT(here.parallax_deg, 0.5);
+}
+
+TEST(ReactiveHeading, JointConeFindsTheRotationItsLandmarksAgreeOn) {
+  // The corridor above. Given a rotation 4° off, the plain cone's sectors turn with it and
+  // its way is off; searched within 10° of it, the rotation the landmarks agree on is the true
+  // one within a degree, and the way with it.
+  const Corridor c;
+  double plain_worst = 0, joint_worst = 0;
+  for (const auto& [px, py, yaw] : c.poses) {
+    const FeatureSet now = viewFrom(c.lm, px, py, yaw);
+    const double want = wrapDeg(std::atan2(-py, -px) * 180 / M_PI - yaw);
+    const Homing plain = homingCone(c.rig, now, c.target, c.matches, 45.0, 2.0, yaw + 4.0);
+    if (plain.valid)
+      plain_worst = std::max(plain_worst, std::fabs(wrapDeg(plain.direction_deg - want)));
+    const Homing j = homingConeJoint(c.rig, now, c.target, c.matches, yaw + 4.0, 10.0, 0.25);
+    ASSERT_TRUE(j.valid) << "from (" << px << ", " << py << ")";
+    joint_worst = std::max(joint_worst, std::fabs(wrapDeg(j.direction_deg - want)));
+    EXPECT_NEAR(wrapDeg(j.gamma_deg - yaw), 0.0, 1.0) << "from (" << px << ", " << py << ")";
+    EXPECT_LT(std::fabs(wrapDeg(j.direction_deg - want)), 8.0)
+        << "from (" << px << ", " << py << ") facing " << yaw << ": " << j.direction_deg
+        << " instead of " << want;
+  }
+  EXPECT_GT(plain_worst, 10.0) << "the rotation 4° off misleads the plain cone";
+  EXPECT_LT(joint_worst, 0.5 * plain_worst);
+  // A span of 0 is the plain cone under the rotation given.
+  const FeatureSet now = viewFrom(c.lm, -2, 0.5, 30);
+  const Homing a = homingConeJoint(c.rig, now, c.target, c.matches, 34.0, 0.0, 0.25);
+  const Homing b = homingCone(c.rig, now, c.target, c.matches, 45.0, 2.0, 34.0);
+  EXPECT_EQ(a.valid, b.valid);
+  EXPECT_DOUBLE_EQ(a.direction_deg, b.direction_deg);
 }
 
 // Landmarks with their own descriptors, seen from a pose (as viewFrom).

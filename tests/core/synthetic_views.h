@@ -3,8 +3,11 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "core/features.h"
 #include "core/rig_model.h"
@@ -45,6 +48,31 @@ inline core::RigModel flatRig() {
   core::RigModel r;
   for (double yaw : {0.0, 90.0, 180.0, -90.0}) r.cameras.push_back({yaw, -0.15, 320, 640, 480});
   return r;
+}
+
+// Landmarks (x, y) seen from a pose (yaw counter-clockwise from +x): features on the flat rig's
+// cameras.
+inline core::FeatureSet viewFrom(const std::vector<std::pair<double, double>>& lm, double px,
+                                 double py, double yaw_deg) {
+  core::FeatureSet f(core::DescriptorKind::Orb, lm.size());
+  const core::RigModel rig = flatRig();
+  for (const auto& [lx, ly] : lm) {
+    const double b = core::wrapDeg(std::atan2(ly - py, lx - px) * 180 / M_PI - yaw_deg);
+    size_t cam = 0;
+    for (size_t c = 1; c < rig.cameras.size(); ++c)
+      if (std::fabs(core::wrapDeg(b - rig.cameras[c].theta_deg)) <
+          std::fabs(core::wrapDeg(b - rig.cameras[cam].theta_deg)))
+        cam = c;
+    core::Feature ft;
+    ft.camera = static_cast<uint8_t>(cam);
+    ft.x =
+        static_cast<float>(rig.cameras[cam].cx_px + core::wrapDeg(b - rig.cameras[cam].theta_deg) /
+                                                        rig.cameras[cam].k_deg_per_px);
+    ft.y = 240;
+    uint8_t d[32] = {0};
+    f.push(ft, d);
+  }
+  return f;
 }
 
 }  // namespace bodynav::synthetic
