@@ -475,8 +475,8 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       size_t tries = 0, valid[kEst] = {0}, within45[kEst] = {0};
     };
     constexpr int kDist = 3;
-    Bin bins[2][kDist];  // [narrow][distance bin]
-    Stats gamma_err;
+    Bin bins[2][kDist];                   // [narrow][distance bin]
+    Stats gamma_err, joint_gamma_err[2];  // the views' own rotation; the joint cone's
     std::mt19937_64 rng(seed * 6007 + 29);
     std::uniform_real_distribution<double> U(0, 1);
     std::vector<core::Match> matches, edge_matches;
@@ -582,6 +582,9 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
             if (e <= 45) ++b.within45[m];
           }
           if (own.valid) gamma_err.add(std::fabs(core::wrapDeg(own.gamma_deg - true_gamma)));
+          for (int e = 0; e < 2; ++e)
+            if (js[e].valid)
+              joint_gamma_err[e].add(std::fabs(core::wrapDeg(js[e].gamma_deg - true_gamma)));
         }
         if (trace)
           std::fprintf(
@@ -626,8 +629,18 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         }
       js += "}";
     }
+    if (!spec.quiet)
+      std::fprintf(stderr,
+                   "  rotation error: views' own median %.1f p95 %.1f deg; joint cone from them "
+                   "%.1f / %.1f, from the true one 3 deg off %.1f / %.1f\n",
+                   gamma_err.pct(0.5), gamma_err.pct(0.95), joint_gamma_err[0].pct(0.5),
+                   joint_gamma_err[0].pct(0.95), joint_gamma_err[1].pct(0.5),
+                   joint_gamma_err[1].pct(0.95));
     return probeReport("heading", probes,
-                       ", \"gamma_error_deg\": " + gamma_err.json() + ",\n" + js);
+                       ", \"gamma_error_deg\": " + gamma_err.json() +
+                           ", \"joint_gamma_error_deg\": " + joint_gamma_err[0].json() +
+                           ", \"joint_gamma_from_3_off_error_deg\": " + joint_gamma_err[1].json() +
+                           ",\n" + js);
   }
 
   if (scenario == "spot") {

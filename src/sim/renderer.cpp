@@ -78,6 +78,9 @@ struct Renderer::Impl {
   void bucketWalls(const World& world, double ox, double oy);
 };
 
+// bucketWalls wraps column indices with a mask.
+static_assert((Renderer::kColumns & (Renderer::kColumns - 1)) == 0, "kColumns: a power of two");
+
 void Renderer::Impl::bucketWalls(const World& world, double ox, double oy) {
   // A segment seen from a point off its line subtends the shorter arc between its ends' bearings,
   // and only the rays within that arc can meet it. Each wall goes to the columns of its arc and
