@@ -257,7 +257,7 @@ guide:
                           # in the worlds) [0, 100]
   homing_min_consistency: 0.1  # |Σ u_ij| / pairs it needs [0, 1]
   homing_min_matches: 20  # matches to the next via point it needs [4, 2000]
-  homing_method: pairwise  # the reactive heading every rule that leads by one takes: pairwise
+  homing_method: correct  # the reactive heading every rule that leads by one takes: pairwise
                           # (Şahin's pairs); cone (each landmark's sector under the tracked
                           # rotation, where the agreed run is at most homing_max_arc_deg wide;
                           # fresh seeds 200-203, office-loop, atrium, home: 26 of 36 against 29,
@@ -269,16 +269,22 @@ guide:
                           # mezzanine homings 101 and 102 lost, 102 "arrived" 3.8 m out: not
                           # adopted). Open-loop (sim run --scenario heading) the cone is the
                           # better 1-3 m off a spot in sight of it; in the closed loop the
-                          # person is often not in sight of the spot the heading leads to
+                          # person is often not in sight of the spot the heading leads to.
+                          # correct with homing_joint_span_deg 10 is the default: see there
   homing_cone_min_parallax_deg: 0  # correct: the least median parallax it corrects at [0, 45];
                           # 4 (the pairwise heading near the goal): home 200-203 5 of 12
                           # against 7
-  homing_joint_span_deg: 0 # cone, correct: over 0, the cone under the rotation its landmarks
+  homing_joint_span_deg: 10 # cone, correct: over 0, the cone under the rotation its landmarks
                           # agree on best within this of the tracked one (not under the tracked
                           # one itself); open loop, seed 100, from the true rotation 3° off:
                           # mezzanine 8-11° median error against the cone's 13-30° and the
                           # pairwise rule's 24-28°; home near walls 12-21° against 12-34° and
-                          # 18-40° [0, 45]
+                          # 18-40°. 10 with homing_method correct against pairwise (rule
+                          # written first), fresh seeds: mezzanine 240-241 homings and replays
+                          # 2 of 4 against 1 (replay 240 won; homings lost either way), home
+                          # homings 210-229 5 of 20 against 3 (won 212, 217, 219, lost 226;
+                          # rotation p95 median 16.5° against 24.8°), no "arrived" over 2 m
+                          # out. Adopted; 0: the cone under the tracked rotation [0, 45]
   homing_cone_scale_deg: 2  # cone: a landmark's full vote from this parallax on [0.1, 45]
   homing_max_arc_deg: 40  # cone: the widest run of agreed headings it takes [1, 360]
   homing_agree_deg: 0     # cone: over 0, only where the pairwise heading agrees within this
