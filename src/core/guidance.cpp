@@ -1367,6 +1367,66 @@ Homing homingDirection(const RigModel& rig, const FeatureSet& now, const Feature
   return h;
 }
 
+namespace {
+constexpr int kConeBins = 360;  // 1° each
+
+// The cone's vote under one rotation, from each match's bearing now and in the target view (in
+// the matches' order): each landmark within inlier_deg of parallax votes, with a weight rising to
+// 1 at parallax_scale_deg, for the half-plane of headings that turn its bearing the way its
+// parallax says. vote[b] is bin b's summed weight; par (if given) gets every inlier's |parallax|.
+struct ConeVote {
+  int landmarks = 0;
+  double total = 0, best = -1;
+  int at = 0;  // the first bin of the greatest vote
+  double consistency() const { return std::max(0.0, 2.0 * best / total - 1.0); }
+};
+ConeVote coneVote(const std::vector<std::pair<double, double>>& bearings, double gamma_deg,
+                  double inlier_deg, double parallax_scale_deg, double* vote,
+                  std::vector<double>* par) {
+  ConeVote v;
+  // Sector votes as a difference array over the circle, the weights summed.
+  double diff[kConeBins + 1] = {0};
+  const double scale = std::max(parallax_scale_deg, 1e-3);
+  for (const auto& [a, a_target] : bearings) {
+    const double p = wrapDeg(a_target - a - gamma_deg);
+    if (std::fabs(p) > inlier_deg) continue;
+    ++v.landmarks;
+    if (par) par->push_back(std::fabs(p));
+    const double w = std::min(1.0, std::fabs(p) / scale);
+    if (w <= 0) continue;
+    // p > 0 (v counter-clockwise of u): the sector runs clockwise from u by 180 − p; p < 0:
+    // counter-clockwise from u by 180 − |p|.
+    const double from = p > 0 ? a - (180.0 - p) : a;
+    const double width = 180.0 - std::fabs(p);
+    int b0 = static_cast<int>(std::floor(from + 0.5)) % kConeBins;
+    if (b0 < 0) b0 += kConeBins;
+    const int len = std::max(1, static_cast<int>(std::lround(width)));
+    const int b1 = b0 + len;  // exclusive, may pass kConeBins
+    if (b1 <= kConeBins) {
+      diff[b0] += w, diff[b1] -= w;
+    } else {
+      diff[b0] += w, diff[kConeBins] -= w;
+      diff[0] += w, diff[b1 - kConeBins] -= w;
+    }
+    v.total += w;
+  }
+  double run = 0;
+  for (int b = 0; b < kConeBins; ++b) {
+    run += diff[b];
+    vote[b] = run;
+    if (run > v.best) v.best = run, v.at = b;
+  }
+  return v;
+}
+
+void matchBearings(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
+                   const std::vector<Match>& matches, std::vector<std::pair<double, double>>& out) {
+  out.clear();
+  forEachMatchBearing(rig, now, target, matches,
+                      [&](double a, double a_target) { out.emplace_back(a, a_target); });
+}
+}  // namespace
+
 Homing homingCone(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
                   const std::vector<Match>& matches, double inlier_deg, double parallax_scale_deg,
                   double gamma_deg) {
@@ -1377,57 +1437,29 @@ Homing homingCone(const RigModel& rig, const FeatureSet& now, const FeatureSet& 
   else
     rot.gamma_deg = gamma_deg, rot.valid = true;
   if (!rot.valid) return h;
-  constexpr int kBins = 360;  // 1° each
-  // Sector votes as a difference array over the circle, the weights summed.
+  thread_local std::vector<std::pair<double, double>> bearings;
   thread_local std::vector<double> par;
-  double diff[kBins + 1] = {0};
+  matchBearings(rig, now, target, matches, bearings);
   par.clear();
-  double total = 0;
-  const double scale = std::max(parallax_scale_deg, 1e-3);
-  forEachMatchBearing(rig, now, target, matches, [&](double a, double a_target) {
-    const double p = wrapDeg(a_target - a - rot.gamma_deg);
-    if (std::fabs(p) > inlier_deg) return;
-    par.push_back(std::fabs(p));
-    const double w = std::min(1.0, std::fabs(p) / scale);
-    if (w <= 0) return;
-    // p > 0 (v counter-clockwise of u): the sector runs clockwise from u by 180 − p; p < 0:
-    // counter-clockwise from u by 180 − |p|.
-    const double from = p > 0 ? a - (180.0 - p) : a;
-    const double width = 180.0 - std::fabs(p);
-    int b0 = static_cast<int>(std::floor(from + 0.5)) % kBins;
-    if (b0 < 0) b0 += kBins;
-    const int len = std::max(1, static_cast<int>(std::lround(width)));
-    const int b1 = b0 + len;  // exclusive, may pass kBins
-    if (b1 <= kBins) {
-      diff[b0] += w, diff[b1] -= w;
-    } else {
-      diff[b0] += w, diff[kBins] -= w;
-      diff[0] += w, diff[b1 - kBins] -= w;
-    }
-    total += w;
-  });
+  double vote[kConeBins];
+  const ConeVote v = coneVote(bearings, rot.gamma_deg, inlier_deg, parallax_scale_deg, vote, &par);
   const size_t n = par.size();
   h.landmarks = static_cast<int>(n);
   h.gamma_deg = rot.gamma_deg;
   if (n < 4) return h;
   setParallax(par, h);
-  if (total < 2) return h;  // on the spot: hardly a landmark says anything
-  double vote[kBins];
-  double run = 0, best = -1;
-  int at = 0;
-  for (int b = 0; b < kBins; ++b) {
-    run += diff[b];
-    vote[b] = run;
-    if (run > best) best = run, at = b;
-  }
+  if (v.total < 2) return h;  // on the spot: hardly a landmark says anything
   // The run of bins within a hair of the best around it, its middle (circularly).
-  const double tol = 1e-6 * total;
+  const double tol = 1e-6 * v.total;
+  const int at = v.at;
   int lo = 0, hi = 0;
-  while (lo > -kBins + 1 && vote[((at + lo - 1) % kBins + kBins) % kBins] >= best - tol) --lo;
-  while (hi < kBins - 1 + lo && vote[(at + hi + 1) % kBins] >= best - tol) ++hi;
+  while (lo > -kConeBins + 1 &&
+         vote[((at + lo - 1) % kConeBins + kConeBins) % kConeBins] >= v.best - tol)
+    --lo;
+  while (hi < kConeBins - 1 + lo && vote[(at + hi + 1) % kConeBins] >= v.best - tol) ++hi;
   h.direction_deg = wrapDeg(at + 0.5 * (lo + hi));
   h.arc_deg = hi - lo + 1;
-  h.consistency = std::max(0.0, 2.0 * best / total - 1.0);
+  h.consistency = v.consistency();
   h.valid = true;
   return h;
 }
@@ -1435,17 +1467,27 @@ Homing homingCone(const RigModel& rig, const FeatureSet& now, const FeatureSet& 
 Homing homingConeJoint(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
                        const std::vector<Match>& matches, double gamma0_deg, double span_deg,
                        double step_deg, double inlier_deg, double parallax_scale_deg) {
-  Homing best;
-  double best_score = -1;
+  // The matches' bearings once, and at each rotation the vote alone (its consistency); the whole
+  // cone only under the rotation kept. The same as homingCone at every step, kept the same way
+  // (ReactiveHeading.JointConeIsTheBestOfThePlainCones), at about a third of the cost: 300
+  // matches over the default's 81 steps, 207-217 µs of CPU a call against 628-646 µs for
+  // homingCone at every step (bench_features, BM_HomingConeJoint against
+  // BM_Reference_HomingConeJointByPlainCones, 3 runs on the 2-core host; wrapDeg's fast path
+  // included, 264-270 µs without it).
+  thread_local std::vector<std::pair<double, double>> bearings;
+  matchBearings(rig, now, target, matches, bearings);
+  double vote[kConeBins];
+  double best_score = -1, best_g = NAN;
   const int steps = static_cast<int>(std::floor(span_deg / std::max(step_deg, 1e-3)));
   for (int i = -steps; i <= steps; ++i) {
     const double g = gamma0_deg + i * step_deg;
-    const Homing h = homingCone(rig, now, target, matches, inlier_deg, parallax_scale_deg, g);
-    if (!h.valid) continue;
-    const double score = h.consistency - 1e-4 * std::fabs(g - gamma0_deg);
-    if (score > best_score) best_score = score, best = h;
+    const ConeVote v = coneVote(bearings, g, inlier_deg, parallax_scale_deg, vote, nullptr);
+    if (v.landmarks < 4 || v.total < 2) continue;  // homingCone's result would not be valid
+    const double score = v.consistency() - 1e-4 * std::fabs(g - gamma0_deg);
+    if (score > best_score) best_score = score, best_g = g;
   }
-  return best;
+  if (std::isnan(best_g)) return Homing{};
+  return homingCone(rig, now, target, matches, inlier_deg, parallax_scale_deg, best_g);
 }
 
 void directionToMotors(double dir, const std::vector<double>& az, double strength,

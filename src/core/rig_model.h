@@ -8,10 +8,22 @@
 
 namespace bodynav::core {
 
+// An angle in degrees into [-180, 180). Within a turn or two of the range it is a subtraction or
+// an addition, not std::fmod: the same value bit for bit (fmod's result is exact, and so is the
+// subtraction, its result being representable), at a fraction of the cost in the per-match loops
+// (WrapDeg.IsFmodsValueBitForBit; bench_features: BM_HomingConeJoint).
 inline double wrapDeg(double a) {
-  a = std::fmod(a + 180.0, 360.0);
-  if (a < 0) a += 360.0;
-  return a - 180.0;
+  double y = a + 180.0;
+  if (y >= 0.0 && y < 360.0) {
+  } else if (y >= 360.0 && y < 720.0) {
+    y -= 360.0;
+  } else if (y < 0.0 && y >= -360.0) {
+    y += 360.0;
+  } else {
+    y = std::fmod(y, 360.0);
+    if (y < 0) y += 360.0;
+  }
+  return y - 180.0;
 }
 
 // Bearing of a pixel column in the body frame, degrees, counter-clockwise (left) positive:

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "core/features.h"
+#include "core/guidance.h"
 #include "core/rig_training.h"
 
 using namespace bodynav::core;
@@ -121,26 +122,63 @@ void rotationCase(RigModel& rig, FeatureSet& now, FeatureSet& then, std::vector<
   }
 }
 
-void BM_Reference_RelativeRotation(benchmark::State& st) {
+struct RotationCase {
   RigModel rig;
   FeatureSet now, then;
   std::vector<Match> m;
-  rotationCase(rig, now, then, m);
-  for (auto _ : st) benchmark::DoNotOptimize(relativeRotation(rig, now, then, m).gamma_deg);
+  RotationCase() { rotationCase(rig, now, then, m); }
+};
+
+void BM_Reference_RelativeRotation(benchmark::State& st) {
+  const RotationCase c;
+  for (auto _ : st) benchmark::DoNotOptimize(relativeRotation(c.rig, c.now, c.then, c.m).gamma_deg);
 }
 BENCHMARK(BM_Reference_RelativeRotation)->Unit(benchmark::kMicrosecond);
 
 void BM_RelativeRotationWithSignTest(benchmark::State& st) {
-  RigModel rig;
-  FeatureSet now, then;
-  std::vector<Match> m;
-  rotationCase(rig, now, then, m);
+  const RotationCase c;
   for (auto _ : st) {
-    const Rotation vote = relativeRotation(rig, now, then, m);
-    benchmark::DoNotOptimize(translationFreeRotation(rig, now, then, m, vote).gamma_deg);
+    const Rotation vote = relativeRotation(c.rig, c.now, c.then, c.m);
+    benchmark::DoNotOptimize(translationFreeRotation(c.rig, c.now, c.then, c.m, vote).gamma_deg);
   }
 }
 BENCHMARK(BM_RelativeRotationWithSignTest)->Unit(benchmark::kMicrosecond);
+
+// The reactive heading on the same case: one cone under a given rotation (the reference), and
+// the joint cone over 10° either side of it in quarter degrees (guide.homing_joint_span_deg 10,
+// the default), which the guidance takes per frame toward the next via point.
+void BM_Reference_HomingCone(benchmark::State& st) {
+  const RotationCase c;
+  for (auto _ : st)
+    benchmark::DoNotOptimize(homingCone(c.rig, c.now, c.then, c.m, 45.0, 2.0, 15.0));
+}
+BENCHMARK(BM_Reference_HomingCone)->Unit(benchmark::kMicrosecond);
+
+// The joint cone as homingCone at every step (how it was first written; the reference).
+void BM_Reference_HomingConeJointByPlainCones(benchmark::State& st) {
+  const RotationCase c;
+  for (auto _ : st) {
+    Homing best;
+    double best_score = -1;
+    for (int i = -40; i <= 40; ++i) {
+      const double g = 15.0 + i * 0.25;
+      const Homing h = homingCone(c.rig, c.now, c.then, c.m, 45.0, 2.0, g);
+      if (!h.valid) continue;
+      const double score = h.consistency - 1e-4 * std::fabs(g - 15.0);
+      if (score > best_score) best_score = score, best = h;
+    }
+    benchmark::DoNotOptimize(best);
+  }
+}
+BENCHMARK(BM_Reference_HomingConeJointByPlainCones)->Unit(benchmark::kMicrosecond);
+
+void BM_HomingConeJoint(benchmark::State& st) {
+  const RotationCase c;
+  for (auto _ : st)
+    benchmark::DoNotOptimize(
+        homingConeJoint(c.rig, c.now, c.then, c.m, 15.0, 10.0, 0.25, 45.0, 2.0));
+}
+BENCHMARK(BM_HomingConeJoint)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

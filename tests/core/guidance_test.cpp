@@ -229,6 +229,48 @@ TEST(ReactiveHeading, JointConeFindsTheRotationItsLandmarksAgreeOn) {
   EXPECT_DOUBLE_EQ(a.direction_deg, b.direction_deg);
 }
 
+TEST(ReactiveHeading, JointConeIsTheBestOfThePlainCones) {
+  // homingConeJoint scores each rotation by its vote alone; it must give what taking homingCone
+  // at every step and keeping the best (the nearest the given rotation among equals) gives,
+  // field for field, here with a quarter of the matches pointing at random landmarks.
+  const Corridor c;
+  std::mt19937 rng(5);
+  std::vector<Match> m = c.matches;
+  for (Match& x : m)
+    if (rng() % 4 == 0) x.b = static_cast<uint32_t>(rng() % c.lm.size());
+  int compared = 0;
+  for (const auto& [px, py, yaw] : c.poses)
+    for (const double off : {-7.0, -2.5, 0.0, 3.0, 8.0}) {
+      const FeatureSet now = viewFrom(c.lm, px, py, yaw);
+      const double g0 = yaw + off, span = 10.0, step = 0.25;
+      Homing want;
+      double best = -1;
+      for (int i = -40; i <= 40; ++i) {
+        const double g = g0 + i * step;
+        const Homing h = homingCone(c.rig, now, c.target, m, 45.0, 2.0, g);
+        if (!h.valid) continue;
+        const double score = h.consistency - 1e-4 * std::fabs(g - g0);
+        if (score > best) best = score, want = h;
+      }
+      const Homing got = homingConeJoint(c.rig, now, c.target, m, g0, span, step, 45.0, 2.0);
+      ASSERT_EQ(got.valid, want.valid) << "from (" << px << ", " << py << "), " << off << " off";
+      if (!want.valid) continue;
+      ++compared;
+      EXPECT_EQ(got.gamma_deg, want.gamma_deg);
+      EXPECT_EQ(got.direction_deg, want.direction_deg);
+      EXPECT_EQ(got.consistency, want.consistency);
+      EXPECT_EQ(got.arc_deg, want.arc_deg);
+      EXPECT_EQ(got.landmarks, want.landmarks);
+      EXPECT_EQ(got.parallax_deg, want.parallax_deg);
+      EXPECT_EQ(got.parallax_p80_deg, want.parallax_p80_deg);
+    }
+  EXPECT_GE(compared, 20);
+  // Too few matches for any cone: none.
+  const std::vector<Match> few(m.begin(), m.begin() + 3);
+  EXPECT_FALSE(
+      homingConeJoint(c.rig, viewFrom(c.lm, 1, 0, 0), c.target, few, 0, 10, 0.25, 45, 2).valid);
+}
+
 // Landmarks with their own descriptors, seen from a pose (as viewFrom).
 FeatureSet distinctView(const std::vector<std::pair<double, double>>& lm, double px, double py,
                         double yaw_deg) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "core/rig_training.h"
@@ -437,4 +438,34 @@ TEST(ForEachMatchBearing, LeavesOutTheCamerasTheRigLacks) {
   const Rotation w = walkAxisRotation(fewer, now, then, m, 35.0);
   ASSERT_TRUE(w.valid);
   EXPECT_NEAR(w.gamma_deg, 7.0, 0.5);
+}
+
+TEST(WrapDeg, IsFmodsValueBitForBit) {
+  // wrapDeg's additions and subtractions near the range give what std::fmod gives, to the bit:
+  // over random angles within a few turns, at and beside the range's ends, and far out.
+  auto reference = [](double a) {
+    a = std::fmod(a + 180.0, 360.0);
+    if (a < 0) a += 360.0;
+    return a - 180.0;
+  };
+  std::vector<double> xs = {0.0,    -0.0,   180.0,   -180.0, 540.0, -540.0, 900.0,
+                            -900.0, 1e-300, -1e-300, 1e9,    -1e9,  1e300,  -1e300};
+  for (double edge : {-900.0, -540.0, -180.0, 180.0, 540.0, 900.0})
+    for (double d : {-1e-9, -1e-13, 0.0, 1e-13, 1e-9}) {
+      xs.push_back(edge + d);
+      xs.push_back(std::nextafter(edge, edge - 1));
+      xs.push_back(std::nextafter(edge, edge + 1));
+    }
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> near(-1000, 1000), tiny(-1e-6, 1e-6);
+  for (int i = 0; i < 200000; ++i)
+    xs.push_back(i % 2 ? near(rng) : 180.0 * (i % 11 - 5) + tiny(rng));
+  for (const double x : xs) {
+    const double got = wrapDeg(x), want = reference(x);
+    ASSERT_EQ(std::memcmp(&got, &want, sizeof got), 0)
+        << std::hexfloat << x << ": " << got << " against " << want;
+    ASSERT_GE(got, -180.0);
+    ASSERT_LE(got, 180.0);
+  }
+  EXPECT_TRUE(std::isnan(wrapDeg(NAN)));
 }
