@@ -1427,25 +1427,18 @@ void matchBearings(const RigModel& rig, const FeatureSet& now, const FeatureSet&
 }
 }  // namespace
 
-Homing homingCone(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
-                  const std::vector<Match>& matches, double inlier_deg, double parallax_scale_deg,
-                  double gamma_deg) {
+namespace {
+// homingCone under a rotation given, from the matches' bearings (matchBearings).
+Homing coneFromBearings(const std::vector<std::pair<double, double>>& bearings, double gamma_deg,
+                        double inlier_deg, double parallax_scale_deg) {
   Homing h;
-  Rotation rot;
-  if (std::isnan(gamma_deg))
-    rot = relativeRotation(rig, now, target, matches);
-  else
-    rot.gamma_deg = gamma_deg, rot.valid = true;
-  if (!rot.valid) return h;
-  thread_local std::vector<std::pair<double, double>> bearings;
   thread_local std::vector<double> par;
-  matchBearings(rig, now, target, matches, bearings);
   par.clear();
   double vote[kConeBins];
-  const ConeVote v = coneVote(bearings, rot.gamma_deg, inlier_deg, parallax_scale_deg, vote, &par);
+  const ConeVote v = coneVote(bearings, gamma_deg, inlier_deg, parallax_scale_deg, vote, &par);
   const size_t n = par.size();
   h.landmarks = static_cast<int>(n);
-  h.gamma_deg = rot.gamma_deg;
+  h.gamma_deg = gamma_deg;
   if (n < 4) return h;
   setParallax(par, h);
   if (v.total < 2) return h;  // on the spot: hardly a landmark says anything
@@ -1463,15 +1456,30 @@ Homing homingCone(const RigModel& rig, const FeatureSet& now, const FeatureSet& 
   h.valid = true;
   return h;
 }
+}  // namespace
+
+Homing homingCone(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
+                  const std::vector<Match>& matches, double inlier_deg, double parallax_scale_deg,
+                  double gamma_deg) {
+  Rotation rot;
+  if (std::isnan(gamma_deg))
+    rot = relativeRotation(rig, now, target, matches);
+  else
+    rot.gamma_deg = gamma_deg, rot.valid = true;
+  if (!rot.valid) return {};
+  thread_local std::vector<std::pair<double, double>> bearings;
+  matchBearings(rig, now, target, matches, bearings);
+  return coneFromBearings(bearings, rot.gamma_deg, inlier_deg, parallax_scale_deg);
+}
 
 Homing homingConeJoint(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
                        const std::vector<Match>& matches, double gamma0_deg, double span_deg,
                        double step_deg, double inlier_deg, double parallax_scale_deg) {
   // The matches' bearings once, and at each rotation the vote alone (its consistency); the whole
-  // cone only under the rotation kept. The same as homingCone at every step, kept the same way
-  // (ReactiveHeading.JointConeIsTheBestOfThePlainCones), at about a third of the cost: 300
-  // matches over the default's 81 steps, 207-217 µs of CPU a call against 628-646 µs for
-  // homingCone at every step (bench_features, BM_HomingConeJoint against
+  // cone, from the same bearings, only under the rotation kept. The same as homingCone at every
+  // step, kept the same way (ReactiveHeading.JointConeIsTheBestOfThePlainCones), at about a third
+  // of the cost: 300 matches over the default's 81 steps, 207-217 µs of CPU a call against 628-646
+  // µs for homingCone at every step (bench_features, BM_HomingConeJoint against
   // BM_Reference_HomingConeJointByPlainCones, 3 runs on the 2-core host; wrapDeg's fast path
   // included, 264-270 µs without it).
   thread_local std::vector<std::pair<double, double>> bearings;
@@ -1487,7 +1495,7 @@ Homing homingConeJoint(const RigModel& rig, const FeatureSet& now, const Feature
     if (score > best_score) best_score = score, best_g = g;
   }
   if (std::isnan(best_g)) return Homing{};
-  return homingCone(rig, now, target, matches, inlier_deg, parallax_scale_deg, best_g);
+  return coneFromBearings(bearings, best_g, inlier_deg, parallax_scale_deg);
 }
 
 void directionToMotors(double dir, const std::vector<double>& az, double strength,
