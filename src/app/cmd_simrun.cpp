@@ -650,8 +650,8 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     // as the guide matches it, and the guide's test for "on the spot" (a compared view whose
     // median parallax is within guide.arrive_parallax_deg) is counted by distance. The lead
     // back ends on it, and the arrival counts its frames.
-    constexpr int kDist = 5;
-    const double edges[kDist + 1] = {0, 0.5, 1, 1.5, 2, 3};
+    constexpr int kDist = 8;
+    const double edges[kDist + 1] = {0, 0.5, 1, 1.5, 2, 3, 5, 8, 12};
     struct Bin {
       size_t tries = 0, compared = 0, on = 0;
       Stats par, p80, share;
@@ -697,11 +697,12 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         if (trace)
           std::fprintf(stderr,
                        "  spot node %u at %.2f,%.2f yaw %.0f: %.2f m off, %s, %zu matches of %zu "
-                       "(view %zu), landmarks %d, parallax %.2f p80 %.2f, on %s\n",
+                       "(view %zu), landmarks %d, parallax %.2f p80 %.2f, on %s, sectors %d, "
+                       "off axis %d at %.2f\n",
                        i, p.x, p.y, yaw * 180 / M_PI, d, wall ? "wall" : "sight", matches.size(),
                        then.size(), obs.value()->size(), h.landmarks,
                        compared ? h.parallax_deg : -1.0, compared ? h.parallax_p80_deg : -1.0,
-                       on ? "yes" : "no");
+                       on ? "yes" : "no", h.sectors, h.off_axis_landmarks, h.off_axis_parallax_deg);
       }
     }
     std::string js;
@@ -836,7 +837,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           "%.1f) src %d meas %.1f/%d vo %.1f dir %.0f kind %d goal %.1f m par %.1f lat %.1f av %d "
           "mv %.1f rt %d share %.2f bp "
           "%.1f/%.1f p80 %.1f np %.1f/%.1f nd %.1f %.2f fl %d %.2f %.0f %d rb %.0f %.0f ma %.1f wl "
-          "%.2f %.2f ws %.1f gm %.2f aw %.1f %.1f\n",
+          "%.2f %.2f ws %.1f gm %.2f aw %.1f %.1f gs %.2f\n",
           t, p.x_m, p.y_m, yaw_deg, gs.node, nearest, gs.confidence, gs.next, gs.gamma_deg,
           gs.node != core::kNoNode ? core::wrapDeg(yaw_deg - node_pose[gs.node].yaw_deg) : 0.0,
           gs.gamma_source, gs.meas_gamma_deg, gs.meas_votes, gs.turned_deg,
@@ -856,7 +857,8 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           gs.node_heading_deg, gs.node_consistency, gs.flip_landmarks, gs.flip_consistency,
           gs.flip_bearing_deg, gs.flip_counted ? 1 : 0, gs.retreat_bearing_deg,
           gs.retreat_swing_deg, gs.meas_other_gamma_deg, gs.wall_left_m, gs.wall_right_m,
-          gs.wall_steer_deg, gs.goal_mass, person.againstWallsS(), person.stoppedByWallsS());
+          gs.wall_steer_deg, gs.goal_mass, person.againstWallsS(), person.stoppedByWallsS(),
+          gs.goal_share);
     if (trace && nav.guide())
       for (const auto& sc : nav.guide()->filter().lastScores())
         std::fprintf(

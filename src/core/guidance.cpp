@@ -524,6 +524,15 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   Homing goal_view;
   if (est.node == goal_ && t_.guide.arrive_parallax_deg > 0)
     goal_view = homingTo(obs, goal_, filter_.mapMatches());
+  // ... and how much of it is in view (guide.arrive_min_share).
+  bool share_ok = t_.guide.arrive_min_share <= 0;
+  if (!share_ok && est.node == goal_) {
+    const FeatureSet& goal = g_.node(goal_).features;
+    matchFeatures(obs, goal, static_cast<float>(t_.features.ratio), goal_matches_);
+    out.goal_share = static_cast<double>(goal_matches_.size()) /
+                     static_cast<double>(std::max<size_t>(1, goal.size()));
+    share_ok = out.goal_share >= t_.guide.arrive_min_share;
+  }
   const double pass_gate = t_.guide.arrive_pass_factor * t_.guide.arrive_parallax_deg;
   // Around the goal: the belief on it and its close neighbours.
   double near_mass = goal_ < g_.size() ? filter_.belief()[goal_] : 0;
@@ -535,10 +544,14 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   // with the estimate on a neighbour of the goal holds the count; only one two hops off or more
   // starts it again: circling within 1.5 m of a goal in the middle of a hall, the estimate moved
   // between the goal and both its neighbours every second (atrium point-to-point 3).
+  // Off the ring for under guide.arrive_around_off_s in a row is a flicker that holds it too: at
+  // 0.3-0.6 m from the goal (its parallax 0.5-3°), the estimate went two hops off for a frame or
+  // three every second or two, and the count never reached the wait (home homing 303).
   const bool ring = est.node == goal_ || (goal_ < g_.size() && g_.edge(goal_, est.node));
+  off_ring_s_ = ring ? 0 : off_ring_s_ + dt_s;
   if (around || est.node == goal_)
     goal_around_s_ += dt_s;
-  else if (!ring)
+  else if (!ring && off_ring_s_ >= t_.guide.arrive_around_off_s - 1e-9)
     goal_around_s_ = 0;
   // Nor sooner after the estimate came within a hop of the goal than the recording took from
   // the node it left to the goal: in a corridor the goal's view is within the gate 2.4 m off,
@@ -546,7 +559,6 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   // 1.5 s; office-loop point-to-point 102).
   // Off the ring for under arrive_ring_off_s is a flicker, not a way in: circling a goal in a
   // small room (home), the estimate is two hops off for a frame or two now and then.
-  off_ring_s_ = ring ? 0 : off_ring_s_ + dt_s;
   if (!ring) ring_from_ = est.node;
   if (!ring && off_ring_s_ >= t_.guide.arrive_ring_off_s) {
     ring_s_ = 0;
@@ -612,7 +624,7 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
       // arrive_dwell_s): that is an obstacle between them and the spot, not the spot. In the
       // library a reading table held the person 3.5 m from the goal, sliding along it towards
       // its end for 8 s, and the unit said "arrived" there (mezzanine point-to-point 100).
-      if (dwell > 0 && goal_held_s_ >= dwell && clock_s_ - goal_best_at_s_ >= dwell &&
+      if (dwell > 0 && share_ok && goal_held_s_ >= dwell && clock_s_ - goal_best_at_s_ >= dwell &&
           clock_s_ - blocked_at_s_ >= dwell &&
           goal_view.parallax_deg <= t_.guide.arrive_dwell_factor * t_.guide.arrive_parallax_deg)
         dwelt = ++dwell_frames_ >= 5;
@@ -633,15 +645,16 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
         std::copy(visit_par_, visit_par_ + k, last);
         std::nth_element(last, last + k / 2, last + k);
         const double median = last[k / 2];
-        visit_best_ = visit_best_ < 0 ? median : std::min(visit_best_, median);
-        passed = visit_best_ <= pass_gate &&
+        // (The least only from frames with enough of the goal in view.)
+        if (share_ok) visit_best_ = visit_best_ < 0 ? median : std::min(visit_best_, median);
+        passed = visit_best_ >= 0 && visit_best_ <= pass_gate &&
                  median >= visit_best_ + t_.guide.arrive_pass_rise_deg && !view_still_;
       }
     }
     // arrive_frames at the spot, in a run that a view of the goal outside the gate breaks (they
     // were counted over the whole visit: in atrium replay 101 the parallax 3.3 m from the goal
     // dipped under the gate now and then, and the unit said "arrived" there).
-    if (held && on_spot)
+    if (held && on_spot && share_ok)
       ++arrive_frames_;
     else
       arrive_frames_ = beside_frames_ = 0;
@@ -653,7 +666,7 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
                                                                 : ArrivalRule::Pass;
       return out;
     }
-    if (sparseArrival(goal_view, est.confidence)) {
+    if (share_ok && sparseArrival(goal_view, est.confidence)) {
       out.cue.kind = CueKind::Arrived;
       out.arrived_by = ArrivalRule::Sparse;
       return out;
@@ -1364,6 +1377,26 @@ Homing homingDirection(const RigModel& rig, const FeatureSet& now, const Feature
   h.consistency = std::hypot(hx, hy) / static_cast<double>(pairs);
   h.direction_deg = std::atan2(hy, hx) * 180 / M_PI;
   h.valid = true;
+  // How far round the landmarks lie, and the parallax of those off the heading's line (par is
+  // reordered by setParallax: it is recomputed here from the unit vectors).
+  const double ux = std::cos(h.direction_deg * M_PI / 180),
+               uy = std::sin(h.direction_deg * M_PI / 180);
+  const double off_cos = std::cos(M_PI / 4);
+  unsigned seen = 0;
+  par.clear();
+  for (size_t i = 0; i < n; ++i) {
+    const double b = std::atan2(cy[i], cx[i]) * 180 / M_PI + 180.0;  // [0, 360]
+    seen |= 1u << (static_cast<unsigned>(b / 45.0) & 7u);
+    if (std::fabs(cx[i] * ux + cy[i] * uy) > off_cos) continue;
+    const double bt = std::atan2(ty[i], tx[i]) * 180 / M_PI, bc = b - 180.0;
+    par.push_back(std::fabs(wrapDeg(bt - bc - rot.gamma_deg)));
+  }
+  h.sectors = __builtin_popcount(seen);
+  h.off_axis_landmarks = static_cast<int>(par.size());
+  if (!par.empty()) {
+    std::nth_element(par.begin(), par.begin() + static_cast<long>(par.size() / 2), par.end());
+    h.off_axis_parallax_deg = par[par.size() / 2];
+  }
   return h;
 }
 

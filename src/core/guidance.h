@@ -113,6 +113,7 @@ struct GuideStep {
   double confidence = 0;
   double goal_parallax_deg = -1;      // median parallax against the goal's view (-1: not measured)
   double goal_parallax_p80_deg = -1;  // ... its 80th percentile (the near landmarks)
+  double goal_share = -1;             // share of the goal's features matched (-1: not measured)
   double goal_mass = 0;               // the belief on the goal and its close neighbours
   double lateral_deg = 0;  // rotation ahead − tracked: a sideways offset's parallax (0: none)
   int ahead_votes = -1;    // matches that voted for the rotation ahead (-1: not measured)
@@ -173,6 +174,13 @@ struct Homing {
   int landmarks = 0;
   double gamma_deg = 0;  // homingCone: the rotation between the views it took
   double arc_deg = 360;  // ... how wide the run of best-agreed headings is (its middle is taken)
+  // homingDirection: how far round the landmarks lie (45° sectors of the bearing now holding
+  // one), and those 45° or more off the heading's line: their count and median parallax (-1 if
+  // none). A landmark on the line between here and the target shows no parallax however far
+  // off the target is (seen through a door, only those match); one off the line shows it.
+  int sectors = 0;
+  int off_axis_landmarks = 0;
+  double off_axis_parallax_deg = -1;
 };
 Homing homingDirection(const RigModel& rig, const FeatureSet& now, const FeatureSet& target,
                        const std::vector<Match>& matches, double inlier_deg = 45.0,

@@ -189,6 +189,15 @@ struct Tuning {
     double arrive_parallax_deg = 4;
     // ... on arrive_frames frames in a row (a run that a view outside the gate breaks).
     int arrive_frames = 5;
+    // No frame counts toward "arrived" by the parallax rules (frames, dwell, pass, sparse)
+    // whose view matches under this share of the goal's features (matched afresh, as the spot
+    // probe matches). The parallax of a landmark on the line between here and the goal is 0
+    // however far off the goal is: seen through a door or down a corridor from metres off,
+    // only those match, few, and their median parallax passes the gate. 0: off.
+    double arrive_min_share = 0;
+    // The wait (arrive_edge_share) starts again on a frame two hops off the goal or more only
+    // once the estimate has been off for this long in a row; 0: on the first such frame.
+    double arrive_around_off_s = 0;
     // No rule says "arrived" before the estimate or the belief has been on the goal for this
     // share of the time the recording took from the goal to its nearest neighbour: in a hall
     // the goal's view is within every gate metres off (the estimate takes the goal at its

@@ -147,6 +147,42 @@ TEST(ReactiveHeading, PointsTowardWhereTheTargetViewWasTaken) {
   EXPECT_LT(here.parallax_deg, 0.5);
 }
 
+// Seen through a door 8 m off, only the landmarks on the line to the target match (the far wall
+// beyond it): their parallax is under any gate, but they lie in one or two sectors and none off
+// the heading's line. On the spot the landmarks lie all round, off the line too, without
+// parallax; 1.8 m off, those off the line show it.
+TEST(ReactiveHeading, TellsLandmarksOnTheLineToTheTargetFromThoseAllRound) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> R(3, 8), A(-M_PI, M_PI), X(-30, -15), Y(-2.5, 2.5);
+  std::vector<std::pair<double, double>> lm;
+  for (int i = 0; i < 80; ++i) {
+    const double r = R(rng), a = A(rng);
+    lm.push_back({r * std::cos(a), r * std::sin(a)});  // the room round the target
+  }
+  for (int i = 0; i < 30; ++i) lm.push_back({X(rng), Y(rng)});  // the far wall beyond it
+  const RigModel rig = flatRig();
+  const FeatureSet target = viewFrom(lm, 0, 0, 0);
+  std::vector<Match> all, door;
+  for (uint32_t i = 0; i < lm.size(); ++i) {
+    all.push_back({i, i, 0});
+    if (i >= 80) door.push_back({i, i, 0});
+  }
+  const Homing through = homingDirection(rig, viewFrom(lm, 8, 0, 20), target, door);
+  ASSERT_TRUE(through.valid);
+  EXPECT_LT(through.parallax_deg, 4.0) << "the median parallax passes the gate 8 m off";
+  EXPECT_LE(through.sectors, 2);
+  EXPECT_EQ(through.off_axis_landmarks, 0);
+  EXPECT_LT(through.off_axis_parallax_deg, 0) << "none off the line: not measured";
+  const Homing here = homingDirection(rig, viewFrom(lm, 0, 0, 50), target, all);
+  EXPECT_EQ(here.sectors, 8);
+  EXPECT_GT(here.off_axis_landmarks, 20);
+  EXPECT_LT(here.off_axis_parallax_deg, 0.5);
+  const Homing off = homingDirection(rig, viewFrom(lm, 1.5, -1, -30), target, all);
+  ASSERT_TRUE(off.valid);
+  EXPECT_GT(off.off_axis_landmarks, 10);
+  EXPECT_GT(off.off_axis_parallax_deg, 4.0);
+}
+
 // A corridor 2 m wide: walls 1 m either side, landmarks along them out to 30 m both ways (near
 // and far landmarks mixed), the target view at (0, 0) facing along it, and views to home from.
 struct Corridor {
@@ -483,6 +519,16 @@ class ChainGraph : public ::testing::Test {
         if (st.cue.kind == CueKind::Arrived) return frame;
       }
     return 0;
+  }
+  // cycleAtGoal8 over 8 cycles with `key` set to off_s, the estimate meant to flicker to node 10
+  // (two hops off) in each.
+  int flickerAtGoal8(unsigned seed, const std::vector<uint32_t>& cycle_nodes, double& key,
+                     double off_s) {
+    key = off_s;
+    int off = 0;
+    const int arrived = cycleAtGoal8(seed, 8, cycle_nodes, 10u, off);
+    EXPECT_GE(off, arrived == 0 ? 8 : 1) << "the estimate must move to node 10 in this test";
+    return arrived;
   }
   // After approachGoal8 (seeded), `frames` frames of view(rng, i) with the estimate meant to stay
   // on `node`: the frame (from 1) it said "arrived" on, with the rule in `by`; 0 if it never
@@ -1974,6 +2020,42 @@ TEST_F(ChainGraph, ArrivesOnlyAfterARunOfFramesAtTheSpot) {
   EXPECT_EQ(walk({12, 1, 1, 1, 1, 1, 1, 1, 1, 12}), 8);
 }
 
+// guide.arrive_min_share: a view of the goal within the gate counts toward "arrived" only with
+// enough of the goal's features matched. Seen through a door from metres off, the few landmarks
+// on the line to the goal match and show no parallax; on the spot most of the goal matches.
+TEST_F(ChainGraph, ArrivesOnlyWithEnoughOfTheGoalInView) {
+  tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
+  tuning.guide.arrive_dwell_s = 0;      // ... and the dwell
+  auto walk = [&](double keep, double min_share, double& share) {
+    tuning.guide.arrive_min_share = min_share;
+    std::mt19937 rng(23);
+    Guide g(*graph, rig, tuning);
+    if (approachGoal8(g, rng)) return -1;
+    share = 1;
+    for (int i = 0; i < 30; ++i) {
+      const GuideStep st = g.step(parallaxed(revisit(places[8], rng, keep), rig, -1, &rng), 0.1);
+      if (st.node != 8u) return -3;
+      if (min_share > 0) {
+        EXPECT_GE(st.goal_share, 0) << "frame " << i << ": the share was measured";
+        share = std::min(share, st.goal_share);
+      }
+      if (st.cue.kind == CueKind::Arrived) {
+        EXPECT_EQ(st.arrived_by, ArrivalRule::Frames) << arrivalRuleName(st.arrived_by);
+        return i;
+      }
+    }
+    return -2;
+  };
+  double share = 0;
+  // A fifth of the goal in view, the parallax 1°: arrived without the key, not with it.
+  EXPECT_EQ(walk(0.2, 0, share), 4);
+  EXPECT_EQ(walk(0.2, 0.35, share), -2);
+  EXPECT_LT(share, 0.35);
+  // Most of it in view: arrived on the fifth frame either way.
+  EXPECT_EQ(walk(0.7, 0.35, share), 4);
+  EXPECT_GE(share, 0.35);
+}
+
 // guide.arrive_edge_share: no "arrived" before the belief has been around the goal for that share
 // of the recording's time from the goal to its nearest neighbour (the chain's nodes are 3 s
 // apart), however long the view has been at the spot.
@@ -2083,26 +2165,48 @@ TEST_F(ChainGraph, AFrameOnANeighbourHoldsTheWaitBeforeArriving) {
       << "two hops off: the wait starts again";
 }
 
-// Circling a goal in a small room the estimate is two hops off for a frame or two now and then:
-// with guide.arrive_ring_off_s such a flicker neither starts the ring wait again nor stops its
-// count; without it, every flicker does.
-TEST_F(ChainGraph, ABriefFrameTwoHopsOffDoesNotStartTheRingWaitAgain) {
+// Circling a goal in a small room the estimate is two hops off for a frame or three now and
+// then. With guide.arrive_around_off_s such a flicker holds the edge-share wait instead of
+// starting it again; with guide.arrive_ring_off_s it neither starts the ring wait again nor
+// stops its count. Without them, every flicker does.
+TEST_F(ChainGraph, ABriefFrameTwoHopsOffIsAFlickerToEitherWaitWhenAsked) {
   tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
   tuning.guide.arrive_dwell_s = 0;
-  tuning.guide.arrive_edge_share = 0;     // the ring wait alone
-  tuning.guide.arrive_ring_share = 0.25;  // from node 10 (two hops off), 6 s: 1.5 s
-  auto walk = [&](double off_s) {
-    tuning.guide.arrive_ring_off_s = off_s;
-    int off = 0;
-    const int arrived = cycleAtGoal8(23, 8, {8, 8, 8, 8, 8, 8, 8, 8, 10, 10}, 10u, off);
-    EXPECT_GE(off, arrived == 0 ? 8 : 1) << "the estimate must move to node 10 in this test";
-    return arrived;
+  struct Case {
+    const char* wait;
+    unsigned seed;
+    std::vector<uint32_t> cycle;
+    double* key;
+    int after, before;  // "arrived" between these frames with the key at 0.5 s
   };
-  EXPECT_EQ(walk(0), 0) << "every stay on node 10 starts the 1.5 s again: eight frames are 0.8 s";
-  const int tolerant = walk(0.5);
-  EXPECT_GT(tolerant, 10) << "1.5 s from the way in (0.5 s on node 9)";
-  EXPECT_LT(tolerant, 30);
-  EXPECT_EQ(walk(0.1), 0) << "two frames two hops off are over 0.1 s";
+  const Tuning base = tuning;
+  const std::vector<Case> cases = {
+      // 1.5 s: fifteen frames on the goal (no close neighbours)
+      {"edge share",
+       19,
+       {8, 8, 8, 8, 8, 8, 8, 10, 10, 10},
+       &tuning.guide.arrive_around_off_s,
+       15,
+       35},
+      // from node 10 (two hops off), 6 s: 1.5 s from the way in (0.5 s on node 9)
+      {"ring", 23, {8, 8, 8, 8, 8, 8, 8, 8, 10, 10}, &tuning.guide.arrive_ring_off_s, 10, 30}};
+  for (const Case& c : cases) {
+    tuning = base;
+    if (c.key == &tuning.guide.arrive_around_off_s) {
+      tuning.guide.arrive_near_gap_s = 1.0;
+      tuning.guide.arrive_edge_share = 0.5;
+    } else {
+      tuning.guide.arrive_edge_share = 0;  // the ring wait alone
+      tuning.guide.arrive_ring_share = 0.25;
+    }
+    EXPECT_EQ(flickerAtGoal8(c.seed, c.cycle, *c.key, 0), 0)
+        << c.wait << ": every stay on node 10 starts the 1.5 s again";
+    const int tolerant = flickerAtGoal8(c.seed, c.cycle, *c.key, 0.5);
+    EXPECT_GT(tolerant, c.after) << c.wait;
+    EXPECT_LT(tolerant, c.before) << c.wait;
+    EXPECT_EQ(flickerAtGoal8(c.seed, c.cycle, *c.key, 0.1), 0)
+        << c.wait << ": two or three frames two hops off are over 0.1 s";
+  }
 }
 
 // The tolerance of guide.arrive_ring_off_s is for flickers off the ring after a way onto it: the
