@@ -296,11 +296,13 @@ guide:
   arrive_frames: 5        # ... on this many frames in a row. 15, mezzanine tuning seeds: the
                           # two "arrived" 3.5 and 4.7 m out still were (3.5, 3.8 m): the
                           # goal's view stays within the gate for seconds of walking [1, 1000]
-  arrive_min_share: 0     # no frame counts toward "arrived" by the parallax rules (frames,
-                          # dwell, pass, sparse) whose view matches under this share of the
-                          # goal's features: a landmark on the line to the goal shows no
-                          # parallax however far off it is (through a door, only those match);
-                          # 0: off [0, 1]
+  arrive_share_of_neighbour: 0 # no frame counts toward "arrived" by the parallax rules
+                          # (frames, dwell, pass, sparse) whose view matches under this share of
+                          # what the goal's nearest neighbour's view matched of the goal's
+                          # features: a landmark on the line to the goal shows no parallax
+                          # however far off it is (through a door, only those match). An absolute
+                          # share (0.15), tuning seeds 300-309: home 8 of 30 against 10, office-
+                          # loop 27 against 27; at the home's spot 9-16 % match. 0: off [0, 10]
   arrive_around_off_s: 0  # the wait (arrive_edge_share) starts again on a frame two hops off
                           # the goal only after this long off in a row (a flicker holds it);
                           # 0: on the first such frame [0, 60]

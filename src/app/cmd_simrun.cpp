@@ -665,6 +665,14 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       if (!graph.node(i).active()) continue;
       const sim::Vec2 spot{node_pose[i].x, node_pose[i].y};
       const core::FeatureSet& then = graph.node(i).features;
+      // How much of the node's view its nearest neighbour's shares (the most of any neighbour).
+      double nb_share = 0;
+      for (const core::Edge& e : graph.node(i).edges) {
+        core::matchFeatures(graph.node(e.to).features, then,
+                            static_cast<float>(tuning.features.ratio), matches);
+        nb_share = std::max(nb_share, static_cast<double>(matches.size()) /
+                                          static_cast<double>(std::max<size_t>(1, then.size())));
+      }
       for (size_t k = 0; k < spec.starts; ++k) {
         sim::Vec2 p{};
         double d = 0;
@@ -698,11 +706,12 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
           std::fprintf(stderr,
                        "  spot node %u at %.2f,%.2f yaw %.0f: %.2f m off, %s, %zu matches of %zu "
                        "(view %zu), landmarks %d, parallax %.2f p80 %.2f, on %s, sectors %d, "
-                       "off axis %d at %.2f\n",
+                       "off axis %d at %.2f, neighbour share %.3f\n",
                        i, p.x, p.y, yaw * 180 / M_PI, d, wall ? "wall" : "sight", matches.size(),
                        then.size(), obs.value()->size(), h.landmarks,
                        compared ? h.parallax_deg : -1.0, compared ? h.parallax_p80_deg : -1.0,
-                       on ? "yes" : "no", h.sectors, h.off_axis_landmarks, h.off_axis_parallax_deg);
+                       on ? "yes" : "no", h.sectors, h.off_axis_landmarks, h.off_axis_parallax_deg,
+                       nb_share);
       }
     }
     std::string js;

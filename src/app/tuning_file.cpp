@@ -123,7 +123,8 @@ core::Tuning read(config::Reader& r) {
     t.guide.arrive_flip_deg = s->number("arrive_flip_deg", 90, 180, t.guide.arrive_flip_deg);
     t.guide.arrive_frames =
         static_cast<int>(s->integer("arrive_frames", 1, 1000, t.guide.arrive_frames));
-    t.guide.arrive_min_share = s->number("arrive_min_share", 0, 1, t.guide.arrive_min_share);
+    t.guide.arrive_share_of_neighbour =
+        s->number("arrive_share_of_neighbour", 0, 10, t.guide.arrive_share_of_neighbour);
     t.guide.arrive_around_off_s =
         s->number("arrive_around_off_s", 0, 60, t.guide.arrive_around_off_s);
     t.guide.arrive_edge_share = s->number("arrive_edge_share", 0, 10, t.guide.arrive_edge_share);

@@ -311,6 +311,11 @@ void Guide::setGoal(uint32_t goal) {
     if (edge_s > 0) arrive_wait_s_ = t_.guide.arrive_edge_share * edge_s;
     goal_gap_s_ = edge_s;
   }
+  // The most of the goal's features a neighbour's view matches (guide.arrive_share_of_neighbour).
+  goal_nb_share_ = 0;
+  if (t_.guide.arrive_share_of_neighbour > 0 && goal < g_.size())
+    for (const Edge& e : g_.node(goal).edges)
+      goal_nb_share_ = std::max(goal_nb_share_, goalShare(g_.node(e.to).features));
   still_ref_at_s_ = retreat_until_s_ = sidestep_until_s_ = -1;
   blocked_at_s_ = -1e9;
   view_still_ = false;
@@ -524,14 +529,11 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
   Homing goal_view;
   if (est.node == goal_ && t_.guide.arrive_parallax_deg > 0)
     goal_view = homingTo(obs, goal_, filter_.mapMatches());
-  // ... and how much of it is in view (guide.arrive_min_share).
-  bool share_ok = t_.guide.arrive_min_share <= 0;
+  // ... and how much of it is in view (guide.arrive_share_of_neighbour).
+  bool share_ok = t_.guide.arrive_share_of_neighbour <= 0;
   if (!share_ok && est.node == goal_) {
-    const FeatureSet& goal = g_.node(goal_).features;
-    matchFeatures(obs, goal, static_cast<float>(t_.features.ratio), goal_matches_);
-    out.goal_share = static_cast<double>(goal_matches_.size()) /
-                     static_cast<double>(std::max<size_t>(1, goal.size()));
-    share_ok = out.goal_share >= t_.guide.arrive_min_share;
+    out.goal_share = goalShare(obs);
+    share_ok = out.goal_share >= t_.guide.arrive_share_of_neighbour * goal_nb_share_;
   }
   const double pass_gate = t_.guide.arrive_pass_factor * t_.guide.arrive_parallax_deg;
   // Around the goal: the belief on it and its close neighbours.
@@ -996,6 +998,13 @@ bool Guide::flipArrival(const FeatureSet& obs, uint32_t node, const Homing& goal
   }
   sightings_[sightings_n_++ % kMaxSightings] = now;
   return passed;
+}
+
+double Guide::goalShare(const FeatureSet& view) {
+  const FeatureSet& goal = g_.node(goal_).features;
+  matchFeatures(view, goal, static_cast<float>(t_.features.ratio), goal_matches_);
+  return static_cast<double>(goal_matches_.size()) /
+         static_cast<double>(std::max<size_t>(1, goal.size()));
 }
 
 double Guide::recordedTime(uint32_t from, uint32_t to) const {

@@ -251,9 +251,10 @@ class Guide {
   // that asks for before "arrived" (guide.arrive_ring_share).
   double ring_s_ = 0, ring_wait_s_ = 0;
   uint32_t ring_from_ = kNoNode;
-  double off_ring_s_ = 0;   // how long the estimate has been two hops off or more, in a row
-  bool ring_fresh_ = true;  // the next frame on the ring is a way in: its wait is measured
-  double goal_held_s_ = 0;  // how long the goal node has held the belief
+  double off_ring_s_ = 0;     // how long the estimate has been two hops off or more, in a row
+  bool ring_fresh_ = true;    // the next frame on the ring is a way in: its wait is measured
+  double goal_held_s_ = 0;    // how long the goal node has held the belief
+  double goal_nb_share_ = 0;  // the most of the goal's features a neighbour's view matches
   double goal_best_parallax_ = -1, goal_best_at_s_ = 0;  // least parallax at the goal, and when
   // This visit of the goal (while it holds the belief): the last parallaxes measured (a ring),
   // how many, and the least of their running median.
@@ -294,6 +295,7 @@ class Guide {
   bool sparseArrival(const Homing& goal_view, double confidence);
   // The recording's time from `from` to `to` along the fewest-hops path.
   double recordedTime(uint32_t from, uint32_t to) const;
+  double goalShare(const FeatureSet& view);  // share of the goal's features `view` matches
   int lost_frames_ = 0;
   // guide.backtrack_after_s: how long the view has been off the map (the estimated node sharing
   // under backtrack_matches with it) while the belt said go, the ground-fixed heading walked

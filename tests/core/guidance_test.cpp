@@ -472,10 +472,24 @@ class ChainGraph : public ::testing::Test {
     // The chain's nodes are 3 s apart and its walks stay a few frames at each: the wait before
     // "arrived" apart (WaitsItsShareOfTheEdgeBeforeArriving sets it).
     tuning.guide.arrive_edge_share = 0;
+    recordChain(0);
+  }
+  // Records the chain: the first view of each place makes a node (views of different places
+  // share nothing, but for the first `shared` features of place 9, which are place 8's).
+  void recordChain(size_t shared) {
     std::mt19937 rng(3);
+    places.clear();
     for (int i = 0; i < 12; ++i) places.push_back(place(rng));
-    // Record the chain: the first view of each place makes a node (views of different places
-    // share nothing).
+    if (shared > 0) {
+      FeatureSet nine(DescriptorKind::Orb, places[9].size());
+      for (size_t i = 0; i < places[9].size(); ++i) {
+        const FeatureSet& from = i < shared ? places[8] : places[9];
+        uint8_t d[32];
+        std::copy(from.orb(i), from.orb(i) + 32, d);
+        nine.push(from.feature(i), d);
+      }
+      places[9] = std::move(nine);
+    }
     graph = std::make_unique<PlaceGraph>(tuning, DescriptorKind::Orb);
     for (int i = 0; i < 12; ++i) {
       for (int k = 0; k < 3; ++k)
@@ -2020,14 +2034,17 @@ TEST_F(ChainGraph, ArrivesOnlyAfterARunOfFramesAtTheSpot) {
   EXPECT_EQ(walk({12, 1, 1, 1, 1, 1, 1, 1, 1, 12}), 8);
 }
 
-// guide.arrive_min_share: a view of the goal within the gate counts toward "arrived" only with
-// enough of the goal's features matched. Seen through a door from metres off, the few landmarks
-// on the line to the goal match and show no parallax; on the spot most of the goal matches.
+// guide.arrive_share_of_neighbour: a view of the goal within the gate counts toward "arrived"
+// only where it matches at least that share of what the goal's neighbour's view matched of the
+// goal's features. Seen through a door from metres off, the few landmarks on the line to the
+// goal match and show no parallax; on the spot more of the goal matches than from its neighbour.
 TEST_F(ChainGraph, ArrivesOnlyWithEnoughOfTheGoalInView) {
+  recordChain(80);  // place 9 shares 80 of place 8's 200 features
+  ASSERT_EQ(graph->size(), 12u);
   tuning.guide.arrive_pass_factor = 0;  // the walking-past rule apart
   tuning.guide.arrive_dwell_s = 0;      // ... and the dwell
-  auto walk = [&](double keep, double min_share, double& share) {
-    tuning.guide.arrive_min_share = min_share;
+  auto walk = [&](double keep, double factor, double& share) {
+    tuning.guide.arrive_share_of_neighbour = factor;
     std::mt19937 rng(23);
     Guide g(*graph, rig, tuning);
     if (approachGoal8(g, rng)) return -1;
@@ -2035,7 +2052,7 @@ TEST_F(ChainGraph, ArrivesOnlyWithEnoughOfTheGoalInView) {
     for (int i = 0; i < 30; ++i) {
       const GuideStep st = g.step(parallaxed(revisit(places[8], rng, keep), rig, -1, &rng), 0.1);
       if (st.node != 8u) return -3;
-      if (min_share > 0) {
+      if (factor > 0) {
         EXPECT_GE(st.goal_share, 0) << "frame " << i << ": the share was measured";
         share = std::min(share, st.goal_share);
       }
@@ -2047,13 +2064,14 @@ TEST_F(ChainGraph, ArrivesOnlyWithEnoughOfTheGoalInView) {
     return -2;
   };
   double share = 0;
-  // A fifth of the goal in view, the parallax 1°: arrived without the key, not with it.
+  // A fifth of the goal in view (node 9's view matched about 0.4 of it), the parallax 1°:
+  // arrived without the key, not with it.
   EXPECT_EQ(walk(0.2, 0, share), 4);
-  EXPECT_EQ(walk(0.2, 0.35, share), -2);
-  EXPECT_LT(share, 0.35);
+  EXPECT_EQ(walk(0.2, 0.8, share), -2);
+  EXPECT_LT(share, 0.3);
   // Most of it in view: arrived on the fifth frame either way.
-  EXPECT_EQ(walk(0.7, 0.35, share), 4);
-  EXPECT_GE(share, 0.35);
+  EXPECT_EQ(walk(0.7, 0.8, share), 4);
+  EXPECT_GE(share, 0.4);
 }
 
 // guide.arrive_edge_share: no "arrived" before the belief has been around the goal for that share
