@@ -303,9 +303,14 @@ guide:
                           # however far off it is (through a door, only those match). An absolute
                           # share (0.15), tuning seeds 300-309: home 8 of 30 against 10, office-
                           # loop 27 against 27; at the home's spot 9-16 % match. 0: off [0, 10]
-  arrive_around_off_s: 0  # the wait (arrive_edge_share) starts again on a frame two hops off
+  arrive_around_off_s: 0.5 # the wait (arrive_edge_share) starts again on a frame two hops off
                           # the goal only after this long off in a row (a flicker holds it);
-                          # 0: on the first such frame [0, 60]
+                          # 0: on the first such frame. Tuning seeds (rule written first),
+                          # against 0: home and office-loop 300-309 38 of 60 against 37 (won
+                          # home homing 303, the case it was built from: 0.3 m from the goal
+                          # for 2 s, flickers of 0.1-0.3 s reset the wait), lost 0; fresh home
+                          # 310-319 13 of 30 either way, every end point the same; no new
+                          # "arrived" over 2 m out [0, 60]
   arrive_edge_share: 1    # no rule says "arrived" before the estimate or the belief has been
                           # on the goal for this share of the recording's time from the goal
                           # to its nearest neighbour: in a hall the goal's view is within every
