@@ -6,7 +6,7 @@
 set -euo pipefail
 bin="$1" world="$2" board="$3" out="$4"
 rm -rf "$out"
-"$bin" sim run --world "$world" --board "$board" --scenario spot --seed 7 --starts 40 --out "$out" --quiet
+"$bin" sim run --world "$world" --board "$board" --scenario spot --seed 7 --starts 120 --out "$out" --quiet
 python3 - "$out/report.json" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
@@ -14,7 +14,7 @@ problems = []
 for k in ["world", "scenario", "seed", "probes", "gate_deg"]:
     if k not in r: problems.append(f"report lacks {k}")
 bins = {k: v for k, v in r.items() if k.startswith(("sight ", "wall "))}
-if len(bins) != 10: problems.append(f"{len(bins)} bins, not 10")
+if len(bins) != 16: problems.append(f"{len(bins)} bins, not 16")
 if problems:
     print("FAILED: " + "; ".join(problems)); sys.exit(1)
 if r["probes"] < 100: problems.append(f"only {r['probes']} probes")
