@@ -296,13 +296,19 @@ guide:
   arrive_frames: 5        # ... on this many frames in a row. 15, mezzanine tuning seeds: the
                           # two "arrived" 3.5 and 4.7 m out still were (3.5, 3.8 m): the
                           # goal's view stays within the gate for seconds of walking [1, 1000]
-  arrive_share_of_neighbour: 0 # no frame counts toward "arrived" by the parallax rules
+  arrive_share_of_neighbour: 0.8 # no frame counts toward "arrived" by the parallax rules
                           # (frames, dwell, pass, sparse) whose view matches under this share of
                           # what the goal's nearest neighbour's view matched of the goal's
                           # features: a landmark on the line to the goal shows no parallax
-                          # however far off it is (through a door, only those match). An absolute
-                          # share (0.15), tuning seeds 300-309: home 8 of 30 against 10, office-
-                          # loop 27 against 27; at the home's spot 9-16 % match. 0: off [0, 10]
+                          # however far off it is (through a door, only those match). Spot probe,
+                          # tuning seed 124: the gate's pass 3-12 m off in sight falls from
+                          # 0.41 to 0.11 (office-loop), 0.48 to 0.32 (mezzanine), 0.22 to 0.12
+                          # (atrium), behind walls 3-10x; 0-0.5 m off unchanged. Tuning seeds
+                          # 300-309, home and office-loop (rule written first): 37 of 60 either
+                          # way, no new "arrived" over 2 m out; two arrivals nearer (0.85 ->
+                          # 0.47 m, 1.13 -> 0.27 m). An absolute share (0.15) lost home
+                          # homings 307 and 308 (at the home's start 9-16 % of the goal's
+                          # features match 0.3 m from it). 0: off [0, 10]
   arrive_around_off_s: 0.5 # the wait (arrive_edge_share) starts again on a frame two hops off
                           # the goal only after this long off in a row (a flicker holds it);
                           # 0: on the first such frame. Tuning seeds (rule written first),
