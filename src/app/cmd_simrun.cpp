@@ -667,12 +667,10 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       const core::FeatureSet& then = graph.node(i).features;
       // How much of the node's view its nearest neighbour's shares (the most of any neighbour).
       double nb_share = 0;
-      for (const core::Edge& e : graph.node(i).edges) {
-        core::matchFeatures(graph.node(e.to).features, then,
-                            static_cast<float>(tuning.features.ratio), matches);
-        nb_share = std::max(nb_share, static_cast<double>(matches.size()) /
-                                          static_cast<double>(std::max<size_t>(1, then.size())));
-      }
+      for (const core::Edge& e : graph.node(i).edges)
+        nb_share = std::max(nb_share,
+                            core::matchedShare(graph.node(e.to).features, then,
+                                               static_cast<float>(tuning.features.ratio), matches));
       for (size_t k = 0; k < spec.starts; ++k) {
         sim::Vec2 p{};
         double d = 0;
@@ -683,13 +681,12 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         ss.yaw_rate_rad_s = 0;
         auto obs = nav.observe();
         if (!obs) return obs.error();
-        core::matchFeatures(*obs.value(), then, static_cast<float>(tuning.features.ratio), matches);
+        const double share = core::matchedShare(*obs.value(), then,
+                                                static_cast<float>(tuning.features.ratio), matches);
         int bi = 0;
         while (bi + 1 < kDist && d >= edges[bi + 1]) ++bi;
         Bin& b = bins[wall ? 1 : 0][bi];
         ++b.tries, ++probes;
-        const double share = static_cast<double>(matches.size()) /
-                             static_cast<double>(std::max<size_t>(1, then.size()));
         b.share.add(share);
         core::Homing h;
         if (static_cast<int>(matches.size()) >= tuning.guide.homing_min_matches)

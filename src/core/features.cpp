@@ -180,4 +180,10 @@ Similarity similarity(const std::vector<Match>& matches, int min_matches) {
   return s;
 }
 
+double matchedShare(const FeatureSet& a, const FeatureSet& b, float ratio,
+                    std::vector<Match>& out) {
+  matchFeatures(a, b, ratio, out);
+  return static_cast<double>(out.size()) / static_cast<double>(std::max<size_t>(1, b.size()));
+}
+
 }  // namespace bodynav::core

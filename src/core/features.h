@@ -92,6 +92,8 @@ struct Match {
 // BFMatcher: on Debian's x86 build it measured ~7× faster at the navigator's sizes (tests/bench/
 // bench_features runs both on the same descriptors).
 void matchFeatures(const FeatureSet& a, const FeatureSet& b, float ratio, std::vector<Match>& out);
+// matchFeatures(a, b, ...), and the share of b's features matched (0 for an empty b).
+double matchedShare(const FeatureSet& a, const FeatureSet& b, float ratio, std::vector<Match>& out);
 
 struct Similarity {
   double psi = std::numeric_limits<double>::infinity();  // mean match distance; lower = more alike

@@ -584,7 +584,7 @@ GuideStep Guide::stepOnce(const FeatureSet& obs, double dt_s) {
     out.arrived_by = ArrivalRule::Flip;
     return out;
   }
-  if (spotArrival(obs, est) && ring_s_ >= ring_wait_s_) {
+  if (spotArrival(obs, est, out.goal_share) && ring_s_ >= ring_wait_s_) {
     out.cue.kind = CueKind::Arrived;
     out.arrived_by = ArrivalRule::Spot;
     return out;
@@ -874,7 +874,7 @@ bool Guide::holdWayOn(uint32_t node, size_t hops, double gamma, const Rotation& 
   return false;
 }
 
-bool Guide::spotArrival(const FeatureSet& obs, const FilterEstimate& est) {
+bool Guide::spotArrival(const FeatureSet& obs, const FilterEstimate& est, double goal_share) {
   // On the goal's spot by the stricter test (guide.arrive_spot_p80_deg), with the estimate on
   // the goal: beside a doorway goal that the recording walked through three times, the belief
   // spread over the nodes made there (0.33-0.41 on the goal while the person stood on its spot,
@@ -893,12 +893,10 @@ bool Guide::spotArrival(const FeatureSet& obs, const FilterEstimate& est) {
     return false;
   }
   // (Matched again, as the probe matches: the filter's matches to its MAP node are checked
-  // against the tracked rotation.)
-  const FeatureSet& goal = g_.node(goal_).features;
-  matchFeatures(obs, goal, static_cast<float>(t_.features.ratio), goal_matches_);
+  // against the tracked rotation. Once a frame: goal_share >= 0 is this frame's, its matches
+  // in goal_matches_.)
+  const double share = goal_share >= 0 ? goal_share : goalShare(obs);
   const Homing v = homingTo(obs, goal_, goal_matches_);
-  const double share = static_cast<double>(goal_matches_.size()) /
-                       static_cast<double>(std::max<size_t>(1, goal.size()));
   // (Not while a look found the view still: held at a wall beside the goal is not on it.)
   const bool on = comparedView(v) && v.parallax_deg <= t_.guide.arrive_parallax_deg &&
                   v.parallax_p80_deg <= t_.guide.arrive_spot_p80_deg &&
@@ -927,7 +925,7 @@ bool Guide::nearArrival(const FeatureSet& obs, const FilterEstimate& est, double
     near_s_ = 0;  // (farther off: the stay ends)
     return false;
   }
-  matchFeatures(obs, g_.node(goal_).features, static_cast<float>(t_.features.ratio), goal_matches_);
+  goalShare(obs);  // (the matches, in goal_matches_)
   const Homing v = homingTo(obs, goal_, goal_matches_);
   if (!comparedView(v)) return false;  // (too thin to tell: neither counts nor ends it)
   if (v.parallax_deg > t_.guide.arrive_parallax_deg) {
@@ -1001,10 +999,8 @@ bool Guide::flipArrival(const FeatureSet& obs, uint32_t node, const Homing& goal
 }
 
 double Guide::goalShare(const FeatureSet& view) {
-  const FeatureSet& goal = g_.node(goal_).features;
-  matchFeatures(view, goal, static_cast<float>(t_.features.ratio), goal_matches_);
-  return static_cast<double>(goal_matches_.size()) /
-         static_cast<double>(std::max<size_t>(1, goal.size()));
+  return matchedShare(view, g_.node(goal_).features, static_cast<float>(t_.features.ratio),
+                      goal_matches_);
 }
 
 double Guide::recordedTime(uint32_t from, uint32_t to) const {
@@ -1348,8 +1344,11 @@ Homing homingDirection(const RigModel& rig, const FeatureSet& now, const Feature
   const Rotation rot = relativeRotation(rig, now, target, matches);
   if (!rot.valid) return h;
   // Unit vectors of the inlier landmarks, now and in the target view (bounded scratch).
-  thread_local std::vector<double> cx, cy, tx, ty, par;
-  cx.clear(), cy.clear(), tx.clear(), ty.clear(), par.clear();
+  // (par is reordered by setParallax; each landmark's own stays in par_of, for those off the
+  // heading's line below. seen: the 45° sectors of the bearings now.)
+  thread_local std::vector<double> cx, cy, tx, ty, par, par_of;
+  cx.clear(), cy.clear(), tx.clear(), ty.clear(), par.clear(), par_of.clear();
+  unsigned seen = 0;
   const size_t step = std::max<size_t>(1, (matches.size() + max_landmarks - 1) / max_landmarks);
   for (size_t k = 0; k < matches.size(); k += step) {
     const Feature& fn = now.feature(matches[k].a);
@@ -1360,6 +1359,8 @@ Homing homingDirection(const RigModel& rig, const FeatureSet& now, const Feature
     const double p = std::fabs(wrapDeg(bt - bc - rot.gamma_deg));
     if (p > inlier_deg) continue;
     par.push_back(p);
+    par_of.push_back(p);
+    seen |= 1u << (static_cast<unsigned>((wrapDeg(bc) + 180.0) / 45.0) & 7u);
     cx.push_back(std::cos(bc * M_PI / 180)), cy.push_back(std::sin(bc * M_PI / 180));
     tx.push_back(std::cos(bt * M_PI / 180)), ty.push_back(std::sin(bt * M_PI / 180));
   }
@@ -1386,20 +1387,13 @@ Homing homingDirection(const RigModel& rig, const FeatureSet& now, const Feature
   h.consistency = std::hypot(hx, hy) / static_cast<double>(pairs);
   h.direction_deg = std::atan2(hy, hx) * 180 / M_PI;
   h.valid = true;
-  // How far round the landmarks lie, and the parallax of those off the heading's line (par is
-  // reordered by setParallax: it is recomputed here from the unit vectors).
+  // How far round the landmarks lie, and the parallax of those off the heading's line.
   const double ux = std::cos(h.direction_deg * M_PI / 180),
                uy = std::sin(h.direction_deg * M_PI / 180);
   const double off_cos = std::cos(M_PI / 4);
-  unsigned seen = 0;
   par.clear();
-  for (size_t i = 0; i < n; ++i) {
-    const double b = std::atan2(cy[i], cx[i]) * 180 / M_PI + 180.0;  // [0, 360]
-    seen |= 1u << (static_cast<unsigned>(b / 45.0) & 7u);
-    if (std::fabs(cx[i] * ux + cy[i] * uy) > off_cos) continue;
-    const double bt = std::atan2(ty[i], tx[i]) * 180 / M_PI, bc = b - 180.0;
-    par.push_back(std::fabs(wrapDeg(bt - bc - rot.gamma_deg)));
-  }
+  for (size_t i = 0; i < n; ++i)
+    if (std::fabs(cx[i] * ux + cy[i] * uy) <= off_cos) par.push_back(par_of[i]);
   h.sectors = __builtin_popcount(seen);
   h.off_axis_landmarks = static_cast<int>(par.size());
   if (!par.empty()) {

@@ -288,14 +288,16 @@ class Guide {
   void setGoal(uint32_t goal);
   // guide.arrive_spot_p80_deg: counts a frame on the goal's spot by the stricter test into the
   // run, and says whether the run has now arrived.
-  bool spotArrival(const FeatureSet& obs, const FilterEstimate& est);
+  // (goal_share: this frame's goalShare(obs), its matches in goal_matches_; -1: not taken yet.)
+  bool spotArrival(const FeatureSet& obs, const FilterEstimate& est, double goal_share);
   bool nearArrival(const FeatureSet& obs, const FilterEstimate& est, double dt_s);
   // guide.arrive_sparse_s: counts a frame on the goal at its spot into this stay, and says
   // whether the stay has now arrived.
   bool sparseArrival(const Homing& goal_view, double confidence);
   // The recording's time from `from` to `to` along the fewest-hops path.
   double recordedTime(uint32_t from, uint32_t to) const;
-  double goalShare(const FeatureSet& view);  // share of the goal's features `view` matches
+  // The share of the goal's features `view` matches (matchedShare), the matches in goal_matches_.
+  double goalShare(const FeatureSet& view);
   int lost_frames_ = 0;
   // guide.backtrack_after_s: how long the view has been off the map (the estimated node sharing
   // under backtrack_matches with it) while the belt said go, the ground-fixed heading walked
