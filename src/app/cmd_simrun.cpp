@@ -666,11 +666,8 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
       const sim::Vec2 spot{node_pose[i].x, node_pose[i].y};
       const core::FeatureSet& then = graph.node(i).features;
       // How much of the node's view its nearest neighbour's shares (the most of any neighbour).
-      double nb_share = 0;
-      for (const core::Edge& e : graph.node(i).edges)
-        nb_share = std::max(nb_share,
-                            core::matchedShare(graph.node(e.to).features, then,
-                                               static_cast<float>(tuning.features.ratio), matches));
+      const double nb_share =
+          graph.neighbourShare(i, static_cast<float>(tuning.features.ratio), matches);
       for (size_t k = 0; k < spec.starts; ++k) {
         sim::Vec2 p{};
         double d = 0;

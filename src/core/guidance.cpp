@@ -314,8 +314,7 @@ void Guide::setGoal(uint32_t goal) {
   // The most of the goal's features a neighbour's view matches (guide.arrive_share_of_neighbour).
   goal_nb_share_ = 0;
   if (t_.guide.arrive_share_of_neighbour > 0 && goal < g_.size())
-    for (const Edge& e : g_.node(goal).edges)
-      goal_nb_share_ = std::max(goal_nb_share_, goalShare(g_.node(e.to).features));
+    goal_nb_share_ = g_.neighbourShare(goal, static_cast<float>(t_.features.ratio), goal_matches_);
   still_ref_at_s_ = retreat_until_s_ = sidestep_until_s_ = -1;
   blocked_at_s_ = -1e9;
   view_still_ = false;

@@ -416,4 +416,11 @@ void PlaceGraph::neighbours(uint32_t a, int limit,
   }
 }
 
+double PlaceGraph::neighbourShare(uint32_t a, float ratio, std::vector<Match>& scratch) const {
+  double best = 0;
+  for (const Edge& e : nodes_[a].edges)
+    best = std::max(best, matchedShare(nodes_[e.to].features, nodes_[a].features, ratio, scratch));
+  return best;
+}
+
 }  // namespace bodynav::core

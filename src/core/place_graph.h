@@ -90,6 +90,9 @@ class PlaceGraph {
   // Every node within `limit` hops of `a` (a itself at 0), with its hop count, by one bounded
   // BFS into `out` (cleared; no allocation once it has grown to the neighbourhood's size).
   void neighbours(uint32_t a, int limit, std::vector<std::pair<uint32_t, int>>& out) const;
+  // The most of node a's features that one of its neighbours' views matches (matchedShare with
+  // `ratio`; 0 with no neighbour): what a view a step off a shares of a.
+  double neighbourShare(uint32_t a, float ratio, std::vector<Match>& scratch) const;
 
  private:
   uint32_t addNode(const FeatureSet& obs, double t_s);

@@ -2038,6 +2038,20 @@ TEST_F(ChainGraph, ArrivesOnlyAfterARunOfFramesAtTheSpot) {
 // only where it matches at least that share of what the goal's neighbour's view matched of the
 // goal's features. Seen through a door from metres off, the few landmarks on the line to the
 // goal match and show no parallax; on the spot more of the goal matches than from its neighbour.
+// PlaceGraph::neighbourShare: the most of a node's features one of its neighbours' views matches.
+// Place 9 shares 80 of place 8's 200 features; the other places share none.
+TEST_F(ChainGraph, NeighbourShareIsTheMostANeighbourSharesOfThePlace) {
+  std::vector<Match> scratch;
+  EXPECT_LT(graph->neighbourShare(8, 0.8f, scratch), 0.05) << "nothing shared yet";
+  recordChain(80);
+  ASSERT_EQ(graph->size(), 12u);
+  const double eight = graph->neighbourShare(8, 0.8f, scratch);
+  EXPECT_GE(eight, 0.25);
+  EXPECT_LE(eight, 0.5);
+  EXPECT_GE(graph->neighbourShare(9, 0.8f, scratch), 0.25) << "node 8 shares place 9's first 80";
+  EXPECT_LT(graph->neighbourShare(5, 0.8f, scratch), 0.05);
+}
+
 TEST_F(ChainGraph, ArrivesOnlyWithEnoughOfTheGoalInView) {
   recordChain(80);  // place 9 shares 80 of place 8's 200 features
   ASSERT_EQ(graph->size(), 12u);
