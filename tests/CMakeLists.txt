@@ -102,6 +102,13 @@ add_test(NAME scenario.spot_probe
           ${CMAKE_CURRENT_BINARY_DIR}/scenario-spot)
 set_tests_properties(scenario.spot_probe PROPERTIES LABELS scenario TIMEOUT 600)
 
+# The open-loop probe of the filter's likelihood (sim run --scenario place).
+add_test(NAME scenario.place_probe
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/check_place.sh ${BODYNAV_TEST_BINARY}
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/corridor.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/sim-320.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/scenario-place)
+set_tests_properties(scenario.place_probe PROPERTIES LABELS scenario TIMEOUT 600)
+
 # Loop closure, the short way home across the closed loop, and kidnapped relocalization, in a
 # corridor round one block (tests/data/worlds/ring.yaml, made by scripts/gen-campus-world.py ring).
 add_test(NAME scenario.ring_loop_closure

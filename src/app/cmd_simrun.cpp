@@ -65,7 +65,10 @@ const char* kHelp =
     "per node from random poses up to 3 m off its spot; reports each reactive-heading\n"
     "estimator's error against the true bearing to the spot. Scenario spot: --starts N views per\n"
     "node from random poses up to 3 m off its spot, in sight of it or behind a wall; reports how\n"
-    "often the guide's test takes each for the node's spot, by distance.\n";
+    "often the guide's test takes each for the node's spot, by distance. Scenario place:\n"
+    "--starts N views per node from random poses up to 1.5 m off its spot, in sight of it;\n"
+    "reports how often the filter's likelihood ranks the nearest node (or a neighbour of it)\n"
+    "first in its window.\n";
 
 }  // namespace
 
@@ -113,9 +116,11 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   const std::string& scenario = spec.scenario;
   const bool trace = std::getenv("BODYNAV_TRACE") != nullptr;  // per-frame lines on stderr
   if (scenario != "homing" && scenario != "replay" && scenario != "point-to-point" &&
-      scenario != "relocalize" && scenario != "heading" && scenario != "spot")
+      scenario != "relocalize" && scenario != "heading" && scenario != "spot" &&
+      scenario != "place")
     return makeError("--scenario: '" + scenario +
-                     "' is not one of: homing, replay, point-to-point, relocalize, heading, spot");
+                     "' is not one of: homing, replay, point-to-point, relocalize, heading, spot, "
+                     "place");
   std::error_code ec;
   fs::create_directories(spec.out, ec);
   if (ec) return makeError(spec.out + ": cannot create output folder: " + ec.message());
@@ -429,9 +434,9 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     return rep;
   }
 
-  // The open-loop probes (heading, spot): a pose `d0` to `d0 + span` metres off a node's spot in
-  // a random direction, at least 0.25 m from any wall (and, with in_sight, in sight of the spot);
-  // false after 50 tries.
+  // The open-loop probes (heading, spot, place): a pose `d0` to `d0 + span` metres off a node's
+  // spot in a random direction, at least 0.25 m from any wall (and, with in_sight, in sight of
+  // the spot); false after 50 tries.
   auto offSpot = [&world](sim::Vec2 spot, double d0, double span, bool in_sight,
                           std::mt19937_64& rng, sim::Vec2& p, double& d) {
     std::uniform_real_distribution<double> U(0, 1);
@@ -641,6 +646,87 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
                            ", \"joint_gamma_error_deg\": " + joint_gamma_err[0].json() +
                            ", \"joint_gamma_from_3_off_error_deg\": " + joint_gamma_err[1].json() +
                            ",\n" + js);
+  }
+
+  if (scenario == "place") {
+    // Open-loop probe of the filter's likelihood: from --starts random poses 0-1.5 m round each
+    // node's true spot (clear of walls, in sight of it, facing anywhere), the view is scored
+    // against every node within filter.neighbourhood_hops of the true nearest node, as the
+    // filter scores its window (no rotation check). Counted: how often the best-scoring node is
+    // the nearest one, or it or a neighbour of it (what node accuracy counts), and, for
+    // reference, how often a node of the window taken at random would be the latter. With
+    // BODYNAV_TRACE=1, one line a scored node: its hops from the nearest, its distance, its
+    // matches and Ψ, and its matches by distance (under 16, 24, 32, 40, 48, 64, and over).
+    constexpr int kBins = 7;
+    const float bin_top[kBins - 1] = {16, 24, 32, 40, 48, 64};
+    std::mt19937_64 rng(seed * 7919 + 43);
+    std::uniform_real_distribution<double> U(0, 1);
+    std::vector<core::Match> matches;
+    std::vector<std::pair<uint32_t, int>> window;
+    size_t probes = 0, exact = 0, right = 0;
+    double chance = 0;  // the share of each window's nodes that are right, summed over the probes
+    for (uint32_t i = 0; i < node_pose.size() && i < graph.size(); ++i) {
+      if (!graph.node(i).active()) continue;
+      const sim::Vec2 spot{node_pose[i].x, node_pose[i].y};
+      for (size_t k = 0; k < spec.starts; ++k) {
+        sim::Vec2 p{};
+        double d = 0;
+        if (!offSpot(spot, 0, 1.5, true, rng, p, d)) continue;
+        const double yaw = 2 * M_PI * U(rng);
+        ss.pose = {p.x, p.y, yaw, 0};
+        ss.yaw_rate_rad_s = 0;
+        auto obs = nav.observe();
+        if (!obs) return obs.error();
+        const uint32_t nearest = nearestNode(p.x, p.y);
+        graph.neighbours(nearest, tuning.filter.neighbourhood_hops, window);
+        uint32_t best = core::kNoNode;
+        double best_lik = -1;
+        size_t scored = 0, right_here = 0;
+        for (const auto& [j, hops] : window) {
+          if (!graph.node(j).active()) continue;
+          ++scored;
+          if (hops <= 1) ++right_here;
+          core::matchFeatures(*obs.value(), graph.node(j).features,
+                              static_cast<float>(tuning.features.ratio), matches);
+          const core::Similarity sim_j = core::similarity(matches, tuning.features.min_matches);
+          const double m = std::isfinite(sim_j.psi) ? sim_j.matches : 0.0;
+          const double lik = core::nodeLikelihood(m, sim_j.psi, tuning.filter);
+          if (lik > best_lik) best_lik = lik, best = j;
+          if (trace) {
+            int by[kBins] = {};
+            for (const core::Match& mt : matches) {
+              int b = 0;
+              while (b < kBins - 1 && mt.distance >= bin_top[b]) ++b;
+              ++by[b];
+            }
+            std::fprintf(stderr,
+                         "  place probe %zu near %u at %.2f,%.2f yaw %.0f: node %u hops %d %.2f m, "
+                         "%d matches of %zu, psi %.1f, by distance %d %d %d %d %d %d %d\n",
+                         probes, nearest, p.x, p.y, yaw * 180 / M_PI, j, hops,
+                         std::hypot(node_pose[j].x - p.x, node_pose[j].y - p.y), sim_j.matches,
+                         graph.node(j).features.size(), std::isfinite(sim_j.psi) ? sim_j.psi : -1.0,
+                         by[0], by[1], by[2], by[3], by[4], by[5], by[6]);
+          }
+        }
+        ++probes;
+        if (scored) chance += static_cast<double>(right_here) / static_cast<double>(scored);
+        if (best == nearest) ++exact;
+        if (best != core::kNoNode && (best == nearest || graph.edge(best, nearest))) ++right;
+      }
+    }
+    auto share = [&](size_t n) { return probes ? static_cast<double>(n) / probes : 0.0; };
+    if (!spec.quiet)
+      std::fprintf(stderr,
+                   "  %zu probes: the best-scoring node is the nearest in %.1f %%, it or a "
+                   "neighbour in %.1f %% (a node of the window at random: %.1f %%)\n",
+                   probes, 100 * share(exact), 100 * share(right),
+                   probes ? 100 * chance / probes : 0.0);
+    char e[300];
+    std::snprintf(e, sizeof e,
+                  ", \"nearest\": %.4f, \"nearest_or_neighbour\": %.4f, "
+                  "\"chance_nearest_or_neighbour\": %.4f",
+                  share(exact), share(right), probes ? chance / probes : 0.0);
+    return probeReport("place", probes, e);
   }
 
   if (scenario == "spot") {
@@ -999,7 +1085,7 @@ int cmdSimRun(int argc, char** argv, int first) {
   spec.quiet = a.has("quiet");
   auto rep = runScenario(spec);
   if (!rep) return fail(rep.message());
-  if (spec.scenario == "heading" || spec.scenario == "spot") {
+  if (spec.scenario == "heading" || spec.scenario == "spot" || spec.scenario == "place") {
     std::printf("%s %s seed %llu: %zu nodes probed; %.0f s; report %s/report.json\n",
                 spec.world.c_str(), spec.scenario.c_str(),
                 static_cast<unsigned long long>(spec.seed), rep->nodes, rep->wall_s,

@@ -39,6 +39,11 @@ const char* arrivalRuleName(ArrivalRule r) {
   return "none";
 }
 
+double nodeLikelihood(double m, double psi, const Tuning::Filter& f) {
+  return std::pow((1.0 + m * m) / (f.epsilon + (std::isfinite(psi) ? psi : 100.0)),
+                  f.likelihood_exponent);
+}
+
 NodeFilter::NodeFilter(const PlaceGraph& g, const Tuning& t) : g_(g), t_(t) {
   belief_.assign(t.graph.max_nodes, 0.0);
   prior_.assign(t.graph.max_nodes, 0.0);
@@ -122,8 +127,7 @@ void NodeFilter::score(uint32_t node, const FeatureSet& obs, double& lik) {
     agreeing = r.valid ? r.votes : 0;
     m = agreeing;
   }
-  lik = std::pow((1.0 + m * m) / (t_.filter.epsilon + (std::isfinite(s.psi) ? s.psi : 100.0)),
-                 t_.filter.likelihood_exponent);
+  lik = nodeLikelihood(m, s.psi, t_.filter);
   scores_.push_back({node, s.matches, s.psi, lik, agreeing});
   if (node == map_) map_matches_ = scratch_;
 }

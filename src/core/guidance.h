@@ -17,6 +17,11 @@ struct FilterEstimate {
   bool relocalized = false;
 };
 
+// A node's likelihood from its view's match count m (those that count: all, or the ones that
+// agree on the rotation) and Ψ (the mean match distance; infinite: under min_matches):
+// ((1 + m²) / (ε + Ψ))^likelihood_exponent, Ψ taken as 100 where infinite.
+double nodeLikelihood(double m, double psi, const Tuning::Filter& f);
+
 // Discrete Bayes filter over node labels, on a window of nodes around the current estimate:
 // prediction with a Gaussian over graph hops, update with p(z|x) ∝ m_x² / (ε + Ψ_x), m_x the match
 // count. (The source uses 1/(ε + Ψ); the mean match distance alone barely separates nodes, the
