@@ -450,6 +450,12 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     }
     return false;
   };
+  // ... the view from a pose there, standing still.
+  auto lookFrom = [&](sim::Vec2 p, double yaw_rad) {
+    ss.pose = {p.x, p.y, yaw_rad, 0};
+    ss.yaw_rate_rad_s = 0;
+    return nav.observe();
+  };
   // ... and its report: the rig's figures, and `body` after the probes' count.
   auto probeReport = [&](const char* name, size_t probes,
                          const std::string& body) -> Result<ScenarioReport> {
@@ -520,9 +526,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         double d = 0;
         if (!offSpot(spot, 0.3, 2.7, true, rng, p, d)) continue;
         const double yaw = 2 * M_PI * U(rng);
-        ss.pose = {p.x, p.y, yaw, 0};
-        ss.yaw_rate_rad_s = 0;
-        auto obs = nav.observe();
+        auto obs = lookFrom(p, yaw);
         if (!obs) return obs.error();
         core::matchFeatures(*obs.value(), graph.node(i).features,
                             static_cast<float>(tuning.features.ratio), matches);
@@ -673,9 +677,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         double d = 0;
         if (!offSpot(spot, 0, 1.5, true, rng, p, d)) continue;
         const double yaw = 2 * M_PI * U(rng);
-        ss.pose = {p.x, p.y, yaw, 0};
-        ss.yaw_rate_rad_s = 0;
-        auto obs = nav.observe();
+        auto obs = lookFrom(p, yaw);
         if (!obs) return obs.error();
         const uint32_t nearest = nearestNode(p.x, p.y);
         graph.neighbours(nearest, tuning.filter.neighbourhood_hops, window);
@@ -760,9 +762,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         if (!offSpot(spot, 0, edges[kDist], false, rng, p, d)) continue;
         const bool wall = sim::segmentHitsWall(world, spot, p);
         const double yaw = 2 * M_PI * U(rng);
-        ss.pose = {p.x, p.y, yaw, 0};
-        ss.yaw_rate_rad_s = 0;
-        auto obs = nav.observe();
+        auto obs = lookFrom(p, yaw);
         if (!obs) return obs.error();
         const double share = core::matchedShare(*obs.value(), then,
                                                 static_cast<float>(tuning.features.ratio), matches);
