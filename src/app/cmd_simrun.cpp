@@ -893,6 +893,12 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   // The nearest the person came to the goal (a run out of time close by is a missed arrival;
   // one far off never got there).
   double closest_m = std::numeric_limits<double>::infinity();
+  // ... and the closest in sight of the goal (no wall, nor anything over 1.2 m, on the straight
+  // line between): the next room through a wall is near and yet not there.
+  double closest_seen_m = std::numeric_limits<double>::infinity();
+  auto inSight = [&](const sim::BodyPose& p) {
+    return !sim::segmentHitsWall(world, {p.x_m, p.y_m}, {goal_pose.x, goal_pose.y}, 1.2);
+  };
   while (t <= time_limit) {
     ss.pose = person.pose();
     ss.yaw_rate_rad_s = person.yawRate();
@@ -970,8 +976,10 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
     }
     person.step(t, dt);
     guided.push_back({person.pose().x_m, person.pose().y_m});
-    closest_m = std::min(
-        closest_m, std::hypot(person.pose().x_m - goal_pose.x, person.pose().y_m - goal_pose.y));
+    const double to_goal_m =
+        std::hypot(person.pose().x_m - goal_pose.x, person.pose().y_m - goal_pose.y);
+    closest_m = std::min(closest_m, to_goal_m);
+    if (to_goal_m < closest_seen_m && inSight(person.pose())) closest_seen_m = to_goal_m;
     t += dt;
     clock->advanceNs(dt_ns);
   }
@@ -979,6 +987,8 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   ScenarioReport rep;
   rep.final_distance_m = std::hypot(pf.x_m - goal_pose.x, pf.y_m - goal_pose.y);
   closest_m = std::min(closest_m, rep.final_distance_m);
+  const bool final_seen = inSight(pf);
+  if (final_seen) closest_seen_m = std::min(closest_seen_m, rep.final_distance_m);
   rep.success = arrived && rep.final_distance_m <= 2.0 && t <= time_limit;
   rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   rep.rot_median = rot_err.pct(0.5);
@@ -992,7 +1002,7 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
   rep.path_m = person.walked();
   rep.taught_m = taught_to_goal;
   {
-    char b[900];
+    char b[1000];
     std::snprintf(b, sizeof b,
                   "{\"world\": \"%s\", \"scenario\": \"%s\", \"seed\": %llu, \"success\": %s, "
                   "\"final_distance_m\": %.3f, \"path_length_m\": %.3f, \"taught_length_m\": %.3f, "
@@ -1012,13 +1022,15 @@ Result<ScenarioReport> runScenario(const ScenarioSpec& spec) {
         " \"arrived\": %s, \"arrived_by\": \"%s\", \"taught_route_m\": %.2f, \"taught_time_s\": "
         "%.2f, \"time_limit_s\": "
         "%.2f,"
-        " \"closest_to_goal_m\": %.3f, \"against_walls_s\": %.1f, \"stopped_by_walls_s\": %.1f,"
+        " \"closest_to_goal_m\": %.3f, \"closest_in_sight_m\": %.3f, \"final_in_sight\": %s,"
+        " \"against_walls_s\": %.1f, \"stopped_by_walls_s\": %.1f,"
         " \"marked_places\": %zu, \"wall_time_s\": %.1f}\n",
         rep.node_accuracy, graph.activeCount(), frames_n, deadline_misses, ms_frame.pct(0.5),
         ms_frame.pct(0.95), rig.antisymmetry_error_deg, rig.circular_error_deg,
         arrived ? "true" : "false", core::arrivalRuleName(arrived_by), taught_len, taught_time,
-        time_limit, closest_m, person.againstWallsS(), person.stoppedByWallsS(), marked.size(),
-        rep.wall_s);
+        time_limit, closest_m, std::isfinite(closest_seen_m) ? closest_seen_m : -1.0,
+        final_seen ? "true" : "false", person.againstWallsS(), person.stoppedByWallsS(),
+        marked.size(), rep.wall_s);
     rep.json += b;
   }
   const std::string rp = (fs::path(spec.out) / "report.json").string();

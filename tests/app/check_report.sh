@@ -18,6 +18,13 @@ if r["final_distance_m"] > 2.0: problems.append("ended more than 2 m from the go
 if r["duration_s"] > 3 * r["taught_length_m"] / 1.0: problems.append("took more than 3x the taught time")
 if not r.get("closest_to_goal_m", 1e9) <= r["final_distance_m"] + 1e-3:
     problems.append(f"closest to the goal {r.get('closest_to_goal_m')} m, yet it ended {r['final_distance_m']} m out")
+seen = r.get("closest_in_sight_m")
+if seen is None or "final_in_sight" not in r:
+    problems.append("report lacks closest_in_sight_m or final_in_sight")
+elif r["final_in_sight"] and not r["closest_to_goal_m"] - 1e-3 <= seen <= r["final_distance_m"] + 1e-3:
+    problems.append(f"ended in sight of the goal {r['final_distance_m']} m out, closest in sight {seen} m")
+elif seen >= 0 and seen < r["closest_to_goal_m"] - 1e-3:
+    problems.append(f"closest in sight {seen} m, nearer than the closest {r['closest_to_goal_m']} m")
 held, stopped = r.get("against_walls_s", -1), r.get("stopped_by_walls_s", -1)
 if not 0 <= stopped <= held <= r["duration_s"] + 0.1:
     problems.append(f"time against walls {held} s, stopped by them {stopped} s, of {r['duration_s']} s")
