@@ -85,6 +85,19 @@ FeatureSet joined(const FeatureSet& a, const FeatureSet& b) {
 
 }  // namespace
 
+// The filter's likelihood: ((1 + m²) / (ε + Ψ))^exponent, Ψ taken as 100 under min_matches.
+TEST(NodeLikelihood, IsTheMatchCountSquaredOverTheMeanDistance) {
+  Tuning::Filter f;
+  f.epsilon = 1;
+  f.likelihood_exponent = 1;
+  EXPECT_DOUBLE_EQ(nodeLikelihood(10, 20, f), 101.0 / 21.0);
+  EXPECT_DOUBLE_EQ(nodeLikelihood(0, std::numeric_limits<double>::infinity(), f), 1.0 / 101.0);
+  EXPECT_GT(nodeLikelihood(11, 20, f), nodeLikelihood(10, 20, f)) << "more matches, more likely";
+  EXPECT_LT(nodeLikelihood(10, 25, f), nodeLikelihood(10, 20, f)) << "farther matches, less";
+  f.likelihood_exponent = 0.5;
+  EXPECT_DOUBLE_EQ(nodeLikelihood(10, 20, f), std::sqrt(101.0 / 21.0));
+}
+
 TEST(BeltMapping, EightMotors) {
   const auto az = evenly(8);  // 0, 45, 90, ... counter-clockwise
   std::vector<float> I;
