@@ -298,8 +298,8 @@ guide:
                           # goal's view stays within the gate for seconds of walking [1, 1000]
   arrive_share_of_neighbour: 0.8 # no frame counts toward "arrived" by the parallax rules
                           # (frames, dwell, pass, sparse) whose view matches under this share of
-                          # what the goal's nearest neighbour's view matched of the goal's
-                          # features: a landmark on the line to the goal shows no parallax
+                          # the most that one of the goal's neighbours' views matched of the
+                          # goal's features: a landmark on the line to the goal shows no parallax
                           # however far off it is (through a door, only those match). Spot probe,
                           # tuning seed 124: the gate's pass 3-12 m off in sight falls from
                           # 0.41 to 0.11 (office-loop), 0.48 to 0.32 (mezzanine), 0.22 to 0.12

@@ -190,13 +190,13 @@ struct Tuning {
     // ... on arrive_frames frames in a row (a run that a view outside the gate breaks).
     int arrive_frames = 5;
     // No frame counts toward "arrived" by the parallax rules (frames, dwell, pass, sparse)
-    // whose view matches under this share of what the goal's nearest neighbour's view matched
-    // of the goal's features (matched afresh, as the spot probe matches; the neighbour's at
-    // setGoal). The parallax of a landmark on the line between here and the goal is 0 however
-    // far off the goal is: seen through a door or down a corridor from metres off, only those
-    // match, few, and their median parallax passes the gate. Relative, since what a metre's
-    // step keeps of a view differs by place: at a node's spot in a small room a tenth of its
-    // features match, in a corridor 7 m off as many. 0: off.
+    // whose view matches under this share of the most that one of the goal's neighbours' views
+    // matched of the goal's features (PlaceGraph::neighbourShare; matched afresh, as the spot
+    // probe matches; the neighbours' at setGoal). The parallax of a landmark on the line between
+    // here and the goal is 0 however far off the goal is: seen through a door or down a corridor
+    // from metres off, only those match, few, and their median parallax passes the gate. Relative,
+    // since what a metre's step keeps of a view differs by place: at a node's spot in a small room
+    // a tenth of its features match, in a corridor 7 m off as many. 0: off.
     double arrive_share_of_neighbour = 0;
     // The wait (arrive_edge_share) starts again on a frame two hops off the goal or more only
     // once the estimate has been off for this long in a row; 0: on the first such frame.
